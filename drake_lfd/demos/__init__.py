@@ -1,0 +1,1 @@
+"""Demonstrations: scripted motions and the simulated kinesthetic teacher."""
