@@ -1,0 +1,64 @@
+"""`AlignedDataset`: the preprocessed demos, aligned on one time vector, with labels.
+
+The contract between preprocessing and learning. Saved and loaded by
+drake_lfd/io/dataset_file.py. N demos, S samples (the reference demo's time base).
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+FORMAT_VERSION = 1
+
+
+@dataclass
+class AlignedDataset:
+    """time (S,) s from 0; pose (N, S, 6) [x y z o1 o2 o3] of the tool frame relative to
+    contact, normalized; wrench (N, S, 6) filtered T-frame [Fx Fy Fz Tx Ty Tz], normalized;
+    labels (N, S) in {1, 2, 3}; split (N,) "train"/"test"; outlier_score (N,); outlier (N,);
+    scales to undo the normalization (pose * [position]*3 + [orientation]*3, wrench *
+    [force]*3 + [torque]*3; wrench_scale == force_scale == torque_scale unless separated);
+    contact_pose (N, 7) [p_BT, quat_BT wxyz] at contact; event_times (N, 2) detected
+    [impact, lift] stamps in each demo's own clock; true_event_times (N, 2) the sidecar's
+    [approach_end, sliding_end] (NaN when absent); filter settings; rig transforms; header:
+    JSON-able provenance (config, sources, dropped demos)."""
+
+    time: np.ndarray
+    pose: np.ndarray
+    wrench: np.ndarray
+    labels: np.ndarray
+    split: np.ndarray
+    outlier_score: np.ndarray
+    outlier: np.ndarray
+    position_scale: float
+    orientation_scale: float
+    wrench_scale: float
+    force_scale: float
+    torque_scale: float
+    contact_pose: np.ndarray
+    reference_index: int
+    primitive_lengths: np.ndarray
+    orientation_representation: str
+    demo_names: np.ndarray
+    event_times: np.ndarray
+    true_event_times: np.ndarray
+    cutoff_hz: float
+    order: int
+    sample_rate_hz: float
+    normal_force_index: int
+    pitch_torque_index: int
+    X_FT: np.ndarray
+    X_ST: np.ndarray
+    header: dict = field(default_factory=dict)
+
+    @property
+    def pose_scale_vector(self):
+        return np.repeat([self.position_scale, self.orientation_scale], 3)
+
+    @property
+    def wrench_scale_vector(self):
+        return np.repeat([self.force_scale, self.torque_scale], 3)
+
+    def subset(self, which):
+        """Boolean mask (N,) of the demos in split `which` ("train" or "test")."""
+        return np.asarray(self.split) == which

@@ -1,0 +1,99 @@
+"""`PreprocessConfig`: every parameter of the preprocessing pipeline, as a plain dataclass.
+
+The CLI loads it from YAML (drake_lfd/commands/preprocess.py); this module stays Drake-free.
+`examples/preprocess.yaml` documents each field.
+"""
+
+from dataclasses import asdict, dataclass, field
+from typing import List, Optional
+
+from drake_lfd.errors import ConfigError
+
+ORIENTATION_REPRESENTATIONS = ("euler", "rotvec")
+WRENCH_RESAMPLING = ("mean", "linear")
+EVENT_SIGNALS = ("normal_force", "pitch_torque")
+
+
+@dataclass
+class PreprocessConfig:
+    # 1. Synchronization: 0 = the pose stream's stamps; > 0 = a fixed rate (Hz).
+    time_base_rate_hz: float = 0.0
+    wrench_resampling: str = "mean"
+    # 2. Frames and tare.
+    tare_tool_weight: bool = True
+    gravity: float = 9.81
+    # 3. Low-pass (applied at the wrench's own rate, before resampling).
+    filter_cutoff_hz: float = 50.0
+    filter_order: int = 4
+    # Wrench components by meaning: index into [Fx Fy Fz Tx Ty Tz] (T frame) and sign.
+    normal_force_index: int = 2
+    normal_force_sign: int = 1
+    pitch_torque_index: int = 4
+    pitch_torque_sign: int = 1
+    drag_force_index: int = 0
+    drag_force_sign: int = 1
+    # 4. Outliers.
+    outlier_fence: float = 1.5
+    drop: List[str] = field(default_factory=list)
+    # 5. Split.
+    test_fraction: float = 0.3
+    seed: int = 0
+    train: List[str] = field(default_factory=list)
+    test: List[str] = field(default_factory=list)
+    # 6. Orientation representation.
+    orientation_representation: str = "rotvec"
+    # 7. Contact and segmentation events.
+    contact_signal: str = "pitch_torque"
+    contact_sign: int = 0
+    impact_signal: str = "normal_force"
+    impact_sign: int = 0
+    lift_signal: str = "pitch_torque"
+    event_threshold: float = 0.3
+    onset_fraction: float = 0.1
+    baseline_duration_s: float = 0.3
+    lift_hysteresis: float = 0.05
+    lift_hold_s: float = 0.2
+    # 8. Normalization.
+    separate_force_torque_scales: bool = False
+    power_of_two_scales: bool = False
+    # 9. DTW alignment: reference demo name, empty = automatic (least total DTW cost).
+    reference: Optional[str] = None
+
+    def validate(self):
+        """Raises ConfigError naming the first bad field."""
+        def fail(name, expected):
+            raise ConfigError(f"preprocess config: field '{name}' = {getattr(self, name)!r}: "
+                              f"expected {expected}")
+        if self.orientation_representation not in ORIENTATION_REPRESENTATIONS:
+            fail("orientation_representation", f"one of {ORIENTATION_REPRESENTATIONS}")
+        if self.wrench_resampling not in WRENCH_RESAMPLING:
+            fail("wrench_resampling", f"one of {WRENCH_RESAMPLING}")
+        for name in ("contact_signal", "impact_signal", "lift_signal"):
+            if getattr(self, name) not in EVENT_SIGNALS:
+                fail(name, f"one of {EVENT_SIGNALS}")
+        for name in ("normal_force_index", "pitch_torque_index", "drag_force_index"):
+            if getattr(self, name) not in range(6):
+                fail(name, "an index 0..5 into [Fx Fy Fz Tx Ty Tz]")
+        for name in ("normal_force_sign", "pitch_torque_sign", "drag_force_sign"):
+            if getattr(self, name) not in (-1, 1):
+                fail(name, "+1 or -1")
+        for name in ("contact_sign", "impact_sign"):
+            if getattr(self, name) not in (-1, 0, 1):
+                fail(name, "+1, -1 or 0 (either sign)")
+        if self.filter_order < 1:
+            fail("filter_order", "an integer >= 1")
+        if self.filter_cutoff_hz <= 0:
+            fail("filter_cutoff_hz", "a positive frequency")
+        if self.time_base_rate_hz < 0:
+            fail("time_base_rate_hz", "0 (pose stamps) or a positive rate")
+        if not 0.0 <= self.test_fraction < 1.0:
+            fail("test_fraction", "a fraction in [0, 1)")
+        for name in ("event_threshold", "onset_fraction", "lift_hysteresis"):
+            if not 0.0 < getattr(self, name) < 1.0:
+                fail(name, "a fraction of the demo's signal scale in (0, 1)")
+        if set(self.train) & set(self.test):
+            fail("test", "no demo listed in both 'train' and 'test'")
+        return self
+
+    def to_dict(self):
+        return asdict(self)

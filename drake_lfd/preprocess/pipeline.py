@@ -1,0 +1,202 @@
+"""The preprocessing pipeline: demonstrations -> `AlignedDataset` (thesis 4.2 and 4.3.1).
+
+Order: time base; tool pose (X_FT) and T-frame wrench (tare, shift S -> T); low-pass at
+the wrench's own rate (a 50 Hz cutoff is the Nyquist rate of a 100 Hz time base, so it
+must run before resampling); resample the wrench onto the time base; outlier scores;
+drop/split; events and labels per demo; relativize to contact; normalize; DTW onto the
+reference and cubic interpolation onto its time vector.
+"""
+
+from dataclasses import dataclass
+from typing import List, Optional
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+from tqdm import tqdm
+
+from drake_lfd import rig
+from drake_lfd.errors import ConfigError, DemoFormatError
+from drake_lfd.preprocess.aligned_dataset import FORMAT_VERSION, AlignedDataset
+from drake_lfd.preprocess.config import PreprocessConfig
+from drake_lfd.preprocess.dtw import choose_reference, dtw_path, warp, warping_function
+from drake_lfd.preprocess.filtering import butter_lowpass, sample_rate_hz
+from drake_lfd.preprocess.frames import rotation_from_wxyz, shift_wrench, tool_pose_from_flange, \
+    tool_weight_wrench_S
+from drake_lfd.preprocess.normalize import fit_scales, normalize
+from drake_lfd.preprocess.outliers import composite_scores, five_number_summary, flag_outliers
+from drake_lfd.preprocess.relativize import relativize_pose
+from drake_lfd.preprocess.segmentation import Events, component, detect_events, labels_from_events, \
+    primitive_lengths
+from drake_lfd.preprocess.split import split_demos
+from drake_lfd.preprocess.sync import check_stamps, interpolate_pose, resample_wrench, time_base
+
+OUTLIER_FEATURES = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz", "x", "y", "z", "noise")
+
+
+@dataclass
+class ConditionedDemo:
+    """One demo after steps 1-3, on its time base t (T,): tool pose, filtered T-frame wrench,
+    the wrench at its own rate before and after filtering (for plots), and the local noise
+    level |raw - filtered| of the force (T,)."""
+    name: str
+    t: np.ndarray
+    p_BT: np.ndarray
+    quat_BT: np.ndarray
+    wrench: np.ndarray
+    noise: np.ndarray
+    wrench_t: np.ndarray
+    wrench_raw: np.ndarray
+    wrench_filtered: np.ndarray
+    wrench_rate_hz: float
+    sidecar: Optional[dict]
+
+
+@dataclass
+class PipelineResult:
+    """The dataset plus what the figures need: conditioned demos (kept ones), the features
+    fed to DTW before alignment, the outlier summaries of every demo."""
+    dataset: AlignedDataset
+    demos: List[ConditionedDemo]
+    events: List[Events]
+    dtw_features: List[np.ndarray]
+    summaries: np.ndarray
+    all_names: List[str]
+
+
+def _check_array(name, field, x, shape_tail, length):
+    x = np.asarray(x, dtype=float)
+    if x.ndim != 1 + len(shape_tail) or x.shape[1:] != shape_tail or len(x) != length:
+        raise DemoFormatError(f"{name}: field '{field}': expected shape ({length}, "
+                              f"{', '.join(map(str, shape_tail))}), got {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise DemoFormatError(f"{name}: field '{field}': expected finite values")
+    return x
+
+
+def condition(demo, config):
+    """Steps 1-3 on one Demonstration: time base, tool frame, tare, filter, resample."""
+    name = demo.name
+    pose_t = check_stamps(name, "pose_t", demo.pose_t)
+    wrench_t = check_stamps(name, "wrench_t", demo.wrench_t)
+    p_BF = _check_array(name, "p_BF", demo.p_BF, (3,), len(pose_t))
+    quat_BF = _check_array(name, "quat_BF", demo.quat_BF, (4,), len(pose_t))
+    W_S = _check_array(name, "F_S", demo.F_S, (6,), len(wrench_t))
+    t = time_base(pose_t, wrench_t, config.time_base_rate_hz)
+    if len(t) < 4:
+        raise DemoFormatError(f"{name}: fields 'pose_t'/'wrench_t': the streams overlap in fewer "
+                              f"than 4 samples")
+    p_BT, quat_BT = tool_pose_from_flange(*interpolate_pose(pose_t, p_BF, quat_BF, t), rig.X_FT)
+    if config.tare_tool_weight:
+        _, quat_BF_w = interpolate_pose(pose_t, p_BF, quat_BF, np.clip(wrench_t, pose_t[0], pose_t[-1]))
+        R_BS = rotation_from_wxyz(quat_BF_w) * Rotation.from_matrix(rig.X_FS[:3, :3])
+        W_S = W_S - tool_weight_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S, config.gravity)
+    raw = shift_wrench(W_S, rig.X_ST)
+    rate = sample_rate_hz(wrench_t)
+    filtered = butter_lowpass(raw, rate, config.filter_cutoff_hz, config.filter_order)
+    wrench = resample_wrench(wrench_t, filtered, t, config.wrench_resampling)
+    noise = resample_wrench(wrench_t, np.linalg.norm(raw[:, :3] - filtered[:, :3], axis=1)[:, None], t,
+                            config.wrench_resampling)[:, 0]
+    return ConditionedDemo(name, t, p_BT, quat_BT, wrench, noise, wrench_t, raw, filtered, rate,
+                           demo.sidecar)
+
+
+def outlier_summaries(demos):
+    """(N, 10, 5) five-number summaries of OUTLIER_FEATURES per demo."""
+    return np.stack([five_number_summary(np.column_stack([d.wrench, d.p_BT, d.noise])) for d in demos])
+
+
+def dtw_features(pose, wrench, config):
+    """(T, 9) normalized [normal force, drag force, pitch torque, pose] that DTW aligns on."""
+    return np.column_stack([component(wrench, config.normal_force_index, config.normal_force_sign),
+                            component(wrench, config.drag_force_index, config.drag_force_sign),
+                            component(wrench, config.pitch_torque_index, config.pitch_torque_sign),
+                            pose])
+
+
+def _true_event_times(sidecar):
+    phases = (sidecar or {}).get("phases") or {}
+    return [float(phases.get(key, np.nan)) for key in ("approach_end", "sliding_end")]
+
+
+def _reference_index(names, split, features, config):
+    if config.reference:
+        if config.reference not in names:
+            raise ConfigError(f"preprocess config: field 'reference' = {config.reference!r}: expected "
+                              f"one of the kept demos {names}")
+        return names.index(config.reference)
+    candidates = np.flatnonzero(split == "train")
+    index, _ = choose_reference([features[i] for i in candidates])
+    return int(candidates[index])
+
+
+def run_pipeline(demos, config=None, progress=False):
+    """All steps; returns a PipelineResult (the dataset plus intermediates for plots)."""
+    config = (config or PreprocessConfig()).validate()
+    if len(demos) < 2:
+        raise ConfigError(f"preprocess: expected at least 2 demonstrations, got {len(demos)}")
+    names = [d.name for d in demos]
+    if len(set(names)) != len(names):
+        raise ConfigError(f"preprocess: demo names must be unique, got {names}")
+    unknown = sorted(set(config.drop) - set(names))
+    if unknown:
+        raise ConfigError(f"preprocess config: field 'drop': unknown demo names {unknown}")
+    conditioned = [condition(d, config) for d in tqdm(demos, desc="conditioning", disable=not progress)]
+    summaries = outlier_summaries(conditioned)
+    scores = composite_scores(summaries)
+    flagged = flag_outliers(scores, config.outlier_fence)
+    keep = np.array([n not in config.drop for n in names])
+    kept = [d for d, k in zip(conditioned, keep) if k]
+    kept_names = [d.name for d in kept]
+    split = split_demos(kept_names, flagged[keep], config.test_fraction, config.seed,
+                        config.train, config.test)
+
+    events, poses, contact_poses = [], [], []
+    for d in kept:
+        e = detect_events(d.wrench, 1.0 / float(np.median(np.diff(d.t))), config, d.name)
+        pose, contact_pose = relativize_pose(d.p_BT, d.quat_BT, e.contact, config.orientation_representation)
+        events.append(e)
+        poses.append(pose)
+        contact_poses.append(contact_pose)
+    wrenches = [d.wrench for d in kept]
+    scales = fit_scales(poses, wrenches, config.separate_force_torque_scales, config.power_of_two_scales)
+    poses = [normalize(p, scales.pose_vector()) for p in poses]
+    wrenches = [normalize(w, scales.wrench_vector()) for w in wrenches]
+    features = [dtw_features(p, w, config) for p, w in zip(poses, wrenches)]
+
+    ref = _reference_index(kept_names, split, features, config)
+    n_ref = len(kept[ref].t)
+    aligned_pose, aligned_wrench, aligned_labels = [], [], []
+    for i, d in enumerate(tqdm(kept, desc="aligning", disable=not progress)):
+        _, path = dtw_path(features[ref], features[i])
+        j_of_i = warping_function(path, n_ref)
+        labels = labels_from_events(len(d.t), events[i].impact, events[i].lift)
+        aligned_pose.append(warp(poses[i], j_of_i))
+        aligned_wrench.append(warp(wrenches[i], j_of_i))
+        aligned_labels.append(labels[np.floor(j_of_i + 0.5).astype(int)])
+
+    dataset = AlignedDataset(
+        time=kept[ref].t - kept[ref].t[0],
+        pose=np.stack(aligned_pose), wrench=np.stack(aligned_wrench), labels=np.stack(aligned_labels),
+        split=split, outlier_score=scores[keep], outlier=flagged[keep],
+        position_scale=scales.position, orientation_scale=scales.orientation,
+        wrench_scale=max(scales.force, scales.torque), force_scale=scales.force, torque_scale=scales.torque,
+        contact_pose=np.stack(contact_poses), reference_index=ref,
+        primitive_lengths=primitive_lengths(aligned_labels[ref]),
+        orientation_representation=config.orientation_representation,
+        demo_names=np.array(kept_names),
+        event_times=np.array([[d.t[e.impact], d.t[e.lift]] for d, e in zip(kept, events)]),
+        true_event_times=np.array([_true_event_times(d.sidecar) for d in kept]),
+        cutoff_hz=config.filter_cutoff_hz, order=config.filter_order,
+        sample_rate_hz=float(np.median([d.wrench_rate_hz for d in kept])),
+        normal_force_index=config.normal_force_index, pitch_torque_index=config.pitch_torque_index,
+        X_FT=np.array(rig.X_FT), X_ST=np.array(rig.X_ST),
+        header={"format_version": FORMAT_VERSION, "config": config.to_dict(), "demo_names": kept_names,
+                "dropped": [n for n in names if n in config.drop],
+                "provenance": {"sources": [dict(d.source) for d, k in zip(demos, keep) if k],
+                               "outlier_features": list(OUTLIER_FEATURES)}})
+    return PipelineResult(dataset, kept, events, features, summaries, names)
+
+
+def preprocess_demonstrations(demos, config=None, progress=False):
+    """Demonstrations -> AlignedDataset with the given (or default) PreprocessConfig."""
+    return run_pipeline(demos, config, progress).dataset
