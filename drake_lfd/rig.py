@@ -20,9 +20,16 @@ def _transform(R, p):
     return X
 
 
-# Schunk Gamma: 33.3 mm tall between the mounting faces.
+def _rot_y(angle):
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+# A 60 deg wedge adapter (20 mm at its centre) on the flange, then the Schunk Gamma, 33.3 mm
+# tall between its mounting faces: S is its tool-side face.
+ADAPTER_ANGLE = np.radians(60.0)
 SENSOR_HEIGHT = 0.0333
-X_FS = _transform(np.eye(3), [0.0, 0.0, SENSOR_HEIGHT])
+X_FS = _transform(_rot_y(ADAPTER_ANGLE), [0.0, 0.0, 0.02]) @ _transform(np.eye(3), [0.0, 0.0, SENSOR_HEIGHT])
 
 # Scoop blade: underside 58 mm below the flange axis, tip 190 mm along it from the sensor.
 R_ST = np.array([[0.0, 0.0, 1.0],

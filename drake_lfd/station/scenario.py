@@ -1,0 +1,101 @@
+"""The scenario: everything that varies between simulated episodes, loaded from YAML.
+
+Loaded with Drake's typed YAML loader into dataclasses (like Drake's hardware_sim example);
+every field has a default, so a YAML file only states what it changes. Lengths in metres,
+angles in degrees where the name says so, time in seconds.
+"""
+
+import dataclasses as dc
+from pathlib import Path
+
+from drake_lfd.errors import ScenarioError
+from drake_lfd.paths import MODELS_DIR
+
+OBJECTS = ("book", "notebook", "clamp", "plate", "wooden_block")
+
+
+@dc.dataclass
+class ContactConfig:
+    # "hydroelastic_with_fallback" or "hydroelastic" (MultibodyPlantConfig.contact_model).
+    contact_model: str = "hydroelastic_with_fallback"
+    # "similar", "lagged" or "sap": SAP-family solvers that honour the plant's joint PD.
+    discrete_contact_approximation: str = "similar"
+    # "polygon" (about 2x cheaper) or "triangle".
+    contact_surface_representation: str = "polygon"
+
+
+@dc.dataclass
+class SensorModel:
+    # White noise on each force component, N (Schunk Gamma SI-65-5 resolution: 1/40 N).
+    force_noise_std: float = 0.025
+    # White noise on each torque component, N*m (Gamma resolution: 1/800 N*m).
+    torque_noise_std: float = 0.00125
+    # Constant offset added to [Fx, Fy, Fz], N (an untared sensor).
+    force_bias: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    # Constant offset added to [Tx, Ty, Tz], N*m.
+    torque_bias: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    # Time constant of the sensor's first-order low-pass, s; 0 = none.
+    lowpass_time_constant: float = 0.0
+    # Seed of the noise generator (the same seed gives the same noise).
+    seed: int = 0
+
+
+@dc.dataclass
+class Scenario:
+    # The object on the stack: one of OBJECTS, or "" for an empty stack.
+    object: str = "book"
+    # Position of the stack frame K (centre of the top face's near edge) in the world
+    # (= robot base) frame, m. The default: near face 0.5 m from the base, 0.40 m tall.
+    stack_position: list[float] = dc.field(default_factory=lambda: [0.5, 0.0, 0.40])
+    # Rotation of the stack about the vertical, degrees.
+    stack_yaw_deg: float = 0.0
+    # Distance from the stack's near edge to the object's near edge, m.
+    object_edge_gap: float = 0.02
+    # Lateral offset of the object's centre from the stack's centre line, m.
+    object_lateral_offset: float = 0.0
+    # Rotation of the object about the vertical, relative to the stack, degrees.
+    object_yaw_deg: float = 0.0
+    # Initial arm configuration, rad (7); empty = the station's ready pose.
+    q_initial: list[float] = dc.field(default_factory=list)
+    # Initial finger closure, 0 open ... 1 closed.
+    gripper_initial: float = 0.0
+    # Plant time step, s (the Panda's control interface runs at 1 kHz).
+    time_step: float = 0.001
+    # Contact model settings.
+    contact: ContactConfig = dc.field(default_factory=ContactConfig)
+    # The F/T sensor's noise, bias and bandwidth.
+    sensor: SensorModel = dc.field(default_factory=SensorModel)
+
+    def validate(self, where="scenario"):
+        if self.object not in OBJECTS + ("",):
+            raise ScenarioError(f"{where}: object {self.object!r} is not one of {', '.join(OBJECTS)}")
+        if len(self.stack_position) != 3:
+            raise ScenarioError(f"{where}: stack_position needs 3 numbers, got {self.stack_position}")
+        if self.q_initial and len(self.q_initial) != 7:
+            raise ScenarioError(f"{where}: q_initial needs 7 joint angles, got {len(self.q_initial)}")
+        if not 0.0 <= self.gripper_initial <= 1.0:
+            raise ScenarioError(f"{where}: gripper_initial must be in [0, 1], got {self.gripper_initial}")
+        if not 0.0 < self.time_step <= 0.01:
+            raise ScenarioError(f"{where}: time_step must be in (0, 0.01] s, got {self.time_step}")
+        return self
+
+
+DEFAULT_SCENARIOS_DIR = MODELS_DIR / "scenarios"
+
+
+def default_scenario_path(object_name="book") -> Path:
+    return DEFAULT_SCENARIOS_DIR / f"{object_name}.yaml"
+
+
+def load_scenario(path=None) -> Scenario:
+    """Loads a scenario YAML (default: the book's); unknown or mistyped fields are errors."""
+    from pydrake.common.yaml import yaml_load_typed
+
+    path = Path(path) if path is not None else default_scenario_path()
+    if not path.is_file():
+        raise ScenarioError(f"{path}: no such scenario file (defaults: {DEFAULT_SCENARIOS_DIR})")
+    try:
+        scenario = yaml_load_typed(schema=Scenario, filename=str(path))
+    except RuntimeError as error:
+        raise ScenarioError(f"{path}: {error}") from None
+    return scenario.validate(where=str(path))

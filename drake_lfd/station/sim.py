@@ -1,0 +1,155 @@
+"""The simulated station: Panda + F/T sensor + Soft Scoop Gripper, table, box stack, object.
+
+`build_sim_station(scenario)` returns a Diagram exporting the station contract (DESIGN.md):
+
+Input ports:
+  panda.position (7): joint position command, rad (clamped to the Panda's limits).
+  gripper.command (1): finger closure, 0 open ... 1 closed (clamped).
+Output ports:
+  panda.state_estimated (14): [q, v] of the arm.
+  panda.torque_external (7): joint torques exerted by contact on the arm and tool, N*m.
+  ft_sensor.wrench (6): [Fx Fy Fz Tx Ty Tz] in the sensor frame S, as the sensor reports.
+  truth.object_state (13, sim only): the object's [quat wxyz, p_WO, w_WO, v_WO].
+  truth.contact_results (sim only): the plant's ContactResults.
+The arm is held by joint PD with gravity compensation from the robot's own model (what
+the Panda's controller does); the commanded positions go through a discrete derivative
+to give the desired velocities.
+"""
+
+import numpy as np
+from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.tree import PdControllerGains
+from pydrake.systems.controllers import InverseDynamics
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import (AffineSystem, ConstantVectorSource, Saturation,
+                                        SharedPointerSystem,
+                                        StateInterpolatorWithDiscreteDerivative)
+
+from drake_lfd.paths import MODELS_DIR
+from drake_lfd.station import panda_params
+from drake_lfd.station.objects import OBJECT_SPECS
+from drake_lfd.station.robot_model import (FINGER_CLOSED, FINGER_JOINT, FINGER_OPEN, Q_SCOOP_READY,
+                                           add_robot, make_controller_plant)
+from drake_lfd.station.sensor_chain import add_sensor_model
+from drake_lfd.systems.ft_sensor import ReactionWrenchSensor
+
+# Joint PD of the arm, N*m/rad and N*m*s/rad: stiff like the Panda's own position loop
+# (1 N*m of load moves joint 1-4 by 0.5 mrad), damped near critically for the link inertias.
+ARM_KP = np.array([2000.0, 2000.0, 2000.0, 2000.0, 800.0, 600.0, 300.0])
+ARM_KD = np.array([80.0, 80.0, 80.0, 80.0, 30.0, 25.0, 15.0])
+# Finger PD: the tendon motor closes in ~0.3 s and presses with at most its effort limit.
+FINGER_KP, FINGER_KD = 4.0, 0.2
+TABLE_CENTRE = [0.3, 0.0, 0.0]
+
+
+def X_WK_of(scenario) -> RigidTransform:
+    """Pose of the stack frame K (top face, near edge centre) in the world."""
+    return RigidTransform(RollPitchYaw(0, 0, np.radians(scenario.stack_yaw_deg)),
+                          scenario.stack_position)
+
+
+def X_WO_initial(scenario) -> RigidTransform:
+    """The object's initial pose: resting on the stack top (1 mm above it)."""
+    spec = OBJECT_SPECS[scenario.object]
+    X_KO = RigidTransform(RollPitchYaw(0, 0, np.radians(scenario.object_yaw_deg)),
+                          [scenario.object_edge_gap + spec.depth / 2,
+                           scenario.object_lateral_offset, spec.height / 2 + 0.001])
+    return X_WK_of(scenario) @ X_KO
+
+
+def _add_environment(plant, scenario):
+    parser = Parser(plant)
+    table = parser.AddModels(str(MODELS_DIR / "table" / "table.sdf"))[0]
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("table", table),
+                     RigidTransform(TABLE_CENTRE))
+    stack = parser.AddModels(str(MODELS_DIR / "stack" / "box_stack.sdf"))[0]
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("box_stack", stack),
+                     X_WK_of(scenario))
+    if not scenario.object:
+        return None
+    obj = parser.AddModels(str(OBJECT_SPECS[scenario.object].sdf_path))[0]
+    plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(scenario.object, obj),
+                                         X_WO_initial(scenario))
+    return obj
+
+
+def _set_gains(plant, robot):
+    for i, name in enumerate(panda_params.JOINT_NAMES):
+        plant.GetJointActuatorByName(name, robot.panda).set_controller_gains(
+            PdControllerGains(p=ARM_KP[i], d=ARM_KD[i]))
+    plant.GetJointActuatorByName(FINGER_JOINT, robot.gripper).set_controller_gains(
+        PdControllerGains(p=FINGER_KP, d=FINGER_KD))
+
+
+def _set_initial_state(plant, robot, scenario):
+    q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
+    for name, q in zip(panda_params.JOINT_NAMES, q0):
+        plant.GetJointByName(name, robot.panda).set_default_angle(q)
+    angle = FINGER_OPEN + scenario.gripper_initial * (FINGER_CLOSED - FINGER_OPEN)
+    plant.GetJointByName(FINGER_JOINT, robot.gripper).set_default_angle(angle)
+
+
+def build_sim_station(scenario, meshcat=None):
+    """Builds the simulated station Diagram for a (validated) Scenario; see the module doc."""
+    builder = DiagramBuilder()
+    config = MultibodyPlantConfig(
+        time_step=scenario.time_step,
+        contact_model=scenario.contact.contact_model,
+        discrete_contact_approximation=scenario.contact.discrete_contact_approximation,
+        contact_surface_representation=scenario.contact.contact_surface_representation)
+    plant, scene_graph = AddMultibodyPlant(config, builder)
+    robot = add_robot(plant)
+    obj = _add_environment(plant, scenario)
+    _set_gains(plant, robot)
+    _set_initial_state(plant, robot, scenario)
+    plant.Finalize()
+
+    # Arm: clamp to the joint limits, derive desired velocities, joint PD in the plant.
+    limits = builder.AddNamedSystem("panda.position_limits",
+                                    Saturation(panda_params.Q_MIN, panda_params.Q_MAX))
+    interpolator = builder.AddNamedSystem("panda.desired_state",
+                                          StateInterpolatorWithDiscreteDerivative(
+                                              7, scenario.time_step, True))
+    builder.Connect(limits.get_output_port(), interpolator.get_input_port())
+    builder.Connect(interpolator.get_output_port(), plant.get_desired_state_input_port(robot.panda))
+    robot_model = make_controller_plant()
+    SharedPointerSystem.AddToBuilder(builder, robot_model)  # the diagram owns the model
+    gravity = builder.AddNamedSystem("panda.gravity_compensation", InverseDynamics(
+        robot_model, InverseDynamics.InverseDynamicsMode.kGravityCompensation))
+    builder.Connect(plant.get_state_output_port(robot.panda), gravity.get_input_port_estimated_state())
+    builder.Connect(gravity.get_output_port_generalized_force(),
+                    plant.get_actuation_input_port(robot.panda))
+
+    # Gripper: closure command -> desired finger angle and zero velocity.
+    closure = builder.AddNamedSystem("gripper.command_limits", Saturation([0.0], [1.0]))
+    to_state = builder.AddNamedSystem("gripper.desired_state", AffineSystem(
+        D=np.array([[FINGER_CLOSED - FINGER_OPEN], [0.0]]), y0=np.array([FINGER_OPEN, 0.0])))
+    builder.Connect(closure.get_output_port(), to_state.get_input_port())
+    builder.Connect(to_state.get_output_port(), plant.get_desired_state_input_port(robot.gripper))
+    no_feedforward = builder.AddNamedSystem("gripper.feedforward", ConstantVectorSource([0.0]))
+    builder.Connect(no_feedforward.get_output_port(), plant.get_actuation_input_port(robot.gripper))
+
+    # F/T sensor: the reaction at the sensor-gripper weld, through the sensor's signal chain.
+    reader = builder.AddNamedSystem("ft_sensor.reaction", ReactionWrenchSensor(
+        robot.sensor_weld.index()))
+    builder.Connect(plant.get_reaction_forces_output_port(), reader.get_input_port())
+    wrench = add_sensor_model(builder, reader.get_output_port(), scenario.sensor, scenario.time_step)
+
+    builder.ExportInput(limits.get_input_port(), "panda.position")
+    builder.ExportInput(closure.get_input_port(), "gripper.command")
+    builder.ExportOutput(plant.get_state_output_port(robot.panda), "panda.state_estimated")
+    builder.ExportOutput(plant.get_generalized_contact_forces_output_port(robot.panda),
+                         "panda.torque_external")
+    builder.ExportOutput(wrench, "ft_sensor.wrench")
+    if obj is not None:
+        builder.ExportOutput(plant.get_state_output_port(obj), "truth.object_state")
+    builder.ExportOutput(plant.get_contact_results_output_port(), "truth.contact_results")
+
+    if meshcat is not None:
+        from pydrake.visualization import AddDefaultVisualization
+        AddDefaultVisualization(builder, meshcat=meshcat)
+    diagram = builder.Build()
+    diagram.set_name("sim_station")
+    return diagram
