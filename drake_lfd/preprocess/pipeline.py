@@ -61,6 +61,7 @@ class PipelineResult:
     dtw_features: List[np.ndarray]
     summaries: np.ndarray
     all_names: List[str]
+    config: PreprocessConfig
 
 
 def _check_array(name, field, x, shape_tail, length):
@@ -100,9 +101,14 @@ def condition(demo, config):
                            demo.sidecar)
 
 
+def outlier_features(demo):
+    """(T, 10) OUTLIER_FEATURES of one conditioned demo."""
+    return np.column_stack([demo.wrench, demo.p_BT, demo.noise])
+
+
 def outlier_summaries(demos):
     """(N, 10, 5) five-number summaries of OUTLIER_FEATURES per demo."""
-    return np.stack([five_number_summary(np.column_stack([d.wrench, d.p_BT, d.noise])) for d in demos])
+    return np.stack([five_number_summary(outlier_features(d)) for d in demos])
 
 
 def dtw_features(pose, wrench, config):
@@ -194,7 +200,7 @@ def run_pipeline(demos, config=None, progress=False):
                 "dropped": [n for n in names if n in config.drop],
                 "provenance": {"sources": [dict(d.source) for d, k in zip(demos, keep) if k],
                                "outlier_features": list(OUTLIER_FEATURES)}})
-    return PipelineResult(dataset, kept, events, features, summaries, names)
+    return PipelineResult(dataset, kept, events, features, summaries, names, config)
 
 
 def preprocess_demonstrations(demos, config=None, progress=False):

@@ -1,0 +1,59 @@
+"""`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]`."""
+
+from pathlib import Path
+
+from drake_lfd.errors import ConfigError
+
+
+def load_config(path):
+    """PreprocessConfig from YAML with Drake's typed loader (unknown or mistyped fields fail)."""
+    from pydrake.common.yaml import yaml_load_typed
+
+    from drake_lfd.preprocess.config import PreprocessConfig
+    if path is None:
+        return PreprocessConfig()
+    if not Path(path).is_file():
+        raise ConfigError(f"{path}: no such config file")
+    try:
+        config = yaml_load_typed(schema=PreprocessConfig, filename=str(path))
+    except RuntimeError as error:
+        raise ConfigError(f"{path}: {error}") from None
+    try:
+        return config.validate()
+    except ConfigError as error:
+        raise ConfigError(f"{path}: {error}") from None
+
+
+def run(args):
+    from tqdm import tqdm
+
+    from drake_lfd.io.bags import load_demonstration
+    from drake_lfd.io.dataset_file import save_dataset
+    from drake_lfd.preprocess.pipeline import run_pipeline
+
+    config = load_config(args.config)
+    demos = [load_demonstration(path) for path in tqdm(args.demos, desc="reading bags")]
+    result = run_pipeline(demos, config, progress=True)
+    save_dataset(result.dataset, args.output)
+    d = result.dataset
+    print(f"wrote {args.output}: {d.pose.shape[0]} demos x {d.pose.shape[1]} samples, reference "
+          f"{d.demo_names[d.reference_index]} (primitives {' / '.join(map(str, d.primitive_lengths))}), "
+          f"{int(d.subset('train').sum())} train / {int(d.subset('test').sum())} test, "
+          f"outliers: {', '.join(d.demo_names[d.outlier]) or 'none'}")
+    if args.plots:
+        from drake_lfd.preprocess.plots import save_figures
+        for path in save_figures(result, args.plots):
+            print(f"wrote {path}")
+    return 0
+
+
+def register(subparsers):
+    parser = subparsers.add_parser(
+        "preprocess", help="bags -> aligned, labelled dataset (.npz)",
+        description="Synchronize, transform, filter, score outliers, split, relativize, normalize, "
+                    "DTW-align and segment demonstrations into an AlignedDataset file.")
+    parser.add_argument("demos", nargs="+", metavar="DEMO", help="bag files or ROS2 bag folders")
+    parser.add_argument("-o", "--output", required=True, help="dataset file to write (.npz)")
+    parser.add_argument("--config", help="preprocess YAML (see examples/preprocess.yaml)")
+    parser.add_argument("--plots", metavar="DIR", help="write the preprocessing figures (PNG) here")
+    parser.set_defaults(func=run)
