@@ -46,54 +46,57 @@ def candidates(field, topic_types):
     return sorted(t for t, msgtype in topic_types.items() if msgtype in FIELD_TYPES[field])
 
 
-def resolve_topics(path, topic_types, topics=None, required=("pose", "wrench")):
-    """Choose the topic for each field: {field: topic or None}.
+def find_topic(field, topic_types, topics=None):
+    """(topic, None) for `field`, or (None, why not); why-not starts with "no " when nothing fits.
 
-    topic_types: {topic: message type} of the bag. topics: the caller's {field: topic};
-    a field missing from it is auto-detected (the default topic if present, else the one
-    topic of a matching type); a field given as None is skipped. Raises DemoFormatError
-    naming the file and the bag's topics when a required field has no topic, when several
-    topics could serve it, or when a named topic is absent or of a type we cannot read.
+    topics: the caller's {field: topic}; a field missing from it is auto-detected (the
+    default topic if present, else the one topic of a fitting type); a field given as
+    None is not read, which is (None, None).
     """
-    topics = dict(topics or {})
-    unknown = set(topics) - set(FIELD_TYPES)
+    topics = topics or {}
+    if field in topics:
+        return _check_named(field, topics[field], topic_types)
+    default = DEFAULT_TOPICS[field]
+    if topic_types.get(default) in FIELD_TYPES[field]:
+        return default, None
+    found = candidates(field, topic_types)
+    if len(found) == 1:
+        return found[0], None
+    if found:
+        return None, (f"several topics could give the {field}: {', '.join(found)}; choose one "
+                      f"with topics={{'{field}': ...}} (or --topic {field}=...)")
+    return None, f"no {field} topic (expected a {' or '.join(FIELD_TYPES[field])} topic)"
+
+
+def resolve_topics(path, topic_types, topics=None, required=("pose", "wrench")):
+    """{field: topic or None} for every field; raises DemoFormatError naming `path` when a
+    required field has no topic, several topics could serve a field, or a named topic is
+    absent or of a type we cannot read (see `find_topic`).
+    """
+    unknown = set(topics or {}) - set(FIELD_TYPES)
     if unknown:
         raise DemoFormatError(f"{path}: unknown demonstration field(s) {sorted(unknown)} in topics; "
                               f"expected some of {sorted(FIELD_TYPES)}")
     chosen = {}
     for field in FIELD_TYPES:
-        if field in topics:
-            chosen[field] = _check_named(path, field, topics[field], topic_types)
-        else:
-            chosen[field] = _detect(path, field, topic_types, required=field in required)
+        chosen[field], problem = find_topic(field, topic_types, topics)
+        if problem and problem.startswith("no "):
+            if field in required:
+                raise DemoFormatError(f"{path}: {problem}; the bag has {describe_topics(topic_types)}")
+        elif problem:
+            raise DemoFormatError(f"{path}: {problem}")
     return chosen
 
 
-def _check_named(path, field, topic, topic_types):
+def _check_named(field, topic, topic_types):
     if topic is None:
-        return None
+        return None, None
     if topic not in topic_types:
-        raise DemoFormatError(f"{path}: {field} topic {topic!r} is not in the bag; "
-                              f"it has {describe_topics(topic_types)}")
+        return None, (f"{field} topic {topic!r} is not in the bag; "
+                      f"it has {describe_topics(topic_types)}")
     msgtype = topic_types[topic]
     accepted = FIELD_TYPES[field] + EXPLICIT_ONLY_TYPES[field]
     if msgtype not in accepted:
-        raise DemoFormatError(f"{path}: {field} topic {topic!r} has message type {msgtype}, "
-                              f"which cannot give the {field}; expected one of {', '.join(accepted)}")
-    return topic
-
-
-def _detect(path, field, topic_types, required):
-    default = DEFAULT_TOPICS[field]
-    if topic_types.get(default) in FIELD_TYPES[field]:
-        return default
-    found = candidates(field, topic_types)
-    if len(found) == 1:
-        return found[0]
-    if len(found) > 1:
-        raise DemoFormatError(f"{path}: several topics could give the {field}: {', '.join(found)}; "
-                              f"choose one with topics={{'{field}': ...}} (or --topic {field}=...)")
-    if required:
-        raise DemoFormatError(f"{path}: no {field} topic (expected a {' or '.join(FIELD_TYPES[field])} "
-                              f"topic); the bag has {describe_topics(topic_types)}")
-    return None
+        return None, (f"{field} topic {topic!r} has message type {msgtype}, which cannot give "
+                      f"the {field}; expected one of {', '.join(accepted)}")
+    return topic, None

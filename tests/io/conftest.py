@@ -1,0 +1,23 @@
+"""Fixtures for bag tests (helpers live in bag_fixtures.py)."""
+
+import pytest
+
+from bag_fixtures import Messages, make_demo, third_party_root
+
+
+@pytest.fixture
+def demo():
+    return make_demo()
+
+
+@pytest.fixture
+def messages():
+    return Messages()
+
+
+@pytest.fixture
+def third_party():
+    root = third_party_root()
+    if not (root / "MANIFEST.tsv").is_file():
+        pytest.skip(f"third-party recordings not found at {root} (set DRAKE_LFD_THIRD_PARTY)")
+    return root
