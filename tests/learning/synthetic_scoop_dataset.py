@@ -82,3 +82,16 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
         orientation_representation="euler", demo_names=[f"synthetic_{n:02d}" for n in range(n_demos)],
         cutoff_hz=50.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
         X_FT=np.eye(4), X_ST=np.eye(4))
+
+
+def save_as_dataset_file(dataset, path):
+    """Writes the synthetic dataset with the project's dataset writer (for CLI tests)."""
+    from drake_lfd.io.dataset_file import save_dataset
+    from drake_lfd.preprocess.aligned_dataset import AlignedDataset
+
+    n = len(dataset.pose)
+    values = {name: getattr(dataset, name) for name in SyntheticDataset.__dataclass_fields__}
+    values["demo_names"] = np.array(dataset.demo_names)
+    values.update(force_scale=dataset.wrench_scale, torque_scale=dataset.wrench_scale,
+                  event_times=np.zeros((n, 2)), true_event_times=np.full((n, 2), np.nan))
+    return save_dataset(AlignedDataset(**values), path)

@@ -1,0 +1,231 @@
+"""The learned skill and its file: .npz arrays + a JSON header ("drake-lfd-skill", version 1).
+
+A skill is data: the primitive switcher (GmmHmm over standardized force features), the
+merged pose GMM over [t, pose(6)] with its time axis, the preprocessing parameters copied
+from the dataset, and provenance. `load_skill` validates the format version, every array's
+presence, shape and finiteness, probabilities (sum to one, left-to-right zeros) and
+covariances (symmetric, positive definite); any defect raises one SkillFileError naming
+the file and field. No pickle; writes are atomic.
+"""
+
+import json
+import zipfile
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from drake_lfd.errors import SkillFileError
+from drake_lfd.io.atomic import atomic_path
+from drake_lfd.learning.features import ForceFeatures
+from drake_lfd.learning.gmm import Gmm
+from drake_lfd.learning.gmr import gmr
+from drake_lfd.learning.hmm import GmmHmm
+
+FORMAT = "drake-lfd-skill"
+FORMAT_VERSION = 1
+_PROBABILITY_TOLERANCE = 1e-9
+
+
+@dataclass
+class Skill:
+    """hmm: the switcher; features: its inputs; pose_gmm: merged GMM over [t, pose(6)];
+    time (S,) the reference time axis; primitive_lengths (K,) samples of each primitive on it;
+    primitive_components (K,) how many of pose_gmm's components came from each primitive;
+    preprocessing: scales, orientation representation, filter settings, component indices;
+    X_FT, X_ST (4, 4): scoop tool frame in flange and sensor frames; provenance: demos,
+    configs, versions, date; bic_n_components (n,) and bic_values (K, n) when K was chosen by BIC."""
+
+    hmm: GmmHmm
+    features: ForceFeatures
+    pose_gmm: Gmm
+    time: np.ndarray
+    primitive_lengths: np.ndarray
+    primitive_components: np.ndarray
+    preprocessing: dict
+    X_FT: np.ndarray
+    X_ST: np.ndarray
+    provenance: dict = field(default_factory=dict)
+    bic_n_components: Optional[np.ndarray] = None
+    bic_values: Optional[np.ndarray] = None
+
+    @property
+    def sample_period(self) -> float:
+        return float(self.time[1] - self.time[0])
+
+    @property
+    def primitive_offsets(self):
+        """Start time of each primitive on the merged time axis, (K,)."""
+        starts = np.concatenate([[0], np.cumsum(self.primitive_lengths)[:-1]]).astype(int)
+        return self.time[starts]
+
+    @property
+    def primitive_durations(self):
+        """Duration of each primitive on the reference, s, (K,)."""
+        return np.asarray(self.primitive_lengths) * self.sample_period
+
+    @cached_property
+    def pose_regressor(self):
+        """GMR of pose(6) on t for the merged model."""
+        return gmr(self.pose_gmm, [0], list(range(1, self.pose_gmm.dim)))
+
+    def merged_time(self, primitive, elapsed):
+        """Time on the merged axis for `elapsed` seconds into `primitive` (0-based), held at
+        the primitive's last sample once it has run its reference duration."""
+        offset = self.primitive_offsets[primitive]
+        last = offset + (self.primitive_lengths[primitive] - 1) * self.sample_period
+        return float(min(max(offset + elapsed, offset), last))
+
+
+def _arrays_of(skill):
+    arrays = {
+        "hmm_startprob": skill.hmm.startprob, "hmm_transmat": skill.hmm.transmat,
+        "hmm_weights": skill.hmm.weights, "hmm_means": skill.hmm.means,
+        "hmm_covariances": skill.hmm.covariances,
+        "feature_indices": skill.features.indices, "feature_mean": skill.features.mean,
+        "feature_std": skill.features.std,
+        "gmm_weights": skill.pose_gmm.weights, "gmm_means": skill.pose_gmm.means,
+        "gmm_covariances": skill.pose_gmm.covariances,
+        "time": skill.time, "primitive_lengths": skill.primitive_lengths,
+        "primitive_components": skill.primitive_components, "X_FT": skill.X_FT, "X_ST": skill.X_ST,
+    }
+    if skill.bic_values is not None:
+        arrays["bic_n_components"] = skill.bic_n_components
+        arrays["bic_values"] = skill.bic_values
+    return {name: np.asarray(value) for name, value in arrays.items()}
+
+
+def save_skill(skill, path):
+    """Validates `skill` and writes it to `path` (.npz) atomically; returns the Path."""
+    arrays = _arrays_of(skill)
+    header = {"format": FORMAT, "format_version": FORMAT_VERSION,
+              "feature_names": skill.features.names, "preprocessing": skill.preprocessing,
+              "provenance": skill.provenance}
+    _validate(path, arrays, header)
+    arrays["header"] = np.array(json.dumps(header, default=str))
+    with atomic_path(path) as tmp:
+        np.savez(tmp, **arrays)
+    return Path(path)
+
+
+def load_skill(path):
+    """Reads and validates a skill file; SkillFileError on any defect."""
+    path = Path(path)
+    try:
+        with np.load(path, allow_pickle=False) as archive:
+            arrays = {name: archive[name] for name in archive.files}
+    except FileNotFoundError:
+        raise SkillFileError(f"{path}: no such skill file") from None
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile, KeyError) as error:
+        raise SkillFileError(f"{path}: not a readable .npz skill file ({error})") from None
+    if "header" not in arrays:
+        raise SkillFileError(f"{path}: field 'header' missing (expected the JSON header)")
+    try:
+        header = json.loads(str(arrays.pop("header")))
+    except json.JSONDecodeError as error:
+        raise SkillFileError(f"{path}: field 'header' is not JSON ({error})") from None
+    _validate(path, arrays, header)
+    hmm = GmmHmm(arrays["hmm_startprob"], arrays["hmm_transmat"], arrays["hmm_weights"],
+                 arrays["hmm_means"], arrays["hmm_covariances"])
+    return Skill(
+        hmm=hmm,
+        features=ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"]),
+        pose_gmm=Gmm(arrays["gmm_weights"], arrays["gmm_means"], arrays["gmm_covariances"]),
+        time=arrays["time"], primitive_lengths=arrays["primitive_lengths"],
+        primitive_components=arrays["primitive_components"],
+        preprocessing=header["preprocessing"], X_FT=arrays["X_FT"], X_ST=arrays["X_ST"],
+        provenance=header.get("provenance", {}),
+        bic_n_components=arrays.get("bic_n_components"), bic_values=arrays.get("bic_values"))
+
+
+def _validate(path, arrays, header):
+    def fail(name, expected):
+        raise SkillFileError(f"{path}: field '{name}': expected {expected}")
+
+    if not isinstance(header, dict) or header.get("format") != FORMAT:
+        fail("header.format", f"'{FORMAT}'")
+    if header.get("format_version") != FORMAT_VERSION:
+        fail("header.format_version", f"{FORMAT_VERSION}, got {header.get('format_version')!r}")
+    if not isinstance(header.get("preprocessing"), dict):
+        fail("header.preprocessing", "a JSON object")
+
+    def get(name, ndim, kind="f"):
+        if name not in arrays:
+            fail(name, "present")
+        a = arrays[name]
+        if a.ndim != ndim or a.dtype.kind not in (kind + ("i" if kind == "f" else "")):
+            fail(name, f"a {ndim}-D {'float' if kind == 'f' else 'integer'} array, got {a.dtype} {a.shape}")
+        if kind == "f" and not np.all(np.isfinite(a)):
+            fail(name, "finite values")
+        return a
+
+    def shape(name, a, expected):
+        if a.shape != expected:
+            fail(name, f"shape {expected}, got {a.shape}")
+
+    def probabilities(name, a):
+        if np.any(a < 0) or not np.allclose(a.sum(axis=-1), 1.0, rtol=0, atol=_PROBABILITY_TOLERANCE):
+            fail(name, "non-negative probabilities summing to one")
+
+    def covariances(name, a):
+        if not np.allclose(a, np.swapaxes(a, -1, -2), rtol=1e-9, atol=1e-12):
+            fail(name, "symmetric covariance matrices")
+        try:
+            np.linalg.cholesky(a)
+        except np.linalg.LinAlgError:
+            fail(name, "positive definite covariance matrices")
+
+    startprob = get("hmm_startprob", 1)
+    n_states = len(startprob)
+    transmat = get("hmm_transmat", 2)
+    shape("hmm_transmat", transmat, (n_states, n_states))
+    weights = get("hmm_weights", 2)
+    n_mixtures = weights.shape[1]
+    shape("hmm_weights", weights, (n_states, n_mixtures))
+    indices = get("feature_indices", 1, "i")
+    dim = len(indices)
+    shape("hmm_means", get("hmm_means", 3), (n_states, n_mixtures, dim))
+    shape("hmm_covariances", get("hmm_covariances", 4), (n_states, n_mixtures, dim, dim))
+    probabilities("hmm_startprob", startprob)
+    probabilities("hmm_transmat", transmat)
+    if np.any(np.tril(transmat, -1) != 0):
+        fail("hmm_transmat", "zeros below the diagonal (left-to-right topology)")
+    probabilities("hmm_weights", weights)
+    covariances("hmm_covariances", arrays["hmm_covariances"])
+
+    if np.any((indices < 0) | (indices > 5)):
+        fail("feature_indices", "wrench component indices in 0..5")
+    shape("feature_mean", get("feature_mean", 1), (dim,))
+    std = get("feature_std", 1)
+    shape("feature_std", std, (dim,))
+    if np.any(std <= 0):
+        fail("feature_std", "positive standard deviations")
+
+    gmm_weights = get("gmm_weights", 1)
+    n_components = len(gmm_weights)
+    gmm_means = get("gmm_means", 2)
+    shape("gmm_means", gmm_means, (n_components, 7))
+    shape("gmm_covariances", get("gmm_covariances", 3), (n_components, 7, 7))
+    probabilities("gmm_weights", gmm_weights)
+    covariances("gmm_covariances", arrays["gmm_covariances"])
+
+    time = get("time", 1)
+    if len(time) < 2 or np.any(np.diff(time) <= 0):
+        fail("time", "a strictly increasing time vector of at least 2 samples")
+    lengths = get("primitive_lengths", 1, "i")
+    shape("primitive_lengths", lengths, (n_states,))
+    if np.any(lengths < 1) or lengths.sum() > len(time):
+        fail("primitive_lengths", f"positive lengths summing to at most {len(time)} samples")
+    components = get("primitive_components", 1, "i")
+    shape("primitive_components", components, (n_states,))
+    if np.any(components < 1) or components.sum() != n_components:
+        fail("primitive_components", f"positive counts summing to {n_components}")
+    shape("X_FT", get("X_FT", 2), (4, 4))
+    shape("X_ST", get("X_ST", 2), (4, 4))
+    if ("bic_values" in arrays) != ("bic_n_components" in arrays):
+        fail("bic_values", "present together with bic_n_components")
+    if "bic_values" in arrays:
+        ks = get("bic_n_components", 1, "i")
+        shape("bic_values", get("bic_values", 2), (n_states, len(ks)))

@@ -1,0 +1,73 @@
+"""Training the two halves of a skill from an AlignedDataset-like object (duck-typed:
+time, pose, wrench, labels, split, outlier, primitive_lengths, normal_force_index,
+pitch_torque_index), restricted to a boolean mask of demos."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drake_lfd.learning.features import ForceFeatures, feature_indices
+from drake_lfd.learning.hmm import GmmHmm, fit_best_single_demo
+from drake_lfd.learning.pose_model import fit_pose_model, primitive_training_data
+
+HMM_VARIANTS = ("joint", "best-single-demo")
+
+
+@dataclass(frozen=True)
+class TrainingConfig:
+    """n_features: 2, 3 or 6 force features; n_mixtures: per HMM state; components: "auto"
+    (BIC over `candidates`) or a fixed count per primitive; hmm_variant: "joint" Baum–Welch
+    over all demos or the thesis's "best-single-demo"; drop_outliers: leave flagged demos out."""
+
+    n_features: int = 2
+    n_mixtures: int = 2
+    components: object = "auto"
+    candidates: tuple = tuple(range(3, 36))
+    hmm_variant: str = "joint"
+    drop_outliers: bool = False
+    gmm_reg_covar: float = 1e-8
+    gmm_tol: float = 1e-10
+    gmm_max_iter: int = 500
+    gmm_n_init: int = 1
+    hmm_reg_covar: float = 1e-6
+    hmm_tol: float = 1e-6
+    hmm_max_iter: int = 100
+    seed: int = 0
+
+    def as_dict(self):
+        return {name: (list(v) if isinstance(v, tuple) else v) for name, v in vars(self).items()}
+
+
+def training_mask(dataset, config):
+    """Demos used for training: the train split, without outliers if asked."""
+    mask = np.asarray(dataset.split) == "train"
+    if config.drop_outliers:
+        mask &= ~np.asarray(dataset.outlier, dtype=bool)
+    if not mask.any():
+        raise ValueError("no training demos (split == 'train') in the dataset")
+    return mask
+
+
+def train_switcher(dataset, mask, config):
+    """(GmmHmm, ForceFeatures) from the masked demos' wrenches and labels."""
+    indices = feature_indices(config.n_features, int(dataset.normal_force_index),
+                              int(dataset.pitch_torque_index))
+    features = ForceFeatures.fit(dataset.wrench[mask], indices)
+    sequences = [features(w) for w in dataset.wrench[mask]]
+    states = [np.asarray(l, dtype=int) - 1 for l in dataset.labels[mask]]
+    options = dict(reg_covar=config.hmm_reg_covar, tol=config.hmm_tol, max_iter=config.hmm_max_iter,
+                   seed=config.seed)
+    if config.hmm_variant == "joint":
+        return GmmHmm.fit(sequences, states, config.n_mixtures, **options), features
+    if config.hmm_variant == "best-single-demo":
+        return fit_best_single_demo(sequences, states, config.n_mixtures, **options), features
+    raise ValueError(f"hmm_variant must be one of {HMM_VARIANTS}, got {config.hmm_variant!r}")
+
+
+def train_pose(dataset, mask, config, progress=None):
+    """PoseModel (per-primitive GMMs, merged GMM, BIC curves) from the masked demos."""
+    data = primitive_training_data(dataset.time, dataset.pose[mask], dataset.labels[mask],
+                                   dataset.primitive_lengths)
+    return fit_pose_model(data, config.components, candidates=config.candidates, progress=progress,
+                          reg_covar=config.gmm_reg_covar, tol=config.gmm_tol,
+                          max_iter=config.gmm_max_iter, n_init=config.gmm_n_init, seed=config.seed)
