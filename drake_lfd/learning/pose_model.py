@@ -79,15 +79,22 @@ def fit_pose_model(data, components="auto", *, candidates=range(3, 36), progress
     return PoseModel(gmms, merge_gmms(gmms, [len(rows) for rows in data]), curves)
 
 
-def boundary_jumps(pose_model, time, primitive_lengths):
+def split_merged(merged, components_per_primitive):
+    """The per-primitive GMMs back from a merged one (weights renormalized in each part)."""
+    edges = np.concatenate([[0], np.cumsum(components_per_primitive)]).astype(int)
+    return [Gmm(merged.weights[a:b] / merged.weights[a:b].sum(), merged.means[a:b], merged.covariances[a:b])
+            for a, b in zip(edges[:-1], edges[1:])]
+
+
+def boundary_jumps(primitive_gmms, merged, time, primitive_lengths):
     """Pose jump (Euclidean, normalized units) across each primitive boundary of the GMR
     trajectory: (naive, merged), each (K-1,). Naive concatenates each primitive's own GMR over
     its time slice; merged runs GMR of the merged model over the whole time vector."""
-    out = list(range(1, pose_model.merged.dim))
+    out = list(range(1, merged.dim))
     ranges = primitive_index_ranges(primitive_lengths)
     naive = np.concatenate([gmr(g, [0], out).predict_mean(time[a:b])
-                            for g, (a, b) in zip(pose_model.primitive_gmms, ranges)])
-    merged = gmr(pose_model.merged, [0], out).predict_mean(time[:ranges[-1][1]])
+                            for g, (a, b) in zip(primitive_gmms, ranges)])
+    smooth = gmr(merged, [0], out).predict_mean(time[:ranges[-1][1]])
     edges = np.array([b for _, b in ranges[:-1]])
     step = lambda trajectory: np.linalg.norm(trajectory[edges] - trajectory[edges - 1], axis=1)
-    return step(naive), step(merged)
+    return step(naive), step(smooth)

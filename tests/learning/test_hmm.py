@@ -67,18 +67,21 @@ def test_training_keeps_left_to_right_topology_and_increases_likelihood(trained)
 
 def test_baum_welch_matches_hmmlearn_one_iteration(trained):
     model, dataset = trained
-    X, _ = sequences(dataset, "train", 3)
+    X = sequences(dataset, "train", 3)[0][:2]
     start = GmmHmm(model.startprob, np.array([[0.9, 0.1, 0.0], [0.0, 0.9, 0.1], [0.0, 0.0, 1.0]]),
                    model.weights, model.means, model.covariances)
     ours = start.baum_welch(X, reg_covar=1e-6, max_iter=1, tol=0.0)
     reference = hmmlearn_at(start)
     reference.params, reference.n_iter, reference.min_covar = "tmcw", 1, 1e-6
     reference.fit(np.concatenate(X), [len(x) for x in X])
-    # hmmlearn's covariance prior differs from our additive reg_covar, so compare loosely there.
     np.testing.assert_allclose(ours.transmat, reference.transmat_, atol=1e-8)
     np.testing.assert_allclose(ours.weights, reference.weights_, atol=1e-8)
     np.testing.assert_allclose(ours.means, reference.means_, atol=1e-8)
-    np.testing.assert_allclose(ours.covariances, reference.covars_, atol=1e-5)
+    # hmmlearn scatters around the previous means; the exact M-step centers on the new ones:
+    # Σ_new = S_old/N - (μ_new - μ_old)(μ_new - μ_old)ᵀ, plus our additive reg_covar.
+    shift = ours.means - start.means
+    exact = reference.covars_ - shift[..., :, None] * shift[..., None, :] + 1e-6 * np.eye(3)
+    np.testing.assert_allclose(ours.covariances, exact, atol=1e-9)
 
 
 @pytest.mark.parametrize("n_features", [2, 3, 6])

@@ -7,15 +7,8 @@ import zipfile
 import numpy as np
 import pytest
 
-from drake_lfd.commands.train import build_skill
 from drake_lfd.errors import SkillFileError
 from drake_lfd.io.skill_file import load_skill, save_skill
-from drake_lfd.learning.training import TrainingConfig
-
-
-@pytest.fixture(scope="module")
-def skill(synthetic_dataset):
-    return build_skill(synthetic_dataset, TrainingConfig(candidates=(3, 4, 5)))
 
 
 @pytest.fixture()
