@@ -20,7 +20,7 @@ from drake_lfd.station.objects import OBJECT_SPECS
 @dc.dataclass
 class ScoopMotion:
     # Blade pitch, tip down, during approach and slide, degrees.
-    pitch_deg: float = 9.0
+    pitch_deg: float = 4.0
     # Where the tip touches the stack top, behind its near edge, m.
     touch_offset: float = 0.006
     # Commanded depth of the tip below the stack top while sliding (the press), m.
@@ -45,6 +45,8 @@ class ScoopMotion:
     first_lift: float = 0.015
     lift_height: float = 0.12
     tilt_back_deg: float = 8.0
+    # Finger closure commanded before the lift, 0 open ... 1 closed.
+    finger_closure: float = 1.0
 
 
 @dc.dataclass

@@ -43,7 +43,7 @@ def tool_pose(robot_model, q):
                                              robot_model.GetFrameByName(TOOL_FRAME))
 
 
-def build_scripted_diagram(scenario, plan, q0):
+def build_scripted_diagram(scenario, plan, q0, motion):
     """Station + scripted pose source + diff IK + finger schedule, with loggers."""
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", build_sim_station(scenario))
@@ -56,7 +56,7 @@ def build_scripted_diagram(scenario, plan, q0):
     builder.Connect(station.GetOutputPort("panda.state_estimated"), ik.GetInputPort("robot_state"))
     builder.Connect(ik.GetOutputPort("joint_positions"), station.GetInputPort("panda.position"))
     fingers = builder.AddNamedSystem("finger_schedule", TrajectorySource(
-        PiecewisePolynomial.FirstOrderHold([plan.close_start, plan.close_end], [[0.0, 1.0]])))
+        PiecewisePolynomial.FirstOrderHold([plan.close_start, plan.close_end], [[0.0, motion.finger_closure]])))
     builder.Connect(fingers.get_output_port(), station.GetInputPort("gripper.command"))
     loggers = {
         "wrench": LogVectorOutput(station.GetOutputPort("ft_sensor.wrench"), builder, LOG_PERIOD_WRENCH),
@@ -71,7 +71,7 @@ def run_scripted_scoop(scenario, motion=ScoopMotion(), X_WK_believed=None):
     """Simulates one scripted scoop of the scenario's object; returns logs and the verdict."""
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
     plan = scoop_keyframes(scenario, tool_pose(make_controller_plant(), q0), motion, X_WK_believed)
-    diagram, ik, loggers = build_scripted_diagram(scenario, plan, q0)
+    diagram, ik, loggers = build_scripted_diagram(scenario, plan, q0, motion)
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     ik.SetPositions(ik.GetMyMutableContextFromRoot(context), q0)
