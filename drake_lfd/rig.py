@@ -42,4 +42,4 @@ X_FT = X_FS @ X_ST
 # Everything outboard of the sensor's measuring face (the scoop gripper): mass and centre
 # of mass in S, used to tare the tool's own weight as a function of orientation.
 TOOL_MASS = 0.50
-p_SGcm_S = np.array([-0.012, 0.0, 0.075])
+p_SGcm_S = np.array([-0.0120538, 0.0, 0.0493448])  # fingers open

@@ -24,7 +24,7 @@ class ScoopMotion:
     # Where the tip touches the stack top, behind its near edge, m.
     touch_offset: float = 0.006
     # Commanded depth of the tip below the stack top while sliding (the press), m.
-    press_depth: float = 0.002
+    press_depth: float = 0.004
     # How far past the object's far edge (where it lay before the push) the tip slides, m:
     # objects ride 2-4 cm forward before they climb onto the blade.
     overshoot: float = 0.05
