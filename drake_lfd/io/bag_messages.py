@@ -54,25 +54,24 @@ def _xyzw(q):
 
 
 def pose_rows(msg, msgtype, pose_frame=None):
-    """Yields (stamp_ns or None, frame_id, row) for each pose in `msg`.
+    """[(stamp_ns or None, frame_id, row)] for each pose in `msg`.
 
     A row is (px, py, pz, qx, qy, qz, qw) in ROS order, or FrankaState's O_T_EE (16 values,
     column-major); `pose_arrays` turns a stream of them into package arrays. A stamp of
     None means the message has no header (geometry_msgs/Pose).
     """
     if msgtype == POSE_STAMPED:
-        yield (*_header(msg), _point(msg.pose.position) + _xyzw(msg.pose.orientation))
-    elif msgtype == POSE:
-        yield None, "", _point(msg.position) + _xyzw(msg.orientation)
-    elif msgtype == TRANSFORM_STAMPED:
-        if pose_frame is None or msg.child_frame_id == pose_frame:
-            yield (*_header(msg), _point(msg.transform.translation) + _xyzw(msg.transform.rotation))
-    elif msgtype in TF_MESSAGES:
-        for transform in msg.transforms:
-            if transform.child_frame_id == pose_frame:
-                yield from pose_rows(transform, TRANSFORM_STAMPED)
-    elif msgtype == FRANKA_STATE:
-        yield (*_header(msg), tuple(msg.O_T_EE))
+        return [(*_header(msg), _point(msg.pose.position) + _xyzw(msg.pose.orientation))]
+    if msgtype == POSE:
+        return [(None, "", _point(msg.position) + _xyzw(msg.orientation))]
+    if msgtype == TRANSFORM_STAMPED:
+        if pose_frame is not None and msg.child_frame_id != pose_frame:
+            return []
+        return [(*_header(msg), _point(msg.transform.translation) + _xyzw(msg.transform.rotation))]
+    if msgtype in TF_MESSAGES:
+        return [row for transform in msg.transforms if transform.child_frame_id == pose_frame
+                for row in pose_rows(transform, TRANSFORM_STAMPED)]
+    return [(*_header(msg), tuple(msg.O_T_EE))]  # FRANKA_STATE
 
 
 def pose_arrays(msgtype, rows):
@@ -87,19 +86,17 @@ def pose_arrays(msgtype, rows):
 
 
 def wrench_rows(msg, msgtype):
-    """Yields (stamp_ns, frame_id, [Fx, Fy, Fz, Tx, Ty, Tz])."""
+    """[(stamp_ns, frame_id, [Fx, Fy, Fz, Tx, Ty, Tz])]."""
     if msgtype == WRENCH_STAMPED:
-        yield (*_header(msg), _point(msg.wrench.force) + _point(msg.wrench.torque))
-    elif msgtype == FRANKA_STATE:
-        yield (*_header(msg), tuple(msg.K_F_ext_hat_K))
+        return [(*_header(msg), _point(msg.wrench.force) + _point(msg.wrench.torque))]
+    return [(*_header(msg), tuple(msg.K_F_ext_hat_K))]  # FRANKA_STATE
 
 
 def joint_rows(msg, msgtype):
-    """Yields (stamp_ns, frame_id, (names, positions)); FrankaState's names are implied."""
+    """[(stamp_ns, frame_id, (names, positions))]; FrankaState's names are implied."""
     if msgtype == JOINT_STATE:
-        yield (*_header(msg), (tuple(msg.name), tuple(msg.position)))
-    elif msgtype == FRANKA_STATE:
-        yield (*_header(msg), ((), tuple(msg.q)))
+        return [(*_header(msg), (tuple(msg.name), tuple(msg.position)))]
+    return [(*_header(msg), ((), tuple(msg.q)))]  # FRANKA_STATE
 
 
 ROWS = {"pose": pose_rows, "wrench": wrench_rows, "joints": joint_rows}

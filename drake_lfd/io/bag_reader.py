@@ -34,10 +34,15 @@ def reading(path, what="cannot read the bag"):
     except DrakeLfdError:
         raise
     except Exception as err:
-        reason = " ".join(f"{type(err).__name__}: {err}".split())
-        if len(reason) > _MAX_REASON:
-            reason = reason[:_MAX_REASON] + "..."
-        raise DemoFormatError(f"{path}: {what}: {reason}") from err
+        raise format_error(path, what, err) from err
+
+
+def format_error(path, what, err):
+    """A DemoFormatError "<path>: <what>: <ErrorType>: <message>", on one line."""
+    reason = " ".join(f"{type(err).__name__}: {err}".split())
+    if len(reason) > _MAX_REASON:
+        reason = reason[:_MAX_REASON] + "..."
+    return DemoFormatError(f"{path}: {what}: {reason}")
 
 
 @dataclass
@@ -86,8 +91,11 @@ class Bag:
         types = {t: self.topic_types[t] for t in topics}
         deserialize = self.reader.deserialize
         for topic, receive_ns, raw in self.raw_messages(topics):
-            with reading(self.path, f"cannot decode a {types[topic]} message on {topic}"):
+            try:
                 msg = deserialize(raw, types[topic])
+            except Exception as err:  # any decoder error on corrupt data, see `reading`
+                raise format_error(self.path, f"cannot decode a {types[topic]} message on {topic}",
+                                   err) from err
             yield topic, receive_ns, msg
 
 
@@ -188,7 +196,7 @@ def read_streams(bag, chosen, pose_frame=None):
         for name in fields_of[topic]:
             stream = streams[name]
             try:
-                rows = list(rows_of[name](msg, stream.msgtype))
+                rows = rows_of[name](msg, stream.msgtype)
             except AttributeError as err:
                 raise DemoFormatError(f"{bag.path}: topic {topic} ({stream.msgtype}) cannot give the "
                                       f"{name}: its messages lack field {err.name!r}") from err
