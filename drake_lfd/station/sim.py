@@ -17,6 +17,7 @@ to give the desired velocities.
 """
 
 import numpy as np
+from pydrake.geometry import CollisionFilterDeclaration
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
@@ -91,6 +92,15 @@ def _set_initial_state(plant, robot, scenario):
     plant.GetJointByName(FINGER_JOINT, robot.gripper).set_default_angle(angle)
 
 
+def _exclude_robot_self_collisions(plant, scene_graph, robot):
+    """Arm, sensor and gripper never collide with each other (the wrist can fold onto the
+    tool; Drake filters only bodies welded together)."""
+    bodies = [plant.get_body(index) for instance in (robot.panda, robot.sensor, robot.gripper)
+              for index in plant.GetBodyIndices(instance)]
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration().ExcludeWithin(plant.CollectRegisteredGeometries(bodies)))
+
+
 def build_sim_station(scenario, meshcat=None):
     """Builds the simulated station Diagram for a (validated) Scenario; see the module doc."""
     builder = DiagramBuilder()
@@ -105,6 +115,7 @@ def build_sim_station(scenario, meshcat=None):
     _set_gains(plant, robot)
     _set_initial_state(plant, robot, scenario)
     plant.Finalize()
+    _exclude_robot_self_collisions(plant, scene_graph, robot)
 
     # Arm: clamp to the joint limits, derive desired velocities, joint PD in the plant.
     limits = builder.AddNamedSystem("panda.position_limits",

@@ -1,0 +1,65 @@
+"""Real-time factor of the simulated station alone: the book on the stack, the scoop pressing
+the stack top just in front of it, 10 s. The baseline every closed-loop controller is measured
+against (a ratio in the same run, since this machine is shared and noisy).
+
+    python benchmarks/sim_rtf.py [--seconds 10] [--repeats 3]
+"""
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+from pydrake.math import RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.solvers import Solve
+from pydrake.systems.analysis import Simulator
+
+from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.station.scenario import default_scenario_path, load_scenario
+from drake_lfd.station.sim import build_sim_station
+
+
+def pressing_configuration(p_WT, pitch_deg=4.0):
+    plant = make_controller_plant()
+    ik = InverseKinematics(plant)
+    T = plant.GetFrameByName(TOOL_FRAME)
+    ik.AddPositionConstraint(T, [0, 0, 0], plant.world_frame(), p_WT, p_WT)
+    ik.AddOrientationConstraint(T, RotationMatrix(), plant.world_frame(),
+                                RotationMatrix.MakeYRotation(np.radians(pitch_deg)), 0.0)
+    ik.prog().AddQuadraticErrorCost(np.eye(7), Q_SCOOP_READY, ik.q())
+    ik.prog().SetInitialGuess(ik.q(), Q_SCOOP_READY)
+    return Solve(ik.prog()).GetSolution(ik.q())
+
+
+def station_rtf(seconds):
+    scenario = load_scenario(default_scenario_path("book"))
+    top = scenario.stack_position[2]
+    q = pressing_configuration(np.array([0.508, 0.0, top - 0.003]))
+    station = build_sim_station(scenario)
+    simulator = Simulator(station)
+    context = simulator.get_mutable_context()
+    station.GetInputPort("panda.position").FixValue(context, q)
+    station.GetInputPort("gripper.command").FixValue(context, [0.0])
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(seconds)
+    wall = time.perf_counter() - start
+    contacts = station.GetOutputPort("truth.contact_results").Eval(context)
+    return seconds / wall, contacts.num_hydroelastic_contacts()
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=10.0)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    runs = [station_rtf(args.seconds) for _ in range(args.repeats)]
+    rtfs = [rtf for rtf, _ in runs]
+    print(f"station alone (book on stack, scoop pressing, {args.seconds:g} s, "
+          f"{runs[-1][1]} hydroelastic contacts): real-time factor median {statistics.median(rtfs):.2f} "
+          f"(runs: {', '.join(f'{r:.2f}' for r in rtfs)})")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,77 @@
+"""`drake-lfd station` and `drake-lfd diagram`: build the simulated station, run or draw it."""
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from drake_lfd.paths import DIAGRAMS_DIR
+from drake_lfd.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
+
+
+def register(subparsers):
+    station = subparsers.add_parser(
+        "station", help="build a scenario's station, hold the arm for N seconds, summarize")
+    station.add_argument("--scenario", type=Path, help="scenario YAML (default: the book's)")
+    station.add_argument("--seconds", type=float, default=2.0, help="simulated time (default 2)")
+    add_viewer_arguments(station)
+    station.set_defaults(func=run_station)
+
+    diagram = subparsers.add_parser("diagram", help="write the station's graph (.dot, .svg)")
+    diagram.add_argument("--scenario", type=Path, help="scenario YAML (default: the book's)")
+    diagram.add_argument("--out", type=Path, default=DIAGRAMS_DIR, help="folder (default diagrams/)")
+    diagram.add_argument("--max-depth", type=int, default=1, help="nesting levels drawn (default 1)")
+    diagram.set_defaults(func=run_diagram)
+
+
+def run_station(args):
+    from pydrake.systems.analysis import Simulator
+
+    from drake_lfd.station.robot_model import Q_SCOOP_READY
+    from drake_lfd.station.scenario import load_scenario
+    from drake_lfd.station.sim import X_WO_initial, build_sim_station
+
+    scenario = load_scenario(args.scenario)
+    meshcat = start_meshcat(args)
+    station = build_sim_station(scenario, meshcat=meshcat)
+    simulator = Simulator(station)
+    context = simulator.get_mutable_context()
+    q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
+    station.GetInputPort("panda.position").FixValue(context, q0)
+    station.GetInputPort("gripper.command").FixValue(context, [scenario.gripper_initial])
+    if args.meshcat:
+        simulator.set_target_realtime_rate(1.0)
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(args.seconds)
+    wall = time.perf_counter() - start
+    finish_meshcat(meshcat, args)
+
+    state = station.GetOutputPort("panda.state_estimated").Eval(context)
+    wrench = station.GetOutputPort("ft_sensor.wrench").Eval(context)
+    contacts = station.GetOutputPort("truth.contact_results").Eval(context)
+    print(f"scenario: object={scenario.object or '(none)'} stack at {scenario.stack_position} "
+          f"time step {scenario.time_step} s, {scenario.contact.contact_model}/"
+          f"{scenario.contact.discrete_contact_approximation}")
+    print(f"simulated {args.seconds:.2f} s in {wall:.2f} s (real-time factor {args.seconds / wall:.2f})")
+    print(f"arm tracking error max {np.max(np.abs(state[:7] - q0)) * 1e3:.3f} mrad")
+    print("ft_sensor.wrench [Fx Fy Fz Tx Ty Tz] = " + " ".join(f"{v:+.3f}" for v in wrench)
+          + f"  (|F| = {np.linalg.norm(wrench[:3]):.3f} N)")
+    print(f"contacts: {contacts.num_hydroelastic_contacts()} hydroelastic, "
+          f"{contacts.num_point_pair_contacts()} point")
+    if scenario.object:
+        p_WO = station.GetOutputPort("truth.object_state").Eval(context)[4:7]
+        drift = np.linalg.norm(p_WO - X_WO_initial(scenario).translation())
+        print(f"{scenario.object}: at {np.round(p_WO, 4).tolist()} m, moved {drift * 1e3:.2f} mm")
+    return 0
+
+
+def run_diagram(args):
+    from drake_lfd.station.diagram_export import export_diagram_graph
+    from drake_lfd.station.scenario import load_scenario
+    from drake_lfd.station.sim import build_sim_station
+
+    station = build_sim_station(load_scenario(args.scenario))
+    for path in export_diagram_graph(station, args.out, "sim_station", args.max_depth):
+        print(path)
+    return 0
