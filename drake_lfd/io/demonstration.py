@@ -43,4 +43,8 @@ class Demonstration:
 
     @property
     def duration(self) -> float:
-        return float(max(self.pose_t[-1], self.wrench_t[-1]) - min(self.pose_t[0], self.wrench_t[0]))
+        """Time spanned by the streams present (a pose-only recording has no wrench)."""
+        stamps = [t for t in (self.pose_t, self.wrench_t) if len(t)]
+        if not stamps:
+            return 0.0
+        return float(max(t[-1] for t in stamps) - min(t[0] for t in stamps))
