@@ -88,26 +88,32 @@ class GmmHmm:
         return np.exp(np.maximum(log_e - peak, _LOG_FLOOR)), peak[..., 0]
 
     def _forward(self, e):
-        """Scaled forward over a stack of equal-length sequences e (N, T, K) → (α̂, c)."""
-        n, t_len, k = e.shape
-        alpha = np.empty_like(e)
-        scale = np.empty((n, t_len))
-        a = self.startprob * e[:, 0]
-        for t in range(t_len):
+        """Scaled forward over a stack of equal-length sequences e (N, T, K) → (α̂, c).
+
+        The loop runs over time-major copies so each step touches contiguous (N, K) rows.
+        """
+        e_t = np.ascontiguousarray(e.transpose(1, 0, 2))
+        alpha = np.empty_like(e_t)
+        scale = np.empty(e_t.shape[:2])
+        transmat = self.transmat
+        a = self.startprob * e_t[0]
+        for t in range(len(e_t)):
             if t:
-                a = (alpha[:, t - 1] @ self.transmat) * e[:, t]
+                a = alpha[t - 1] @ transmat
+                a *= e_t[t]
             c = a.sum(axis=1)
-            alpha[:, t] = a / c[:, None]
-            scale[:, t] = c
-        return alpha, scale
+            np.divide(a, c[:, None], out=alpha[t])
+            scale[t] = c
+        return alpha.transpose(1, 0, 2), scale.T
 
     def _backward(self, e, scale):
-        n, t_len, k = e.shape
-        beta = np.empty_like(e)
-        beta[:, -1] = 1.0
-        for t in range(t_len - 2, -1, -1):
-            beta[:, t] = ((e[:, t + 1] * beta[:, t + 1]) @ self.transmat.T) / scale[:, t + 1, None]
-        return beta
+        weighted = np.ascontiguousarray((e / scale[:, :, None]).transpose(1, 0, 2))   # e_t / c_t
+        beta = np.empty_like(weighted)
+        beta[-1] = 1.0
+        transposed = self.transmat.T.copy()
+        for t in range(len(beta) - 2, -1, -1):
+            np.matmul(weighted[t + 1] * beta[t + 1], transposed, out=beta[t])
+        return beta.transpose(1, 0, 2)
 
     def _forward_one(self, X):
         e, peak = self._scaled_emissions(self.log_emissions(X))
@@ -169,7 +175,7 @@ class GmmHmm:
         labels = np.concatenate(states)
         weights, means, covariances = [], [], []
         for k in range(n_states):
-            gmm = fit_gmm(X[labels == k], n_mixtures, reg_covar=reg_covar, tol=1e-6, seed=seed)
+            gmm = fit_gmm(X[labels == k], n_mixtures, reg_covar=reg_covar, tol=1e-4, max_iter=100, seed=seed)
             weights.append(gmm.weights)
             means.append(gmm.means)
             covariances.append(gmm.covariances)

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 from hmmlearn.hmm import GMMHMM
+from threadpoolctl import threadpool_limits
 
 from drake_lfd.learning.features import ForceFeatures, feature_indices
 from drake_lfd.learning.hmm import GmmHmm, fit_best_single_demo
@@ -73,7 +74,8 @@ def test_baum_welch_matches_hmmlearn_one_iteration(trained):
     ours = start.baum_welch(X, reg_covar=1e-6, max_iter=1, tol=0.0)
     reference = hmmlearn_at(start)
     reference.params, reference.n_iter, reference.min_covar = "tmcw", 1, 1e-6
-    reference.fit(np.concatenate(X), [len(x) for x in X])
+    with threadpool_limits(1):      # hmmlearn runs k-means even with init_params=""; keep it quick
+        reference.fit(np.concatenate(X), [len(x) for x in X])
     np.testing.assert_allclose(ours.transmat, reference.transmat_, atol=1e-8)
     np.testing.assert_allclose(ours.weights, reference.weights_, atol=1e-8)
     np.testing.assert_allclose(ours.means, reference.means_, atol=1e-8)

@@ -1,0 +1,37 @@
+"""`drake-lfd evaluate` end to end on a synthetic dataset and skill."""
+
+import csv
+
+import pytest
+
+from drake_lfd.cli import main
+from drake_lfd.commands.train import build_skill
+from drake_lfd.io.skill_file import save_skill
+from drake_lfd.learning.training import TrainingConfig
+from synthetic_scoop_dataset import make_dataset, save_as_dataset_file
+
+
+def test_evaluate_writes_tables_and_figures(tmp_path):
+    # A small dataset (the command fits 9 HMMs and 3 GMMs per component count).
+    synthetic_dataset = make_dataset(n_demos=5, n_samples=220, lengths=(45, 86, 89), n_test=2,
+                                     boundary_jitter=6)
+    skill = build_skill(synthetic_dataset, TrainingConfig(candidates=(3, 4)))
+    dataset = save_as_dataset_file(synthetic_dataset, tmp_path / "dataset.npz")
+    skill_path = save_skill(skill, tmp_path / "skill.npz")
+    out = tmp_path / "report"
+    assert main(["evaluate", str(skill_path), str(dataset), "-o", str(out), "--components", "4"]) == 0
+    report = (out / "report.md").read_text()
+    for title in ("Table 5.1", "Table 5.2", "Table 5.3", "Table 5.4", "Integrated", "boundaries"):
+        assert title in report
+    with open(out / "switcher_metrics.csv") as stream:
+        rows = list(csv.DictReader(stream))
+    assert len(rows) == 9 * 2 * 2
+    best = [r for r in rows if r["force_components"] == "2" and r["gaussians"] == "2" and r["split"] == "test"]
+    assert all(float(r["accuracy"]) >= 0.99 for r in best)
+    with open(out / "integrated_metrics.csv") as stream:
+        integrated = {(r["split"], r["demo"]): r for r in csv.DictReader(stream)}
+    assert float(integrated["test", "all"]["primitive_accuracy"]) >= 0.99
+    rmse = float(integrated["test", "all"]["position_rmse"])
+    assert float(integrated["test", "all"]["position_rmse_mm"]) == pytest.approx(rmse * 0.25 * 1e3)
+    for png in ("bic_curves.png", "gmm_ellipses.png", "trajectories.png", "hmm_states.png"):
+        assert (out / png).stat().st_size > 1000
