@@ -67,15 +67,29 @@ class Gmm:
         return -2.0 * self.total_log_likelihood(X) + 2.0 * self.n_parameters
 
 
-def weighted_moments(X, resp, reg_covar):
-    """M-step: (weights, means, covariances) from responsibilities resp (N, K)."""
+def scatter_basis(X):
+    """(center, outer) for weighted_moments: the data's mean and the outer products of the
+    centered rows (N, D·D), so every component's scatter is one matrix product."""
+    center = X.mean(axis=0)
+    centered = X - center
+    return center, (centered[:, :, None] * centered[:, None, :]).reshape(len(X), -1)
+
+
+def weighted_moments(X, resp, reg_covar, basis=None):
+    """M-step: (weights, means, covariances) from responsibilities resp (N, K).
+
+    Σ_k = E_k[(x-c)(x-c)ᵀ] - (μ_k-c)(μ_k-c)ᵀ with c the data mean: on centered data the
+    cancellation costs at most a few digits, far below reg_covar.
+    """
+    center, outer = scatter_basis(X) if basis is None else basis
     counts = resp.sum(axis=0) + 10.0 * np.finfo(float).eps
     means = (resp.T @ X) / counts[:, None]
-    diff = X[None, :, :] - means[:, None, :]                      # (K, N, D)
-    weighted = diff * resp.T[:, :, None]
-    covariances = weighted.transpose(0, 2, 1) @ diff / counts[:, None, None]
+    dim = X.shape[1]
+    shifted = means - center
+    covariances = (resp.T @ outer).reshape(-1, dim, dim) / counts[:, None, None]
+    covariances -= shifted[:, :, None] * shifted[:, None, :]
     covariances = 0.5 * (covariances + covariances.transpose(0, 2, 1))
-    covariances += reg_covar * np.eye(X.shape[1])
+    covariances += reg_covar * np.eye(dim)
     return counts / counts.sum(), means, covariances
 
 
@@ -88,11 +102,12 @@ def _kmeans_responsibilities(X, n_components, rng):
 
 
 def _em(X, resp, reg_covar, tol, max_iter):
+    basis = scatter_basis(X)
     trace = []
     previous = -np.inf
     converged = False
     for iteration in range(1, max_iter + 1):
-        weights, means, covariances = weighted_moments(X, resp, reg_covar)
+        weights, means, covariances = weighted_moments(X, resp, reg_covar, basis)
         inverse_chol, log_norm = precision_factors(covariances)
         weighted = np.log(weights) + log_gaussians(X, means, inverse_chol, log_norm)
         per_sample = log_sum_exp(weighted, axis=1)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drake_lfd.learning.gaussian import log_gaussians, log_sum_exp, precision_factors
-from drake_lfd.learning.gmm import fit_gmm, weighted_moments
+from drake_lfd.learning.gmm import fit_gmm, scatter_basis, weighted_moments
 
 _LOG_FLOOR = -700.0
 
@@ -202,6 +202,7 @@ class GmmHmm:
             by_length.setdefault(len(s), []).append(s)
         groups = [np.stack(g) for g in by_length.values()]
         X = np.concatenate([g.reshape(-1, g.shape[-1]) for g in groups])
+        basis = scatter_basis(X)
         mask = left_to_right_mask(self.n_states)
         model, trace, converged = self, [], False
         for _ in range(max_iter):
@@ -210,7 +211,7 @@ class GmmHmm:
             if len(trace) > 1 and abs(trace[-1] - trace[-2]) <= tol * abs(trace[-1]):
                 converged = True
                 break
-            model = model._maximize(X, resp, xi, mask, reg_covar)
+            model = model._maximize(X, basis, resp, xi, mask, reg_covar)
         model.fit_report = HmmFitReport(trace, converged)
         return model
 
@@ -234,13 +235,13 @@ class GmmHmm:
             xi += np.einsum("nti,ntj->ij", alpha[:, :-1], weighted_next) * self.transmat
         return total, np.concatenate(resps), xi
 
-    def _maximize(self, X, resp, xi, mask, reg_covar):
+    def _maximize(self, X, basis, resp, xi, mask, reg_covar):
         weights = np.empty_like(self.weights)
         means = np.empty_like(self.means)
         covariances = np.empty_like(self.covariances)
         for k in range(self.n_states):
             state_resp = resp[:, k, :]
-            w, mu, sigma = weighted_moments(X, state_resp, reg_covar)
+            w, mu, sigma = weighted_moments(X, state_resp, reg_covar, basis)
             weights[k], means[k], covariances[k] = w, mu, sigma
         transmat = np.where(mask, xi, 0.0)
         transmat /= transmat.sum(axis=1, keepdims=True)
