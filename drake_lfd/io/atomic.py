@@ -20,6 +20,9 @@ def atomic_path(target):
                                dir=target.parent)
     os.close(fd)
     tmp = Path(tmp)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; the result is an ordinary file
     try:
         yield tmp
         os.replace(tmp, target)
