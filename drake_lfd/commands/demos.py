@@ -1,4 +1,5 @@
-"""`drake-lfd demos SUBCOMMAND`: work with demonstration bags (`demos info PATH...`).
+"""`drake-lfd demos SUBCOMMAND`: work with demonstration bags (`demos info PATH...`,
+`demos record --objects ... --out DIR`).
 
 A subcommand is a `register_<name>(commands)` function below, listed in SUBCOMMANDS.
 """
@@ -53,11 +54,67 @@ def register_info(commands):
     parser.set_defaults(func=run_info)
 
 
-SUBCOMMANDS = [register_info]
+def parse_objects(text):
+    """"all" or "book,plate" -> a tuple of object names, checked against OBJECTS."""
+    from drake_lfd.station.scenario import OBJECTS
+
+    if text == "all":
+        return OBJECTS
+    names = tuple(name.strip() for name in text.split(",") if name.strip())
+    unknown = [name for name in names if name not in OBJECTS]
+    if unknown or not names:
+        raise ConfigError(f"--objects {text!r}: expected 'all' or a comma-separated list of "
+                          f"{', '.join(OBJECTS)}")
+    return names
+
+
+def format_record_table(rows):
+    lines = [f"{'demo':<28} {'object':<13} {'attempts':>8}  {'success':<7} {'lift [cm]':>9}"]
+    for row in rows:
+        attempts = f"{row['attempts']}" + (" (1 miss)" if "miss" in row["kinds"] else "")
+        lines.append(f"{row['path'].name:<28} {row['object']:<13} {attempts:>8}  "
+                     f"{'yes' if row['success'] else 'no':<7} {100 * row['lift_height']:>9.1f}")
+    return "\n".join(lines)
+
+
+def run_record(args):
+    from pathlib import Path
+
+    from drake_lfd.demos.recording import record_demos
+
+    if args.per_object < 1:
+        raise ConfigError(f"--per-object {args.per_object}: expected 1 or more")
+    compression = None if args.compression == "none" else args.compression
+    rows = record_demos(Path(args.out), parse_objects(args.objects), args.per_object, args.seed,
+                        args.storage, compression)
+    print(format_record_table(rows))
+    return 0
+
+
+def register_record(commands):
+    parser = commands.add_parser(
+        "record", help="record demos of a simulated kinesthetic teacher as bags",
+        description="A simulated teacher scoops each object per_object times through the "
+                    "simulated station, varying its motion like a person; every successful demo "
+                    "(ground truth: lifted on the scoop) is written as a bag of flange pose "
+                    "(100 Hz), sensor wrench (1 kHz) and joints (100 Hz), with a JSON sidecar "
+                    "(object, seed, scenario, motion, attempts, true phase boundaries).")
+    parser.add_argument("--objects", default="all", help="'all' or e.g. book,plate (default: all)")
+    parser.add_argument("--per-object", type=int, default=3, help="demos per object (default: 3)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the teacher's draws (default: 0)")
+    parser.add_argument("--out", required=True, metavar="DIR", help="folder for the bags")
+    parser.add_argument("--storage", choices=("ros1", "sqlite3", "mcap"), default="ros1",
+                        help="bag format (default: ros1 .bag files)")
+    parser.add_argument("--compression", choices=("none", "lz4", "bz2"), default="none",
+                        help="chunk compression of ros1 bags (default: none)")
+    parser.set_defaults(func=run_record)
+
+
+SUBCOMMANDS = [register_info, register_record]
 
 
 def register(subparsers):
-    parser = subparsers.add_parser("demos", help="inspect demonstration bags",
+    parser = subparsers.add_parser("demos", help="inspect or record demonstration bags",
                                    description="Work with demonstration bags.")
     commands = parser.add_subparsers(dest="demos_command", metavar="SUBCOMMAND")
     for register_subcommand in SUBCOMMANDS:

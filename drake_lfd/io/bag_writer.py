@@ -19,6 +19,7 @@ from drake_lfd.io.bag_topics import (
     DEFAULT_FRAME_IDS, DEFAULT_TOPICS, JOINT_NAMES, JOINT_STATE, POSE_STAMPED, WRENCH_STAMPED)
 
 STORAGES = ("ros1", "sqlite3", "mcap")
+ROS1_COMPRESSIONS = ("lz4", "bz2")
 # Header stamp -> bag receive time: the transport delay a recorder sees on a local machine.
 RECEIVE_LATENCY = 0.0005
 _ROS2_PLUGINS = {"sqlite3": StoragePlugin.SQLITE3, "mcap": StoragePlugin.MCAP}
@@ -26,18 +27,19 @@ _ROS2_VERSION = 8
 
 
 def write_demo_bag(path, demo, storage="ros1", topics=None, frame_ids=None,
-                   receive_latency=RECEIVE_LATENCY):
+                   receive_latency=RECEIVE_LATENCY, compression=None):
     """Writes `demo` as a bag at `path` (a .bag file for "ros1", a folder for "sqlite3"/"mcap").
 
     Flange pose as geometry_msgs/PoseStamped, sensor wrench as geometry_msgs/WrenchStamped
     and joints (when the demo has them) as sensor_msgs/JointState named panda_joint1..7,
     each with its header stamp and a bag receive time `receive_latency` seconds later.
-    topics and frame_ids override DEFAULT_TOPICS and DEFAULT_FRAME_IDS per field. When
+    topics and frame_ids override DEFAULT_TOPICS and DEFAULT_FRAME_IDS per field.
+    compression: None, or "lz4" / "bz2" chunk compression of a ROS1 bag. When
     demo.sidecar is set it is written beside the bag as JSON (see `sidecar_path`).
     Atomic: on failure neither the bag nor the sidecar is left behind. Returns the path.
     """
     path = Path(path)
-    _check_target(path, storage)
+    _check_target(path, storage, compression)
     topics = {**DEFAULT_TOPICS, **(topics or {})}
     frame_ids = {**DEFAULT_FRAME_IDS, **(frame_ids or {})}
     typestore = get_typestore(Stores.ROS1_NOETIC if storage == "ros1" else Stores.ROS2_HUMBLE)
@@ -46,7 +48,10 @@ def write_demo_bag(path, demo, storage="ros1", topics=None, frame_ids=None,
     if storage == "ros1":
         with atomic_path(path) as tmp:
             tmp.unlink()  # rosbags' writer creates the file itself
-            _write(Ros1Writer(tmp), records, typestore, typestore.serialize_ros1)
+            writer = Ros1Writer(tmp)
+            if compression:
+                writer.set_compression(Ros1Writer.CompressionFormat[compression.upper()])
+            _write(writer, records, typestore, typestore.serialize_ros1)
             write_sidecar_text(path, sidecar)
     else:
         with _atomic_folder(path) as tmp:
@@ -56,9 +61,12 @@ def write_demo_bag(path, demo, storage="ros1", topics=None, frame_ids=None,
     return path
 
 
-def _check_target(path, storage):
+def _check_target(path, storage, compression):
     if storage not in STORAGES:
         raise ConfigError(f"{path}: unknown bag storage {storage!r}; expected one of {', '.join(STORAGES)}")
+    if compression is not None and (storage != "ros1" or compression not in ROS1_COMPRESSIONS):
+        raise ConfigError(f"{path}: compression {compression!r} is not available for {storage} bags; "
+                          f"expected None, or for ros1 one of {', '.join(ROS1_COMPRESSIONS)}")
     if (storage == "ros1") != (path.suffix == ".bag"):
         raise ConfigError(f"{path}: a {storage} bag must be written to "
                           f"{'a .bag file' if storage == 'ros1' else 'a folder name without .bag'}")
