@@ -1,0 +1,87 @@
+"""The robot emulator: the simulated station behind the hardware station's LCM protocol.
+
+`build_emulator(scenario, config, lcm)` plays drake-franka-driver and the sensors:
+PANDA_COMMAND (lcmt_panda_command, position mode) -> PandaCommandReceiver -> the sim
+station's panda.position (before the first command it holds the measured position);
+the station's state and external torques -> PandaStatusSender -> PANDA_STATUS every
+status_publish_period (commanded
+velocity/acceleration/torque and measured torque as zeros: the sim does not model them); ft_sensor.wrench -> lcmt_force_torque every wrench_publish_period;
+the gripper channel (lcmt_robot_state) -> gripper.command (scenario.gripper_initial until
+the first message). Run it in real time to stand in for the robot in another process.
+"""
+
+import numpy as np
+from drake import lcmt_force_torque, lcmt_panda_command, lcmt_panda_status, lcmt_robot_state
+from pydrake.manipulation import PandaCommandReceiver, PandaControlMode, PandaStatusSender
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.lcm import LcmInterfaceSystem, LcmPublisherSystem, LcmSubscriberSystem
+from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
+
+from drake_lfd.station.hardware import NUM_JOINTS
+from drake_lfd.station.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder
+from drake_lfd.station.sim import build_sim_station
+
+
+def _add_arm(builder, station, config, lcm):
+    state = builder.AddNamedSystem("panda.state_demux", Demultiplexer([NUM_JOINTS, NUM_JOINTS]))
+    builder.Connect(station.GetOutputPort("panda.state_estimated"), state.get_input_port())
+    subscriber = builder.AddNamedSystem("panda.command_subscriber", LcmSubscriberSystem.Make(
+        channel=config.panda_command_channel, lcm_type=lcmt_panda_command, lcm=lcm,
+        use_cpp_serializer=True))
+    receiver = builder.AddNamedSystem("panda.command_receiver",
+                                      PandaCommandReceiver(NUM_JOINTS, PandaControlMode.kPosition))
+    builder.Connect(subscriber.get_output_port(), receiver.get_message_input_port())
+    builder.Connect(state.get_output_port(0), receiver.get_position_measured_input_port())
+    builder.Connect(receiver.get_commanded_position_output_port(),
+                    station.GetInputPort("panda.position"))
+
+    sender = builder.AddNamedSystem("panda.status_sender", PandaStatusSender(NUM_JOINTS))
+    builder.Connect(state.get_output_port(0), sender.get_position_measured_input_port())
+    builder.Connect(state.get_output_port(1), sender.get_velocity_measured_input_port())
+    builder.Connect(receiver.get_commanded_position_output_port(),
+                    sender.get_position_commanded_input_port())
+    builder.Connect(station.GetOutputPort("panda.torque_external"),
+                    sender.get_torque_external_input_port())
+    # Signals the sim station does not have are reported as zeros.
+    zeros = builder.AddNamedSystem("panda.unmodelled_status",
+                                   ConstantVectorSource(np.zeros(NUM_JOINTS)))
+    for port in (sender.get_velocity_commanded_input_port(),
+                 sender.get_acceleration_commanded_input_port(),
+                 sender.get_torque_commanded_input_port(),
+                 sender.get_torque_measured_input_port()):
+        builder.Connect(zeros.get_output_port(), port)
+    publisher = builder.AddNamedSystem("panda.status_publisher", LcmPublisherSystem.Make(
+        channel=config.panda_status_channel, lcm_type=lcmt_panda_status, lcm=lcm,
+        publish_period=config.status_publish_period, use_cpp_serializer=True))
+    builder.Connect(sender.get_output_port(), publisher.get_input_port())
+
+
+def _add_sensor_and_gripper(builder, station, scenario, config, lcm):
+    encoder = builder.AddNamedSystem("ft_sensor.encoder", ForceTorqueEncoder())
+    builder.Connect(station.GetOutputPort("ft_sensor.wrench"), encoder.get_input_port())
+    publisher = builder.AddNamedSystem("ft_sensor.publisher", LcmPublisherSystem.Make(
+        channel=config.ft_channel, lcm_type=lcmt_force_torque, lcm=lcm,
+        publish_period=config.wrench_publish_period))
+    builder.Connect(encoder.get_output_port(), publisher.get_input_port())
+
+    subscriber = builder.AddNamedSystem("gripper.command_subscriber", LcmSubscriberSystem.Make(
+        channel=config.gripper_command_channel, lcm_type=lcmt_robot_state, lcm=lcm))
+    decoder = builder.AddNamedSystem("gripper.decoder",
+                                     GripperCommandDecoder(scenario.gripper_initial))
+    builder.Connect(subscriber.get_output_port(), decoder.get_input_port())
+    builder.Connect(decoder.get_output_port(), station.GetInputPort("gripper.command"))
+
+
+def build_emulator(scenario, config, lcm, meshcat=None):
+    """Builds the emulator Diagram (no input ports; the sim station's truth.* outputs are
+    exported for tests); it pumps `lcm` itself."""
+    builder = DiagramBuilder()
+    builder.AddNamedSystem("lcm", LcmInterfaceSystem(lcm))
+    station = builder.AddNamedSystem("sim_station", build_sim_station(scenario, meshcat=meshcat))
+    _add_arm(builder, station, config, lcm)
+    _add_sensor_and_gripper(builder, station, scenario, config, lcm)
+    for name in ("panda.state_estimated", "ft_sensor.wrench"):
+        builder.ExportOutput(station.GetOutputPort(name), f"station.{name}")
+    diagram = builder.Build()
+    diagram.set_name("robot_emulator")
+    return diagram

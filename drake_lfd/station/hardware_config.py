@@ -1,0 +1,79 @@
+"""The hardware station's LCM settings (channels, URL, rates, timeouts), loaded from YAML.
+
+Loaded with Drake's typed YAML loader into a dataclass; every field has a default, so a
+file only states what it changes (`models/hardware/default.yaml` states them all). Time
+in seconds. The same config is read by the hardware station and by the robot emulator,
+so both ends agree on the channels.
+"""
+
+import dataclasses as dc
+from pathlib import Path
+
+from drake_lfd.errors import ConfigError
+from drake_lfd.paths import MODELS_DIR
+
+DEFAULT_HARDWARE_CONFIG = MODELS_DIR / "hardware" / "default.yaml"
+
+
+@dc.dataclass
+class HardwareConfig:
+    # LCM URL shared with the driver. The default multicast group with ttl=0 never leaves
+    # this machine; a real Panda's driver host needs ttl=1 on the robot's network.
+    lcm_url: str = "udpm://239.255.76.67:7667?ttl=0"
+    # Channel of lcmt_panda_command (position mode), read by drake-franka-driver.
+    panda_command_channel: str = "PANDA_COMMAND"
+    # Channel of lcmt_panda_status, published by drake-franka-driver at 1 kHz.
+    panda_status_channel: str = "PANDA_STATUS"
+    # Channel of lcmt_force_torque: the F/T sensor's wrench in its own frame S, N and N*m.
+    ft_channel: str = "FT_SENSOR_WRENCH"
+    # Channel of lcmt_robot_state carrying the gripper closure (one joint named
+    # "scoop_gripper_closure", 0 open ... 1 closed).
+    gripper_command_channel: str = "SCOOP_GRIPPER_COMMAND"
+    # Period of the arm command (publishing, rate limit and watchdog ticks), s.
+    control_period: float = 0.001
+    # Period of the gripper command, s.
+    gripper_command_period: float = 0.01
+    # No new PANDA_STATUS for longer than this: hold the last command and raise watchdog.stale, s.
+    status_timeout: float = 0.05
+    # No new wrench message for longer than this: the same, s.
+    wrench_timeout: float = 0.05
+    # How long Simulator.Initialize waits for the first PANDA_STATUS before failing, s.
+    first_status_timeout: float = 5.0
+    # Emulator: period of its PANDA_STATUS messages, s (the driver's rate is 1 kHz).
+    status_publish_period: float = 0.001
+    # Emulator: period of its wrench messages, s.
+    wrench_publish_period: float = 0.001
+
+    def validate(self, where="hardware config"):
+        channels = [self.panda_command_channel, self.panda_status_channel, self.ft_channel,
+                    self.gripper_command_channel]
+        if any(not channel for channel in channels) or len(set(channels)) != len(channels):
+            raise ConfigError(f"{where}: the four channels must be non-empty and distinct, "
+                              f"got {channels}")
+        for name in ("control_period", "gripper_command_period", "status_timeout",
+                     "wrench_timeout", "first_status_timeout", "status_publish_period",
+                     "wrench_publish_period"):
+            if not getattr(self, name) > 0.0:
+                raise ConfigError(f"{where}: {name} must be > 0 s, got {getattr(self, name)}")
+        for name in ("status_timeout", "wrench_timeout"):
+            if getattr(self, name) < 2 * self.control_period:
+                raise ConfigError(f"{where}: {name} must be at least two control periods "
+                                  f"({2 * self.control_period} s), got {getattr(self, name)}")
+        if not self.lcm_url.startswith(("udpm://", "memq://")):
+            raise ConfigError(f"{where}: lcm_url must be udpm://... or memq://, got {self.lcm_url!r}")
+        return self
+
+
+def load_hardware_config(path=None) -> HardwareConfig:
+    """Loads a hardware config YAML (default: models/hardware/default.yaml); unknown or
+    mistyped fields are errors."""
+    from pydrake.common.yaml import yaml_load_typed
+
+    path = Path(path) if path is not None else DEFAULT_HARDWARE_CONFIG
+    if not path.is_file():
+        raise ConfigError(f"{path}: no such hardware config file (default: {DEFAULT_HARDWARE_CONFIG})")
+    try:
+        config = yaml_load_typed(schema=HardwareConfig, filename=str(path))
+    except RuntimeError as error:
+        raise ConfigError(f"{path}: {error}") from None
+    return config.validate(where=str(path))

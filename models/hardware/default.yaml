@@ -1,0 +1,25 @@
+# Hardware station / robot emulator LCM settings (drake_lfd/station/hardware_config.py).
+# Loopback multicast: stays on this machine. For a real Panda use ttl=1 on the robot network.
+lcm_url: "udpm://239.255.76.67:7667?ttl=0"
+# lcmt_panda_command, position mode, to drake-franka-driver.
+panda_command_channel: PANDA_COMMAND
+# lcmt_panda_status from drake-franka-driver (1 kHz).
+panda_status_channel: PANDA_STATUS
+# lcmt_force_torque: wrench in the sensor frame, N and N*m.
+ft_channel: FT_SENSOR_WRENCH
+# lcmt_robot_state with one joint "scoop_gripper_closure" (0 open ... 1 closed).
+gripper_command_channel: SCOOP_GRIPPER_COMMAND
+# Arm command period (publish, rate limit, watchdog), s.
+control_period: 0.001
+# Gripper command period, s.
+gripper_command_period: 0.01
+# Watchdog: hold the last command when no new PANDA_STATUS for this long, s.
+status_timeout: 0.05
+# Watchdog: the same for the wrench messages, s.
+wrench_timeout: 0.05
+# Initialization fails if no PANDA_STATUS arrives within this time, s.
+first_status_timeout: 5.0
+# Emulator only: period of its PANDA_STATUS messages, s.
+status_publish_period: 0.001
+# Emulator only: period of its wrench messages, s.
+wrench_publish_period: 0.001
