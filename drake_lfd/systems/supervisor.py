@@ -1,0 +1,144 @@
+"""Retry and safety supervision from the wrench: the thesis's retry of a failed slide, a force
+limit and a sensor watchdog. `supervise_step` is the pure rule set; `Supervisor` its LeafSystem.
+
+Rules, in priority order, at every step of `period` seconds:
+1. STOP is final.
+2. Force limit: |F| of the raw sensor force above `force_limit_N` -> STOP (the pose source
+   retreats and holds).
+3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
+   changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
+   simulation at rest can be, so pass None there to disable.)
+4. RETRY ends when the switcher reports primitive 2 again -> RUN.
+5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
+   wrench, |F_T[normal_force_index]|, must carry at least `min_load_N` (an object's weight
+   on the blade; without an object the tare leaves ~0). Less -> RETRY (retries + 1), or
+   STOP after `max_retries` retries. Judged once per entry into primitive 3.
+"""
+
+import enum
+from dataclasses import dataclass, replace
+from typing import Optional
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+
+class SupervisorMode(enum.IntEnum):
+    RUN = 0
+    RETRY = 1
+    HOLD = 2
+    STOP = 3
+
+
+@dataclass(frozen=True)
+class SupervisorRules:
+    max_retries: int = 2
+    force_limit_N: float = 40.0
+    min_load_N: float = 0.3
+    judge_delay_s: float = 0.5
+    watchdog_timeout_s: Optional[float] = 0.25
+    normal_force_index: int = 2
+
+
+@dataclass(frozen=True)
+class SupervisorState:
+    mode: int = SupervisorMode.RUN
+    retries: int = 0
+    judged: bool = False
+    lift_elapsed: float = 0.0
+    stale_for: float = 0.0
+
+    def as_vector(self):
+        return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for], dtype=float)
+
+    @classmethod
+    def from_vector(cls, v):
+        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]))
+
+
+def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt):
+    """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken)."""
+    if state.mode == SupervisorMode.STOP:
+        return state, []
+    force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))
+    if force > rules.force_limit_N:
+        return replace(state, mode=SupervisorMode.STOP), [
+            ("STOP", f"force limit: |F| = {force:.1f} N > {rules.force_limit_N} N, retreat and stop")]
+    stale_for = 0.0 if wrench_changed else state.stale_for + dt
+    state = replace(state, stale_for=stale_for)
+    if rules.watchdog_timeout_s is not None and stale_for > rules.watchdog_timeout_s:
+        if state.mode == SupervisorMode.HOLD:
+            return state, []
+        return replace(state, mode=SupervisorMode.HOLD), [
+            ("HOLD", f"watchdog: wrench unchanged for {stale_for:.3f} s > {rules.watchdog_timeout_s} s")]
+    decisions = []
+    if state.mode == SupervisorMode.HOLD:
+        state = replace(state, mode=SupervisorMode.RUN)
+        decisions.append(("RUN", "watchdog: fresh wrench samples again"))
+    if state.mode == SupervisorMode.RETRY and primitive == 2:
+        state = replace(state, mode=SupervisorMode.RUN)
+        decisions.append(("RUN", f"retry {state.retries}: primitive 2 re-entered"))
+    if primitive != 3:
+        return replace(state, judged=False, lift_elapsed=0.0), decisions
+    state = replace(state, lift_elapsed=state.lift_elapsed + dt)
+    if state.judged or state.lift_elapsed < rules.judge_delay_s or state.mode != SupervisorMode.RUN:
+        return state, decisions
+    state = replace(state, judged=True)
+    load = abs(float(wrench_T[rules.normal_force_index]))
+    if load >= rules.min_load_N:
+        return state, decisions + [("RUN", f"lift carries a load: |F_normal| = {load:.2f} N >= "
+                                           f"{rules.min_load_N} N")]
+    if state.retries < rules.max_retries:
+        return replace(state, mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
+            ("RETRY", f"slide failed: |F_normal| = {load:.2f} N < {rules.min_load_N} N at lift, "
+                      f"retry {state.retries + 1} of {rules.max_retries}")]
+    return replace(state, mode=SupervisorMode.STOP), decisions + [
+        ("STOP", f"slide failed: |F_normal| = {load:.2f} N < {rules.min_load_N} N at lift after "
+                 f"{state.retries} retries")]
+
+
+class Supervisor(LeafSystem):
+    """`supervise_step` every `period` seconds (first at t = 0).
+
+    Input ports:
+      ft_sensor.wrench (6): raw F_S_S, for the force limit and the watchdog.
+      wrench_T (6): tared, filtered tool wrench (the switcher's wrench_T), for the load.
+      primitive (1): the switcher's active primitive 1, 2, 3.
+    Output ports:
+      mode (1): SupervisorMode as a number (RUN 0, RETRY 1, HOLD 2, STOP 3).
+      retries (1): retries commanded so far.
+    `events`: Python list of (time, decision, reason), appended at each decision.
+    Discrete state: SupervisorState's vector and the last raw wrench. Forced discrete
+    updates run one step.
+    """
+
+    def __init__(self, rules=SupervisorRules(), period=0.01):
+        super().__init__()
+        self.rules = rules
+        self.period = float(period)
+        self.events = []
+        self._wrench_S = self.DeclareVectorInputPort("ft_sensor.wrench", 6)
+        self._wrench_T = self.DeclareVectorInputPort("wrench_T", 6)
+        self._primitive = self.DeclareVectorInputPort("primitive", 1)
+        self._state = self.DeclareDiscreteState(SupervisorState().as_vector())
+        self._last_wrench = self.DeclareDiscreteState(np.full(6, np.nan))
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
+        self.DeclareForcedDiscreteUpdateEvent(self._update)
+        state_ticket = {self.discrete_state_ticket(self._state)}
+        self.DeclareVectorOutputPort("mode", 1, lambda c, o: self._output(c, o, 0),
+                                     prerequisites_of_calc=state_ticket)
+        self.DeclareVectorOutputPort("retries", 1, lambda c, o: self._output(c, o, 1),
+                                     prerequisites_of_calc=state_ticket)
+
+    def _update(self, context, discrete_state):
+        state = SupervisorState.from_vector(context.get_discrete_state(self._state).value())
+        wrench_S = np.asarray(self._wrench_S.Eval(context), dtype=float)
+        changed = not np.array_equal(wrench_S, context.get_discrete_state(self._last_wrench).value())
+        state, decisions = supervise_step(self.rules, state, int(round(self._primitive.Eval(context)[0])),
+                                          wrench_S, self._wrench_T.Eval(context), changed, self.period)
+        discrete_state.set_value(self._state, state.as_vector())
+        discrete_state.set_value(self._last_wrench, wrench_S)
+        self.events.extend((context.get_time(), decision, reason) for decision, reason in decisions)
+
+    def _output(self, context, output: BasicVector, index):
+        output.SetAtIndex(0, context.get_discrete_state(self._state).GetAtIndex(index))

@@ -1,0 +1,83 @@
+"""The switcher's online wrench pipeline, pure numpy/scipy (the core of PrimitiveSwitcher).
+
+The same steps as preprocessing, one sample at a time: tare the tool's weight at the
+measured sensor orientation, shift S -> T (with the lever arm), low-pass, normalize with the
+skill's scales, select and standardize the features.
+
+The low-pass differs from training on purpose: offline the wrench was filtered forwards and
+backwards (sosfiltfilt, zero phase, |H|^2 of the design); online only the past exists, so the
+same Butterworth (order, cutoff) runs once, causally (sosfilt with carried state): |H| of the
+design and a group delay of a few samples (about order / (2 pi cutoff) at low frequency). Its
+state starts at zero, which is the tared wrench at rest in free space.
+"""
+
+import numpy as np
+from scipy import signal
+from scipy.spatial.transform import Rotation
+
+from drake_lfd import rig
+from drake_lfd.errors import ConfigError
+from drake_lfd.preprocess.frames import shift_wrench, tool_weight_wrench_S
+
+
+def skill_wrench_scales(preprocessing):
+    """(6,) normalization scales [force]*3 + [torque]*3 of a skill's preprocessing dict
+    (force_scale/torque_scale when present, else the shared wrench_scale)."""
+    try:
+        shared = preprocessing.get("wrench_scale")
+        force = float(preprocessing.get("force_scale", shared))
+        torque = float(preprocessing.get("torque_scale", shared))
+    except (TypeError, ValueError):
+        raise ConfigError("skill preprocessing: field 'wrench_scale': expected a positive number") from None
+    if not (force > 0 and torque > 0):
+        raise ConfigError(f"skill preprocessing: field 'wrench_scale': expected positive scales, "
+                          f"got force {force}, torque {torque}")
+    return np.repeat([force, torque], 3)
+
+
+class OnlineWrenchFeatures:
+    """Sensor wrench F_S_S (6) and sensor orientation R_WS -> filtered tool wrench and features.
+
+    skill: anything with X_ST, features (ForceFeatures) and preprocessing (cutoff_hz, order,
+    wrench_scale); sample_rate_hz: the rate `filter_step` is called at; tare_tool_weight: remove
+    the tool's weight (rig.TOOL_MASS at rig.p_SGcm_S) as in preprocessing, with W's z up.
+    """
+
+    def __init__(self, skill, sample_rate_hz, tare_tool_weight=True, gravity=9.81):
+        pre = skill.preprocessing
+        cutoff, order = float(pre["cutoff_hz"]), int(pre["order"])
+        nyquist = 0.5 * sample_rate_hz
+        if not 0.0 < cutoff < nyquist:
+            raise ConfigError(f"skill preprocessing: field 'cutoff_hz' = {cutoff}: expected a frequency "
+                              f"below the online filter's Nyquist rate {nyquist:.1f} Hz")
+        self.sos = signal.butter(order, cutoff, btype="low", fs=sample_rate_hz, output="sos")
+        self.X_ST = np.asarray(skill.X_ST, dtype=float)
+        self.scales = skill_wrench_scales(pre)
+        self.features = skill.features
+        self.tare_tool_weight = tare_tool_weight
+        self.gravity = gravity
+
+    @property
+    def filter_state_size(self) -> int:
+        return self.sos.shape[0] * 2 * 6
+
+    def initial_filter_state(self):
+        return np.zeros(self.filter_state_size)
+
+    def tool_wrench(self, F_S_S, R_WS):
+        """Tared wrench about T's origin in T (6,), N and N*m; R_WS a 3x3 matrix."""
+        F_S_S = np.asarray(F_S_S, dtype=float)
+        if self.tare_tool_weight:
+            weight = tool_weight_wrench_S(Rotation.from_matrix(R_WS), rig.TOOL_MASS, rig.p_SGcm_S, self.gravity)
+            F_S_S = F_S_S - weight[0]
+        return shift_wrench(F_S_S, self.X_ST)
+
+    def filter_step(self, wrench_T, state):
+        """One causal low-pass step: (filtered (6,), new state) from state (filter_state_size,)."""
+        zi = np.asarray(state, dtype=float).reshape(self.sos.shape[0], 2, 6)
+        y, zf = signal.sosfilt(self.sos, np.asarray(wrench_T, dtype=float)[None], axis=0, zi=zi)
+        return y[0], zf.reshape(-1)
+
+    def __call__(self, filtered_T):
+        """HMM features (D,) of a filtered tool wrench (6,) in N and N*m."""
+        return self.features(np.asarray(filtered_T) / self.scales)

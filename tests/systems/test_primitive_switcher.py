@@ -1,0 +1,110 @@
+"""PrimitiveSwitcher alone: the online pipeline equals the batch one (tare, shift, causal
+filter, features, forward filter), the periodic timing, the retry reset and bad periods."""
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.multibody.math import SpatialForce
+from pydrake.systems.analysis import Simulator
+from scipy import signal
+
+from drake_lfd import rig
+from drake_lfd.errors import ConfigError
+from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
+from drake_lfd.systems.supervisor import SupervisorMode
+
+SCALE = 20.0          # the synthetic skill's wrench scale
+TICKS = 4             # 200 Hz filter, 50 Hz HMM
+
+
+def sensor_reading(wrench_T, X_WT):
+    """What the sensor reads (F_S_S) for a contact wrench about T in T, plus the tool's weight:
+    Drake's SpatialForce shift T -> S and the closed-form weight m g at the centre of mass."""
+    X_ST = RigidTransform(rig.X_ST)
+    F_T = SpatialForce(wrench_T[3:], wrench_T[:3])
+    F_S_about_T = F_T.Rotate(X_ST.rotation())                       # expressed in S, about T
+    F_S = F_S_about_T.Shift(-X_ST.translation())                    # about S's origin
+    R_WS = X_WT.rotation().multiply(X_ST.rotation().inverse())
+    f_weight = R_WS.inverse().multiply(np.array([0.0, 0.0, -rig.TOOL_MASS * 9.81]))
+    return np.concatenate([F_S.translational() + f_weight,
+                           F_S.rotational() + np.cross(rig.p_SGcm_S, f_weight)])
+
+
+def tool_pose(k):
+    return RigidTransform(RollPitchYaw(0.3 * np.sin(0.01 * k), -0.2 + 0.001 * k, 0.1), [0.4, 0.0, 0.3])
+
+
+def make(skill, **kwargs):
+    switcher = PrimitiveSwitcher(skill, **kwargs)
+    return switcher, switcher.CreateDefaultContext()
+
+
+def test_belief_equals_batch_forward_filter(skill, synthetic_dataset, forced_step):
+    d = synthetic_dataset
+    n = int(np.flatnonzero(d.split == "test")[0])
+    wrench_T = np.repeat(d.wrench[n] * SCALE, TICKS, axis=0)          # zero-order hold to 200 Hz
+    switcher, context = make(skill)
+    assert switcher.ticks_per_step == TICKS and switcher.period == pytest.approx(0.02)
+    filtered, beliefs, primitives = [], [], []
+    for k, w in enumerate(wrench_T):
+        X_WT = tool_pose(k)
+        switcher.GetInputPort("ft_sensor.wrench").FixValue(context, sensor_reading(w, X_WT))
+        switcher.GetInputPort("X_WT_measured").FixValue(context, X_WT)
+        forced_step(switcher, context)
+        filtered.append(switcher.GetOutputPort("wrench_T").Eval(context))
+        if k % TICKS == 0:
+            beliefs.append(switcher.GetOutputPort("belief").Eval(context))
+            primitives.append(switcher.GetOutputPort("primitive").Eval(context)[0])
+    sos = signal.butter(4, 5.0, fs=200.0, output="sos")
+    expected_filtered = signal.sosfilt(sos, wrench_T, axis=0)
+    np.testing.assert_allclose(filtered, expected_filtered, atol=1e-9)
+    expected = skill.hmm.filter(skill.features(expected_filtered[::TICKS] / SCALE))
+    np.testing.assert_allclose(beliefs, expected, atol=1e-9)
+    np.testing.assert_array_equal(primitives, expected.argmax(axis=1) + 1)
+    # The causal filter lags a few samples; the phases are still found.
+    assert np.mean(np.array(primitives) == d.labels[n]) > 0.9
+
+
+def test_periodic_updates_in_a_simulator(skill):
+    switcher, _ = make(skill)
+    simulator = Simulator(switcher)
+    context = simulator.get_mutable_context()
+    wrench_T = np.array([1.0, 0.2, 12.0, 0.05, -0.9, 0.0])
+    X_WT = tool_pose(0)
+    switcher.GetInputPort("ft_sensor.wrench").FixValue(context, sensor_reading(wrench_T, X_WT))
+    switcher.GetInputPort("X_WT_measured").FixValue(context, X_WT)
+    simulator.AdvanceTo(3.5 * switcher.period + 0.5 * switcher.filter_period)   # ticks 0..14
+    sos = signal.butter(4, 5.0, fs=200.0, output="sos")
+    filtered = signal.sosfilt(sos, np.tile(wrench_T, (15, 1)), axis=0)
+    np.testing.assert_allclose(switcher.GetOutputPort("wrench_T").Eval(context), filtered[-1], atol=1e-9)
+    expected = skill.hmm.filter(skill.features(filtered[::TICKS] / SCALE))
+    np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context), expected[-1], atol=1e-9)
+
+
+def test_retry_resets_belief_to_primitive_two(skill, forced_step):
+    switcher, context = make(skill, filter_rate_hz=50.0)        # one filter tick per HMM step
+    lift = np.array([-0.10, 0.0, 0.25, -0.02, 0.35, 0.0]) * SCALE
+    X_WT = tool_pose(0)
+    switcher.GetInputPort("X_WT_measured").FixValue(context, X_WT)
+    switcher.GetInputPort("ft_sensor.wrench").FixValue(context, sensor_reading(lift, X_WT))
+    switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RUN])
+    context.SetDiscreteState(2, np.eye(3)[2])                   # belief: primitive 3
+    context.SetDiscreteState(3, [5.0])                          # past the first step
+    forced_step(switcher, context)
+    assert switcher.GetOutputPort("primitive").Eval(context)[0] == 3
+    belief_before = context.get_discrete_state(2).value().copy()
+    filter_state = context.get_discrete_state(0).value().copy()
+    switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RETRY])
+    forced_step(switcher, context)
+    x = switcher._core(switcher.GetOutputPort("wrench_T").Eval(context))
+    np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context),
+                               skill.hmm.filter_step(np.eye(3)[1], x), atol=1e-12)
+    assert not np.allclose(filter_state, context.get_discrete_state(0).value())   # filter kept running
+    assert belief_before.argmax() == 2
+
+
+def test_bad_rates_raise_config_error(skill):
+    with pytest.raises(ConfigError, match="whole number of filter ticks"):
+        PrimitiveSwitcher(skill, period=0.013)
+    with pytest.raises(ConfigError, match="cutoff_hz"):
+        PrimitiveSwitcher(skill, filter_rate_hz=8.0, period=0.25)
