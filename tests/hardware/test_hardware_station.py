@@ -1,0 +1,220 @@
+"""Hardware station and robot emulator: contract, LCM round trip, stamping, safety pieces."""
+
+import numpy as np
+import pytest
+from drake import lcmt_force_torque, lcmt_panda_command
+from pydrake.common.value import AbstractValue
+from pydrake.lcm import DrakeLcm
+from pydrake.manipulation import PandaCommandSender, PandaControlMode
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from drake_lfd.errors import ConfigError
+from drake_lfd.station import panda_params
+from drake_lfd.station.command_limits import JointCommandLimiter, limit_joint_command
+from drake_lfd.station.emulator import build_emulator
+from drake_lfd.station.hardware import build_hardware_station, wait_for_first_status
+from drake_lfd.station.hardware_config import HardwareConfig, load_hardware_config
+from drake_lfd.station.lcm_codecs import (NO_MESSAGE, ForceTorqueDecoder, ForceTorqueEncoder,
+                                          GripperCommandDecoder, GripperCommandEncoder,
+                                          MessageStamp, PandaCommandWallClock, cpp_serializer)
+from drake_lfd.station.robot_model import Q_SCOOP_READY
+from drake_lfd.station.scenario import SensorModel, load_scenario
+from drake_lfd.station.sim import build_sim_station
+from drake_lfd.station.watchdog import HardwareLinkError, MessageWatchdog
+
+def empty_quiet_scenario():
+    """The default scenario without the object, with a noise-free sensor."""
+    scenario = load_scenario()
+    scenario.object = ""
+    scenario.sensor = SensorModel(force_noise_std=0.0, torque_noise_std=0.0)
+    return scenario
+
+
+CONTRACT = {"panda.position": 7, "gripper.command": 1, "panda.state_estimated": 14,
+            "panda.torque_external": 7, "ft_sensor.wrench": 6}
+
+
+def vector_ports(diagram):
+    ports = [diagram.get_input_port(i) for i in range(diagram.num_input_ports())]
+    ports += [diagram.get_output_port(i) for i in range(diagram.num_output_ports())]
+    return {port.get_name(): port.size() for port in ports}
+
+
+def test_both_stations_export_the_contract():
+    hardware = vector_ports(build_hardware_station(HardwareConfig(), DrakeLcm("memq://")))
+    sim = vector_ports(build_sim_station(empty_quiet_scenario()))
+    assert {name: sim[name] for name in CONTRACT} == CONTRACT
+    assert {name: hardware[name] for name in CONTRACT} == CONTRACT
+    # Beyond the contract: sim-only truth.*, hardware-only watchdog.stale.
+    assert set(hardware) - set(CONTRACT) == {"watchdog.stale"}
+    assert all(name.startswith("truth.") for name in set(sim) - set(CONTRACT))
+
+
+def test_default_config_file_loads_and_bad_values_raise(tmp_path):
+    assert load_hardware_config() == HardwareConfig()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("status_timeout: 0.0001\n")
+    with pytest.raises(ConfigError, match="status_timeout"):
+        load_hardware_config(bad)
+    bad.write_text("no_such_field: 1\n")
+    with pytest.raises(ConfigError, match="bad.yaml"):
+        load_hardware_config(bad)
+
+
+def test_limit_joint_command_clamps_then_rate_limits():
+    dt = 0.001
+    q_last = np.array(Q_SCOOP_READY)
+    far = panda_params.Q_MAX + 1.0
+    q_next = limit_joint_command(q_last, far, dt)
+    np.testing.assert_allclose(q_next - q_last, panda_params.V_MAX * dt)  # full speed, no more
+    q = q_last
+    for _ in range(5000):  # 5 s: far longer than any joint needs at V_MAX
+        q = limit_joint_command(q, far, dt)
+    np.testing.assert_allclose(q, panda_params.Q_MAX)  # never beyond the limit
+    small = q_last + 1e-4
+    np.testing.assert_allclose(limit_joint_command(q_last, small, dt), small)
+
+
+def test_limiter_starts_from_measured_and_holds_when_stale():
+    period = 0.001
+    limiter = JointCommandLimiter(period)
+    simulator = Simulator(limiter)
+    context = simulator.get_mutable_context()
+    q_measured = np.array(Q_SCOOP_READY)
+    q_desired = q_measured + 1.0  # a big jump asked for at start-up
+    limiter.GetInputPort("measured").FixValue(context, q_measured)
+    limiter.GetInputPort("desired").FixValue(context, q_desired)
+    limiter.GetInputPort("stale").FixValue(context, [0.0])
+    simulator.Initialize()
+    np.testing.assert_allclose(limiter.get_output_port().Eval(context), q_measured)
+    simulator.AdvanceTo(0.0105)  # updates at t = 0, 1, ..., 10 ms
+    expected = np.minimum(q_measured + 11 * panda_params.V_MAX * period,
+                          np.minimum(q_desired, panda_params.Q_MAX))
+    np.testing.assert_allclose(limiter.get_output_port().Eval(context), expected, atol=1e-12)
+    limiter.GetInputPort("stale").FixValue(context, [1.0])
+    held = limiter.get_output_port().Eval(context).copy()
+    simulator.AdvanceTo(0.1)
+    np.testing.assert_array_equal(limiter.get_output_port().Eval(context), held)
+
+
+def test_watchdog_goes_stale_after_timeout_and_recovers():
+    watchdog = MessageWatchdog(["STATUS", "WRENCH"], [0.05, 0.02], period=0.001,
+                               required_at_start=["STATUS"])
+    simulator = Simulator(watchdog)
+    context = simulator.get_mutable_context()
+    watchdog.get_input_port(0).FixValue(context, [10.0])
+    watchdog.get_input_port(1).FixValue(context, [10.0])
+    simulator.Initialize()
+    simulator.AdvanceTo(0.0195)
+    assert watchdog.get_output_port().Eval(context)[0] == 0.0
+    simulator.AdvanceTo(0.0215)  # the wrench stamp has not changed for > 20 ms
+    assert watchdog.get_output_port().Eval(context)[0] == 1.0
+    assert watchdog.stale_streams(context) == ["WRENCH"]
+    watchdog.get_input_port(1).FixValue(context, [10.02])  # a new wrench message
+    simulator.AdvanceTo(0.0225)
+    assert watchdog.get_output_port().Eval(context)[0] == 0.0
+    simulator.AdvanceTo(0.0415)
+    assert watchdog.stale_streams(context) == []
+    simulator.AdvanceTo(0.0515)  # both unchanged since: status > 50 ms, wrench > 20 ms
+    assert watchdog.stale_streams(context) == ["STATUS", "WRENCH"]
+
+
+def test_watchdog_refuses_to_start_without_a_required_stream():
+    watchdog = MessageWatchdog(["PANDA_STATUS"], [0.05], period=0.001,
+                               required_at_start=["PANDA_STATUS"])
+    simulator = Simulator(watchdog)
+    watchdog.get_input_port(0).FixValue(simulator.get_mutable_context(), [NO_MESSAGE])
+    with pytest.raises(HardwareLinkError, match="PANDA_STATUS"):
+        simulator.Initialize()
+
+
+def test_wait_for_first_status_raises_without_a_robot():
+    config = HardwareConfig(first_status_timeout=0.05)
+    with pytest.raises(HardwareLinkError, match="PANDA_STATUS.*memq://"):
+        wait_for_first_status(DrakeLcm("memq://"), config)
+
+
+def test_commands_are_stamped_with_the_wall_clock():
+    builder = DiagramBuilder()
+    sender = builder.AddSystem(PandaCommandSender(7, PandaControlMode.kPosition))
+    stamper = builder.AddSystem(PandaCommandWallClock(clock=lambda: 1765584000.123456))
+    builder.Connect(sender.get_output_port(), stamper.get_input_port())
+    builder.ExportInput(sender.get_position_input_port(), "q")
+    builder.ExportOutput(stamper.get_output_port(), "command")
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    context.SetTime(3.5)  # the sender stamps this
+    q = np.array(Q_SCOOP_READY)
+    diagram.get_input_port().FixValue(context, q)
+    value = diagram.get_output_port().EvalAbstract(context)
+    message = lcmt_panda_command.decode(cpp_serializer(lcmt_panda_command).Serialize(value))
+    assert message.utime == 1765584000123456
+    np.testing.assert_array_equal(message.joint_position, q)
+    assert message.control_mode_expected == int(PandaControlMode.kPosition)
+    assert message.num_joint_velocity == 0 and message.num_joint_torque == 0
+
+
+def test_wrench_and_gripper_codecs_round_trip():
+    encoder, decoder = ForceTorqueEncoder(clock=lambda: 2.5), ForceTorqueDecoder()
+    context = encoder.CreateDefaultContext()
+    F_S_S = np.array([1.0, -2.0, 3.5, 0.1, -0.2, 0.3])
+    encoder.get_input_port().FixValue(context, F_S_S)
+    message = encoder.get_output_port().Eval(context)
+    assert message.timestamp == 2500
+    decoded_message = lcmt_force_torque.decode(message.encode())  # through the wire format
+    dcontext = decoder.CreateDefaultContext()
+    decoder.get_input_port().FixValue(dcontext, decoded_message)
+    np.testing.assert_array_equal(decoder.get_output_port().Eval(dcontext), F_S_S)
+    stamp = MessageStamp(lcmt_force_torque, field="timestamp", scale=1e-3, cpp=False)
+    scontext = stamp.CreateDefaultContext()
+    stamp.get_input_port().FixValue(scontext, lcmt_force_torque())
+    assert stamp.get_output_port().Eval(scontext)[0] == NO_MESSAGE
+    stamp.get_input_port().FixValue(scontext, decoded_message)
+    assert stamp.get_output_port().Eval(scontext)[0] == pytest.approx(2.5)
+
+    gripper_out, gripper_in = GripperCommandEncoder(), GripperCommandDecoder(initial_closure=0.3)
+    gcontext, icontext = gripper_out.CreateDefaultContext(), gripper_in.CreateDefaultContext()
+    gripper_in.get_input_port().FixValue(icontext, gripper_in.get_input_port().Allocate().get_value())
+    assert gripper_in.get_output_port().Eval(icontext)[0] == 0.3  # nothing received yet
+    for closure, expected in ((0.7, 0.7), (1.4, 1.0)):
+        gripper_out.get_input_port().FixValue(gcontext, [closure])
+        gripper_in.get_input_port().FixValue(icontext, gripper_out.get_output_port().Eval(gcontext))
+        assert gripper_in.get_output_port().Eval(icontext)[0] == expected
+
+
+def test_round_trip_over_lcm_moves_the_emulated_arm():
+    """Hardware station and emulator in one diagram on one memq LCM: a command goes out on
+    PANDA_COMMAND, the simulated arm follows it, its status comes back on PANDA_STATUS."""
+    config = HardwareConfig(first_status_timeout=1.0)
+    lcm = DrakeLcm("memq://")
+    builder = DiagramBuilder()
+    emulator = builder.AddSystem(build_emulator(empty_quiet_scenario(), config, lcm))
+    station = builder.AddSystem(build_hardware_station(config, lcm))
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    root = simulator.get_mutable_context()
+    context = station.GetMyContextFromRoot(root)
+    q_ready = np.array(Q_SCOOP_READY)
+    q_goal = q_ready + 0.02
+    station.GetInputPort("panda.position").FixValue(context, q_goal)
+    station.GetInputPort("gripper.command").FixValue(context, [0.5])
+    emulator.ForcedPublish(emulator.GetMyContextFromRoot(root))  # the emulator's first status
+    wait_for_first_status(lcm, config)
+    simulator.Initialize()
+    state = station.GetOutputPort("panda.state_estimated")
+    np.testing.assert_allclose(state.Eval(context)[:7], q_ready, atol=1e-6)
+    simulator.AdvanceTo(0.15)
+    q_station = state.Eval(context)[:7]
+    q_emulated = emulator.GetOutputPort("station.panda.state_estimated").Eval(
+        emulator.GetMyContextFromRoot(root))[:7]
+    # The status lags the simulated arm by at most one 1 ms publish period.
+    np.testing.assert_allclose(q_station, q_emulated, atol=2e-3 * panda_params.V_MAX.max())
+    # Moved the whole 20 mrad step but for the joint PD's steady error under the tool (< 2.5 mrad).
+    np.testing.assert_allclose(q_station, q_goal, atol=2.5e-3)
+    assert station.GetOutputPort("watchdog.stale").Eval(context)[0] == 0.0
+    wrench = station.GetOutputPort("ft_sensor.wrench").Eval(context)
+    wrench_emulated = emulator.GetOutputPort("station.ft_sensor.wrench").Eval(
+        emulator.GetMyContextFromRoot(root))
+    assert np.linalg.norm(wrench[:3]) > 1.0  # the tool's weight, not the receiver's zeros
+    np.testing.assert_allclose(wrench, wrench_emulated, atol=0.5)
