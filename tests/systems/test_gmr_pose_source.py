@@ -1,0 +1,93 @@
+"""GmrPoseSource alone: the pose is the GMR (checked with the gmr package) at the phase of
+the active primitive, de-normalized and anchored; it re-anchors at contact, clamps at a
+primitive's end, holds, and retreats on STOP."""
+
+import numpy as np
+import pytest
+from gmr import GMM
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+
+from drake_lfd.systems.gmr_pose_source import GmrPoseSource
+from drake_lfd.systems.supervisor import SupervisorMode
+
+SCALES = np.repeat([0.25, 0.8], 3)        # the synthetic skill's position, orientation scales
+X_WTc_NOMINAL = RigidTransform(RollPitchYaw(0.0, 0.15, 0.0), [0.55, 0.0, 0.20])
+X_WTc_MEASURED = RigidTransform(RollPitchYaw(0.02, 0.12, -0.03), [0.56, 0.01, 0.19])
+
+
+def reference(skill, t):
+    """Moment-matched conditional of the gmr package's GMM at time t: (mean, cov), normalized."""
+    g = skill.pose_gmm
+    conditional = GMM(g.n_components, g.weights, g.means, g.covariances).condition([0], [t])
+    w, mu, sigma = conditional.priors, conditional.means, conditional.covariances
+    mean = w @ mu
+    return mean, np.einsum("k,kij->ij", w, sigma + np.einsum("ki,kj->kij", mu, mu)) - np.outer(mean, mean)
+
+
+def expected_pose(skill, t, X_WTc):
+    """Anchor ∘ relative pose: p = p_WTc + Δp (W axes), R = R_WTc R_TcT(roll, pitch, yaw)."""
+    pose = reference(skill, t)[0] * SCALES
+    return RigidTransform(X_WTc.rotation().multiply(RotationMatrix(RollPitchYaw(pose[3:]))),
+                          X_WTc.translation() + pose[:3])
+
+
+def assert_same_pose(X, Y):
+    np.testing.assert_allclose(X.GetAsMatrix4(), Y.GetAsMatrix4(), atol=1e-9)
+
+
+@pytest.fixture
+def source(skill):
+    system = GmrPoseSource(skill, X_WTc_NOMINAL)
+    context = system.CreateDefaultContext()
+    return system, context
+
+
+def run(system, context, forced_step, primitive, steps, mode=SupervisorMode.RUN):
+    system.GetInputPort("primitive").FixValue(context, [primitive])
+    system.GetInputPort("supervisor_mode").FixValue(context, [mode])
+    for _ in range(steps):
+        forced_step(system, context)
+
+
+def desired(system, context):
+    return system.GetOutputPort("X_WT_desired").Eval(context)
+
+
+def test_pose_follows_gmr_and_reanchors_at_contact(skill, source, forced_step):
+    system, context = source
+    dt = skill.sample_period
+    system.GetInputPort("X_WT_measured").FixValue(context, X_WTc_MEASURED)
+    run(system, context, forced_step, 1, 11)                 # entry + 10 steps
+    assert_same_pose(desired(system, context), expected_pose(skill, 10 * dt, X_WTc_NOMINAL))
+    mean, cov = reference(skill, 10 * dt)
+    np.testing.assert_allclose(system.GetOutputPort("pose_covariance").Eval(context).reshape(6, 6),
+                               cov * np.outer(SCALES, SCALES), rtol=1e-7, atol=1e-12)
+
+    run(system, context, forced_step, 2, 6)                  # contact: entry + 5 steps
+    t2 = skill.time[skill.primitive_lengths[0]] + 5 * dt
+    assert_same_pose(desired(system, context), expected_pose(skill, t2, X_WTc_MEASURED))
+    # The anchor is taken once: a later measured pose does not move it.
+    system.GetInputPort("X_WT_measured").FixValue(context, RigidTransform([9.0, 9.0, 9.0]))
+    run(system, context, forced_step, 3, 1)
+    run(system, context, forced_step, 2, 1)                  # a retry's return to 2: phase restarts
+    assert_same_pose(desired(system, context), expected_pose(skill, t2 - 5 * dt, X_WTc_MEASURED))
+
+
+def test_phase_clamps_at_the_primitives_end(skill, source, forced_step):
+    system, context = source
+    run(system, context, forced_step, 3, skill.primitive_lengths[2] + 40)
+    last = skill.time[np.sum(skill.primitive_lengths) - 1]
+    assert_same_pose(desired(system, context), expected_pose(skill, last, X_WTc_NOMINAL))
+
+
+def test_hold_freezes_and_stop_retreats(skill, source, forced_step):
+    system, context = source
+    run(system, context, forced_step, 1, 8)
+    held = RigidTransform(desired(system, context))            # a copy, not the cache entry
+    run(system, context, forced_step, 1, 5, SupervisorMode.HOLD)
+    assert_same_pose(desired(system, context), held)
+    run(system, context, forced_step, 1, 1, SupervisorMode.STOP)
+    run(system, context, forced_step, 2, 5, SupervisorMode.RUN)   # STOP is final
+    X = desired(system, context)
+    np.testing.assert_allclose(X.translation(), held.translation() + [0.0, 0.0, 0.05], atol=1e-12)
+    np.testing.assert_allclose(X.rotation().matrix(), held.rotation().matrix(), atol=1e-12)

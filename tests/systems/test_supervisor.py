@@ -1,0 +1,91 @@
+"""Supervisor alone: retry on a failed slide (no load at lift), at most max_retries, then
+stop; a successful lift runs on; the force limit stops; a stale wrench holds."""
+
+import numpy as np
+import pytest
+
+from drake_lfd.systems.supervisor import Supervisor, SupervisorMode, SupervisorRules
+
+RULES = SupervisorRules(max_retries=2, force_limit_N=40.0, min_load_N=0.3, judge_delay_s=0.05,
+                        watchdog_timeout_s=0.025)
+PERIOD = 0.01
+
+
+class Feed:
+    """Drives one Supervisor by forced updates with a live (always changing) raw wrench."""
+
+    def __init__(self, forced_step):
+        self.system = Supervisor(RULES, PERIOD)
+        self.context = self.system.CreateDefaultContext()
+        self.forced_step = forced_step
+        self.rng = np.random.default_rng(0)
+
+    def run(self, primitive, steps, normal_force=0.0, wrench_S=None):
+        for _ in range(steps):
+            raw = np.array([0.0, 0.0, -4.9, 0.0, 0.0, 0.0]) + 0.01 * self.rng.normal(size=6)
+            self.system.GetInputPort("ft_sensor.wrench").FixValue(self.context, raw if wrench_S is None else wrench_S)
+            self.system.GetInputPort("wrench_T").FixValue(self.context, [0.0, 0.0, normal_force, 0.0, 0.0, 0.0])
+            self.system.GetInputPort("primitive").FixValue(self.context, [primitive])
+            self.forced_step(self.system, self.context)
+            self.context.SetTime(self.context.get_time() + PERIOD)
+        return self
+
+    @property
+    def mode(self):
+        return int(self.system.GetOutputPort("mode").Eval(self.context)[0])
+
+    @property
+    def retries(self):
+        return int(self.system.GetOutputPort("retries").Eval(self.context)[0])
+
+    @property
+    def decisions(self):
+        return [decision for _, decision, _ in self.system.events]
+
+
+@pytest.fixture
+def feed(forced_step):
+    return Feed(forced_step)
+
+
+def test_failed_slides_retry_then_stop(feed):
+    feed.run(1, 5).run(2, 10)
+    feed.run(3, 4, normal_force=0.05)
+    assert feed.mode == SupervisorMode.RUN                   # not judged before judge_delay_s
+    feed.run(3, 2, normal_force=0.05)
+    assert (feed.mode, feed.retries) == (SupervisorMode.RETRY, 1)
+    feed.run(3, 3, normal_force=0.05)
+    assert feed.mode == SupervisorMode.RETRY                 # waits for the switcher's primitive 2
+    feed.run(2, 1)
+    assert (feed.mode, feed.retries) == (SupervisorMode.RUN, 1)
+    feed.run(3, 6, normal_force=-0.1).run(2, 1).run(3, 6, normal_force=0.0)
+    assert (feed.mode, feed.retries) == (SupervisorMode.STOP, 2)
+    assert feed.decisions == ["RETRY", "RUN", "RETRY", "RUN", "STOP"]
+    time, _, reason = feed.system.events[0]
+    assert time == pytest.approx(19 * PERIOD) and "slide failed" in reason and "0.05 N" in reason
+    feed.run(2, 3).run(3, 10, normal_force=5.0)
+    assert feed.mode == SupervisorMode.STOP                  # final
+
+
+def test_loaded_lift_runs_on(feed):
+    feed.run(1, 3).run(2, 5).run(3, 20, normal_force=-2.0)  # |F_normal| = weight, either sign
+    assert (feed.mode, feed.retries) == (SupervisorMode.RUN, 0)
+    assert feed.decisions == ["RUN"] and "carries a load" in feed.system.events[0][2]
+
+
+def test_force_limit_stops(feed):
+    feed.run(2, 3)
+    feed.run(2, 1, wrench_S=np.array([30.0, 0.0, -30.0, 0.0, 0.0, 0.0]))   # |F| = 42.4 N
+    assert feed.mode == SupervisorMode.STOP
+    assert "force limit" in feed.system.events[-1][2] and "42.4 N" in feed.system.events[-1][2]
+
+
+def test_stale_wrench_holds_until_fresh(feed):
+    stale = np.array([0.1, 0.2, -4.9, 0.0, 0.01, 0.0])
+    feed.run(2, 3, wrench_S=stale)                           # unchanged for 0.02 s: not yet
+    assert feed.mode == SupervisorMode.RUN
+    feed.run(2, 1, wrench_S=stale)                           # 0.03 s > 0.025 s
+    assert feed.mode == SupervisorMode.HOLD
+    feed.run(2, 1)
+    assert feed.mode == SupervisorMode.RUN
+    assert feed.decisions == ["HOLD", "RUN"] and "watchdog" in feed.system.events[0][2]
