@@ -3,7 +3,6 @@
 import numpy as np
 import pytest
 from drake import lcmt_force_torque, lcmt_panda_command
-from pydrake.common.value import AbstractValue
 from pydrake.lcm import DrakeLcm
 from pydrake.manipulation import PandaCommandSender, PandaControlMode
 from pydrake.systems.analysis import Simulator
