@@ -1,6 +1,8 @@
 """PrimitiveSwitcher alone: the online pipeline equals the batch one (tare, shift, causal
 filter, features, forward filter), the periodic timing, the retry reset and bad periods."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
@@ -108,3 +110,11 @@ def test_bad_rates_raise_config_error(skill):
         PrimitiveSwitcher(skill, period=0.013)
     with pytest.raises(ConfigError, match="cutoff_hz"):
         PrimitiveSwitcher(skill, filter_rate_hz=8.0, period=0.25)
+
+
+def test_separate_force_and_torque_scales_are_used(skill):
+    separate = dataclasses.replace(skill, preprocessing=dict(skill.preprocessing, force_scale=20.0, torque_scale=4.0))
+    np.testing.assert_allclose(PrimitiveSwitcher(separate)._core.scales, [20, 20, 20, 4, 4, 4])
+    broken = dataclasses.replace(skill, preprocessing=dict(skill.preprocessing, wrench_scale=0.0))
+    with pytest.raises(ConfigError, match="wrench_scale"):
+        PrimitiveSwitcher(broken)
