@@ -67,7 +67,8 @@ class GmrPoseSource(LeafSystem):
         primitive, elapsed, anchored, stopped = context.get_discrete_state(self._phase).value()
         mode = int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN
         if stopped or mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
-            discrete_state.set_value(self._phase, [primitive, elapsed, anchored, mode == SupervisorMode.STOP or stopped])
+            stopped = stopped or mode == SupervisorMode.STOP
+            discrete_state.set_value(self._phase, [primitive, elapsed, anchored, float(stopped)])
             return
         active = int(round(self._primitive.Eval(context)[0]))
         if active == primitive:
