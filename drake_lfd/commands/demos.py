@@ -85,6 +85,9 @@ def run_record(args):
     if args.per_object < 1:
         raise ConfigError(f"--per-object {args.per_object}: expected 1 or more")
     compression = None if args.compression == "none" else args.compression
+    if compression and args.storage != "ros1":
+        raise ConfigError(f"--compression {compression}: only ros1 bags are chunk-compressed "
+                          f"(--storage {args.storage} writes uncompressed ROS2 bags)")
     rows = record_demos(Path(args.out), parse_objects(args.objects), args.per_object, args.seed,
                         args.storage, compression)
     print(format_record_table(rows))
