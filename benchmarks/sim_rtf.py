@@ -10,37 +10,19 @@ import statistics
 import time
 
 import numpy as np
-from pydrake.math import RotationMatrix
-from pydrake.multibody.inverse_kinematics import InverseKinematics
-from pydrake.solvers import Solve
-from pydrake.systems.analysis import Simulator
 
-from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.station.robot_model import solve_tool_pose
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
-from drake_lfd.station.sim import build_sim_station
-
-
-def pressing_configuration(p_WT, pitch_deg=4.0):
-    plant = make_controller_plant()
-    ik = InverseKinematics(plant)
-    T = plant.GetFrameByName(TOOL_FRAME)
-    ik.AddPositionConstraint(T, [0, 0, 0], plant.world_frame(), p_WT, p_WT)
-    ik.AddOrientationConstraint(T, RotationMatrix(), plant.world_frame(),
-                                RotationMatrix.MakeYRotation(np.radians(pitch_deg)), 0.0)
-    ik.prog().AddQuadraticErrorCost(np.eye(7), Q_SCOOP_READY, ik.q())
-    ik.prog().SetInitialGuess(ik.q(), Q_SCOOP_READY)
-    return Solve(ik.prog()).GetSolution(ik.q())
+from drake_lfd.station.sim import build_sim_station, holding_simulator
 
 
 def station_rtf(seconds):
     scenario = load_scenario(default_scenario_path("book"))
     top = scenario.stack_position[2]
-    q = pressing_configuration(np.array([0.508, 0.0, top - 0.003]))
+    q = solve_tool_pose(np.array([0.508, 0.0, top - 0.003]), pitch_deg=4.0)
     station = build_sim_station(scenario)
-    simulator = Simulator(station)
+    simulator = holding_simulator(station, q)
     context = simulator.get_mutable_context()
-    station.GetInputPort("panda.position").FixValue(context, q)
-    station.GetInputPort("gripper.command").FixValue(context, [0.0])
     simulator.Initialize()
     start = time.perf_counter()
     simulator.AdvanceTo(seconds)

@@ -25,20 +25,16 @@ def register(subparsers):
 
 
 def run_station(args):
-    from pydrake.systems.analysis import Simulator
-
     from drake_lfd.station.robot_model import Q_SCOOP_READY
     from drake_lfd.station.scenario import load_scenario
-    from drake_lfd.station.sim import X_WO_initial, build_sim_station
+    from drake_lfd.station.sim import X_WO_initial, build_sim_station, holding_simulator
 
     scenario = load_scenario(args.scenario)
     meshcat = start_meshcat(args)
     station = build_sim_station(scenario, meshcat=meshcat)
-    simulator = Simulator(station)
-    context = simulator.get_mutable_context()
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
-    station.GetInputPort("panda.position").FixValue(context, q0)
-    station.GetInputPort("gripper.command").FixValue(context, [scenario.gripper_initial])
+    simulator = holding_simulator(station, q0, scenario.gripper_initial)
+    context = simulator.get_mutable_context()
     if args.meshcat:
         simulator.set_target_realtime_rate(1.0)
     simulator.Initialize()

@@ -87,3 +87,23 @@ def finger_angle(command):
     """Finger joint angle for a closure command in [0, 1] (clamped)."""
     c = float(np.clip(command, 0.0, 1.0))
     return FINGER_OPEN + c * (FINGER_CLOSED - FINGER_OPEN)
+
+
+def solve_tool_pose(p_WT, pitch_deg, q_guess=Q_SCOOP_READY):
+    """Joint positions placing the tool frame T at p_WT, blade heading +x_W pitched
+    `pitch_deg` tip-down, nearest `q_guess` (Drake's InverseKinematics on the robot model)."""
+    from pydrake.multibody.inverse_kinematics import InverseKinematics
+    from pydrake.solvers import Solve
+
+    plant = make_controller_plant()
+    ik = InverseKinematics(plant)
+    T = plant.GetFrameByName(TOOL_FRAME)
+    ik.AddPositionConstraint(T, [0, 0, 0], plant.world_frame(), p_WT, p_WT)
+    ik.AddOrientationConstraint(T, RotationMatrix(), plant.world_frame(),
+                                RotationMatrix.MakeYRotation(np.radians(pitch_deg)), 0.0)
+    ik.prog().AddQuadraticErrorCost(np.eye(7), q_guess, ik.q())
+    ik.prog().SetInitialGuess(ik.q(), q_guess)
+    result = Solve(ik.prog())
+    if not result.is_success():
+        raise ValueError(f"no joint configuration puts the tool at {p_WT} pitched {pitch_deg} deg")
+    return result.GetSolution(ik.q())

@@ -164,3 +164,14 @@ def build_sim_station(scenario, meshcat=None):
     diagram = builder.Build()
     diagram.set_name("sim_station")
     return diagram
+
+
+def holding_simulator(station, q, closure=0.0):
+    """A Simulator of the station with its inputs fixed: hold joint positions q, fingers at `closure`."""
+    from pydrake.systems.analysis import Simulator
+
+    simulator = Simulator(station)
+    context = simulator.get_mutable_context()
+    station.GetInputPort("panda.position").FixValue(context, q)
+    station.GetInputPort("gripper.command").FixValue(context, [closure])
+    return simulator

@@ -2,44 +2,24 @@
 
 import numpy as np
 import pytest
-from pydrake.math import RotationMatrix
-from pydrake.multibody.inverse_kinematics import InverseKinematics
-from pydrake.solvers import Solve
-from pydrake.systems.analysis import Simulator
 
 from drake_lfd.rig import TOOL_MASS
-from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.station.sim import build_sim_station
+from drake_lfd.station.robot_model import solve_tool_pose
+from drake_lfd.station.sim import build_sim_station, holding_simulator
 
 from .conftest import quiet_scenario
 
 G = 9.81
 
 
-def _ik(p_WT, pitch_deg):
-    plant = make_controller_plant()
-    ik = InverseKinematics(plant)
-    T = plant.GetFrameByName(TOOL_FRAME)
-    ik.AddPositionConstraint(T, [0, 0, 0], plant.world_frame(), p_WT, p_WT)
-    ik.AddOrientationConstraint(T, RotationMatrix(), plant.world_frame(),
-                                RotationMatrix.MakeYRotation(np.radians(pitch_deg)), 0.0)
-    ik.prog().AddQuadraticErrorCost(np.eye(7), Q_SCOOP_READY, ik.q())
-    ik.prog().SetInitialGuess(ik.q(), Q_SCOOP_READY)
-    result = Solve(ik.prog())
-    assert result.is_success()
-    return result.GetSolution(ik.q())
-
-
 def test_pressing_on_the_stack_sensor_equals_contact_force():
     scenario = quiet_scenario("")
     top = scenario.stack_position[2]
-    q_press = _ik(np.array([0.53, 0.0, top - 0.003]), 4.0)
+    q_press = solve_tool_pose(np.array([0.53, 0.0, top - 0.003]), pitch_deg=4.0)
     station = build_sim_station(scenario)
-    simulator = Simulator(station)
-    context = simulator.get_mutable_context()
-    station.GetInputPort("panda.position").FixValue(context, q_press)
-    station.GetInputPort("gripper.command").FixValue(context, [0.0])
+    simulator = holding_simulator(station, q_press)
     simulator.AdvanceTo(1.0)
+    context = simulator.get_mutable_context()
 
     plant = station.GetSubsystemByName("plant")
     pc = plant.GetMyContextFromRoot(context)

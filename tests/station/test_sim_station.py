@@ -2,15 +2,13 @@
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform
-from pydrake.systems.analysis import Simulator
 
 from drake_lfd.rig import TOOL_MASS
 from drake_lfd.station import panda_params
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import OBJECTS
-from drake_lfd.station.sim import X_WO_initial, build_sim_station
+from drake_lfd.station.sim import X_WO_initial, build_sim_station, holding_simulator
 
 from .conftest import quiet_scenario
 
@@ -21,12 +19,9 @@ CONTRACT_OUTPUTS = {"panda.state_estimated": 14, "panda.torque_external": 7, "ft
 
 def _hold(scenario, seconds, q=Q_SCOOP_READY, closure=0.0):
     station = build_sim_station(scenario)
-    simulator = Simulator(station)
-    context = simulator.get_mutable_context()
-    station.GetInputPort("panda.position").FixValue(context, q)
-    station.GetInputPort("gripper.command").FixValue(context, [closure])
+    simulator = holding_simulator(station, q, closure)
     simulator.AdvanceTo(seconds)
-    return station, context
+    return station, simulator.get_mutable_context()
 
 
 def test_port_contract_names_and_sizes():
@@ -59,10 +54,8 @@ def test_sensor_noise_has_the_configured_spread():
     scenario = quiet_scenario("")
     scenario.sensor.force_noise_std = 0.05
     station = build_sim_station(scenario)
-    simulator = Simulator(station)
+    simulator = holding_simulator(station, Q_SCOOP_READY)
     context = simulator.get_mutable_context()
-    station.GetInputPort("panda.position").FixValue(context, Q_SCOOP_READY)
-    station.GetInputPort("gripper.command").FixValue(context, [0.0])
     samples = []
     for k in range(1, 401):
         simulator.AdvanceTo(0.2 + k * 0.001)
