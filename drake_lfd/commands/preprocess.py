@@ -1,27 +1,16 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]`."""
 
-from pathlib import Path
-
 from drake_lfd.errors import ConfigError
 
 
 def load_config(path):
     """PreprocessConfig from YAML with Drake's typed loader (unknown or mistyped fields fail)."""
-    from pydrake.common.yaml import yaml_load_typed
-
+    from drake_lfd.io.yaml_config import load_typed_yaml
     from drake_lfd.preprocess.config import PreprocessConfig
+
     if path is None:
         return PreprocessConfig()
-    if not Path(path).is_file():
-        raise ConfigError(f"{path}: no such config file")
-    try:
-        config = yaml_load_typed(schema=PreprocessConfig, filename=str(path))
-    except RuntimeError as error:
-        raise ConfigError(f"{path}: {error}") from None
-    try:
-        return config.validate()
-    except ConfigError as error:
-        raise ConfigError(f"{path}: {error}") from None
+    return load_typed_yaml(path, PreprocessConfig, ConfigError, what="preprocess config")
 
 
 def run(args):

@@ -59,10 +59,10 @@ class PreprocessConfig:
     # 9. DTW alignment: reference demo name, empty = automatic (least total DTW cost).
     reference: Optional[str] = None
 
-    def validate(self):
-        """Raises ConfigError naming the first bad field."""
+    def validate(self, where="preprocess config"):
+        """Raises ConfigError naming the first bad field (and `where`: the file)."""
         def fail(name, expected):
-            raise ConfigError(f"preprocess config: field '{name}' = {getattr(self, name)!r}: "
+            raise ConfigError(f"{where}: field '{name}' = {getattr(self, name)!r}: "
                               f"expected {expected}")
         if self.orientation_representation not in ORIENTATION_REPRESENTATIONS:
             fail("orientation_representation", f"one of {ORIENTATION_REPRESENTATIONS}")

@@ -3,8 +3,6 @@
 import dataclasses as dc
 
 import numpy as np
-from pydrake.common.eigen_geometry import Quaternion
-from pydrake.math import RigidTransform, RotationMatrix
 
 # A pick succeeds when the object ends at least this far above the stack top, on the scoop.
 LIFT_SUCCESS_HEIGHT = 0.05

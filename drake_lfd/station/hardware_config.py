@@ -7,9 +7,9 @@ so both ends agree on the channels.
 """
 
 import dataclasses as dc
-from pathlib import Path
 
 from drake_lfd.errors import ConfigError
+from drake_lfd.io.yaml_config import load_typed_yaml
 from drake_lfd.paths import MODELS_DIR
 
 DEFAULT_HARDWARE_CONFIG = MODELS_DIR / "hardware" / "default.yaml"
@@ -67,13 +67,6 @@ class HardwareConfig:
 def load_hardware_config(path=None) -> HardwareConfig:
     """Loads a hardware config YAML (default: models/hardware/default.yaml); unknown or
     mistyped fields are errors."""
-    from pydrake.common.yaml import yaml_load_typed
-
-    path = Path(path) if path is not None else DEFAULT_HARDWARE_CONFIG
-    if not path.is_file():
-        raise ConfigError(f"{path}: no such hardware config file (default: {DEFAULT_HARDWARE_CONFIG})")
-    try:
-        config = yaml_load_typed(schema=HardwareConfig, filename=str(path))
-    except RuntimeError as error:
-        raise ConfigError(f"{path}: {error}") from None
-    return config.validate(where=str(path))
+    path = path if path is not None else DEFAULT_HARDWARE_CONFIG
+    return load_typed_yaml(path, HardwareConfig, ConfigError,
+                           what=f"hardware config (default: {DEFAULT_HARDWARE_CONFIG})")

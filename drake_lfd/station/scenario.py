@@ -9,6 +9,7 @@ import dataclasses as dc
 from pathlib import Path
 
 from drake_lfd.errors import ScenarioError
+from drake_lfd.io.yaml_config import load_typed_yaml
 from drake_lfd.paths import MODELS_DIR
 
 OBJECTS = ("book", "notebook", "clamp", "plate", "wooden_block")
@@ -89,13 +90,5 @@ def default_scenario_path(object_name="book") -> Path:
 
 def load_scenario(path=None) -> Scenario:
     """Loads a scenario YAML (default: the book's); unknown or mistyped fields are errors."""
-    from pydrake.common.yaml import yaml_load_typed
-
-    path = Path(path) if path is not None else default_scenario_path()
-    if not path.is_file():
-        raise ScenarioError(f"{path}: no such scenario file (defaults: {DEFAULT_SCENARIOS_DIR})")
-    try:
-        scenario = yaml_load_typed(schema=Scenario, filename=str(path))
-    except RuntimeError as error:
-        raise ScenarioError(f"{path}: {error}") from None
-    return scenario.validate(where=str(path))
+    path = path if path is not None else default_scenario_path()
+    return load_typed_yaml(path, Scenario, ScenarioError, what=f"scenario (defaults: {DEFAULT_SCENARIOS_DIR})")

@@ -1,7 +1,6 @@
 """Pressing the scoop onto the stack: the sensed wrench is the hydroelastic contact force."""
 
 import numpy as np
-import pytest
 
 from drake_lfd.rig import TOOL_MASS
 from drake_lfd.station.robot_model import solve_tool_pose

@@ -1,0 +1,21 @@
+"""Typed YAML configs: Drake's loader into a dataclass, with one clear error naming the file."""
+
+from pathlib import Path
+
+
+def load_typed_yaml(path, schema, error_type, what="config"):
+    """Loads `path` into the dataclass `schema` and runs its `validate(where=...)`.
+
+    Unknown or mistyped fields, a missing file and failed validation all raise `error_type`
+    with the file's path in the message.
+    """
+    from pydrake.common.yaml import yaml_load_typed
+
+    path = Path(path)
+    if not path.is_file():
+        raise error_type(f"{path}: no such {what} file")
+    try:
+        loaded = yaml_load_typed(schema=schema, filename=str(path))
+    except RuntimeError as error:
+        raise error_type(f"{path}: {error}") from None
+    return loaded.validate(where=str(path))
