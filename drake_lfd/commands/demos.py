@@ -69,10 +69,10 @@ def parse_objects(text):
 
 
 def format_record_table(rows):
-    lines = [f"{'demo':<28} {'object':<13} {'attempts':>8}  {'success':<7} {'lift [cm]':>9}"]
+    lines = [f"{'demo':<28} {'object':<13} {'attempts':<10}  {'success':<7} {'lift [cm]':>9}"]
     for row in rows:
         attempts = f"{row['attempts']}" + (" (1 miss)" if "miss" in row["kinds"] else "")
-        lines.append(f"{row['path'].name:<28} {row['object']:<13} {attempts:>8}  "
+        lines.append(f"{row['path'].name:<28} {row['object']:<13} {attempts:<10}  "
                      f"{'yes' if row['success'] else 'no':<7} {100 * row['lift_height']:>9.1f}")
     return "\n".join(lines)
 
