@@ -33,14 +33,15 @@ test: []
 # 6. Orientation coordinates: "rotvec" (rotation vector, wrap-safe) or "euler" (roll-pitch-yaw).
 orientation_representation: rotvec
 # 7. Contact (pose relativization) = first peak of this signal: pitch_torque or normal_force.
-contact_signal: pitch_torque
+# normal_force by default: at the blade tip (T's origin) the stack's push has no pitch lever arm.
+contact_signal: normal_force
 # Sign of that peak: +1, -1, or 0 = the first large excursion of either sign.
 contact_sign: 0
 # End of approach = onset of the first large excursion of this signal, of this sign (0 = either).
 impact_signal: normal_force
 impact_sign: 0
 # End of sliding = sustained zero crossing of this signal away from its sign at contact.
-lift_signal: pitch_torque
+lift_signal: normal_force
 # "Large" = this fraction of the demo's own largest deviation from its free-air baseline.
 event_threshold: 0.3
 # The impact onset is where the deviation first rose above this fraction of that scale.

@@ -79,9 +79,12 @@ def run_scripted_scoop(scenario, motion=ScoopMotion(), X_WK_believed=None):
     simulator.AdvanceTo(plan.phases["end"])
     logs = {name: logger.FindLog(context) for name, logger in loggers.items()}
     object_log = logs["object"]
+    # The plant's reaction forces are sampled: zero until its first step. A real sensor has
+    # no such sample; drop what was logged before the first step.
+    first = np.searchsorted(logs["wrench"].sample_times(), scenario.time_step - 1e-9)
     result = judge_lift(scenario, object_log.data()[:, -1], tool_pose_now(diagram, context))
     return ScoopRun(plan, result,
-                    logs["wrench"].sample_times().copy(), logs["wrench"].data().T.copy(),
+                    logs["wrench"].sample_times()[first:].copy(), logs["wrench"].data().T[first:].copy(),
                     logs["state"].sample_times().copy(), logs["state"].data().T.copy(),
                     object_log.sample_times().copy(), object_log.data().T.copy())
 

@@ -42,12 +42,14 @@ class PreprocessConfig:
     test: List[str] = field(default_factory=list)
     # 6. Orientation representation.
     orientation_representation: str = "rotvec"
-    # 7. Contact and segmentation events.
-    contact_signal: str = "pitch_torque"
+    # 7. Contact and segmentation events. The normal force by default: in our tool frame T
+    # (origin at the blade tip, where the stack pushes) the pitch torque of the stack contact
+    # has no lever arm and stays near zero; the thesis's frame had one.
+    contact_signal: str = "normal_force"
     contact_sign: int = 0
     impact_signal: str = "normal_force"
     impact_sign: int = 0
-    lift_signal: str = "pitch_torque"
+    lift_signal: str = "normal_force"
     event_threshold: float = 0.3
     onset_fraction: float = 0.1
     baseline_duration_s: float = 0.3
