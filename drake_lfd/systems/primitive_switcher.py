@@ -6,7 +6,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_lfd.errors import ConfigError
-from drake_lfd.systems.supervisor import SupervisorMode
+from drake_lfd.skill_execution import SupervisorMode
 from drake_lfd.systems.wrench_features import OnlineWrenchFeatures
 
 
@@ -19,8 +19,8 @@ class PrimitiveSwitcher(LeafSystem):
     number of ticks, the first at t = 0) the filtered wrench's features advance the belief by
     one forward step. `period` defaults to the skill's sample period (its transition matrix
     is per sample of that rate); filter_rate_hz to the wrench rate the skill's low-pass was
-    designed at. While `supervisor_mode` is RETRY and primitive 3 is active, the belief is
-    reset to primitive 2 before the step.
+    designed at. When `supervisor_mode` turns to RETRY, the belief is reset to primitive 1
+    (the scoop backs off and must find contact again) before the next step.
 
     Input ports:
       ft_sensor.wrench (6): F_S_S [Fx Fy Fz Tx Ty Tz] in S, N and N*m.
@@ -30,7 +30,7 @@ class PrimitiveSwitcher(LeafSystem):
       primitive (1): active primitive 1, 2 or 3 (argmax of the belief).
       belief (K): p(primitive | wrench so far).
       wrench_T (6): the tared, filtered wrench about T in T, N and N*m.
-    Discrete state: filter state, filtered wrench, belief, tick count. Forced discrete
+    Discrete state: filter state, filtered wrench, belief, [tick count, last mode]. Forced discrete
     updates run one tick (for tests and stepping by hand).
     """
 
@@ -54,7 +54,7 @@ class PrimitiveSwitcher(LeafSystem):
         self._filter = self.DeclareDiscreteState(self._core.initial_filter_state())
         self._filtered = self.DeclareDiscreteState(6)
         self._belief = self.DeclareDiscreteState(self._hmm.startprob)
-        self._tick = self.DeclareDiscreteState(1)
+        self._tick = self.DeclareDiscreteState(2)
         self.DeclarePeriodicDiscreteUpdateEvent(self.filter_period, 0.0, self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         self.DeclareVectorOutputPort("primitive", 1, self._calc_primitive,
@@ -63,22 +63,22 @@ class PrimitiveSwitcher(LeafSystem):
         self.DeclareStateOutputPort("wrench_T", self._filtered)
 
     def _update(self, context, discrete_state):
-        tick = int(context.get_discrete_state(self._tick).GetAtIndex(0))
+        tick, last_mode = context.get_discrete_state(self._tick).value()
+        tick = int(tick)
         R_WS = self._X_WT.Eval(context).rotation().matrix() @ self._R_TS
         wrench_T = self._core.tool_wrench(self._wrench.Eval(context), R_WS)
         filtered, state = self._core.filter_step(wrench_T, context.get_discrete_state(self._filter).value())
         discrete_state.set_value(self._filter, state)
         discrete_state.set_value(self._filtered, filtered)
-        discrete_state.set_value(self._tick, [tick + 1])
         if tick % self.ticks_per_step:
+            discrete_state.set_value(self._tick, [tick + 1, last_mode])
             return
+        mode = int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN
+        discrete_state.set_value(self._tick, [tick + 1, mode])
         belief = None if tick == 0 else context.get_discrete_state(self._belief).value().copy()
-        if belief is not None and self._retrying(context) and belief.argmax() == 2:
-            belief = np.eye(self._hmm.n_states)[1]
+        if mode == SupervisorMode.RETRY and last_mode != SupervisorMode.RETRY:
+            belief = np.eye(self._hmm.n_states)[0]
         discrete_state.set_value(self._belief, self._hmm.filter_step(belief, self._core(filtered)))
-
-    def _retrying(self, context):
-        return self._mode.HasValue(context) and int(self._mode.Eval(context)[0]) == SupervisorMode.RETRY
 
     def _calc_primitive(self, context, output: BasicVector):
         output.SetAtIndex(0, float(context.get_discrete_state(self._belief).value().argmax() + 1))

@@ -15,19 +15,13 @@ Rules, in priority order, at every step of `period` seconds:
    STOP after `max_retries` retries. Judged once per entry into primitive 3.
 """
 
-import enum
 from dataclasses import dataclass, replace
 from typing import Optional
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-
-class SupervisorMode(enum.IntEnum):
-    RUN = 0
-    RETRY = 1
-    HOLD = 2
-    STOP = 3
+from drake_lfd.skill_execution import SupervisorMode
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ from gmr import GMM
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
-from drake_lfd.systems.supervisor import SupervisorMode
+from drake_lfd.skill_execution import SupervisorMode
 
 SCALES = np.repeat([0.25, 0.8], 3)        # the synthetic skill's position, orientation scales
 X_WTc_NOMINAL = RigidTransform(RollPitchYaw(0.0, 0.15, 0.0), [0.55, 0.0, 0.20])
@@ -53,31 +53,65 @@ def desired(system, context):
     return system.GetOutputPort("X_WT_desired").Eval(context)
 
 
+def executed(system, context):
+    return int(system.GetOutputPort("primitive_executed").Eval(context)[0])
+
+
 def test_pose_follows_gmr_and_reanchors_at_contact(skill, source, forced_step):
     system, context = source
     dt = skill.sample_period
     system.GetInputPort("X_WT_measured").FixValue(context, X_WTc_MEASURED)
-    run(system, context, forced_step, 1, 11)                 # entry + 10 steps
+    run(system, context, forced_step, 1, 10)                 # 10 steps into the approach
     assert_same_pose(desired(system, context), expected_pose(skill, 10 * dt, X_WTc_NOMINAL))
     mean, cov = reference(skill, 10 * dt)
     np.testing.assert_allclose(system.GetOutputPort("pose_covariance").Eval(context).reshape(6, 6),
                                cov * np.outer(SCALES, SCALES), rtol=1e-7, atol=1e-12)
 
-    run(system, context, forced_step, 2, 6)                  # contact: entry + 5 steps
+    run(system, context, forced_step, 2, 6)                  # contact sensed: entry + 5 steps
+    assert executed(system, context) == 2
     t2 = skill.time[skill.primitive_lengths[0]] + 5 * dt
     assert_same_pose(desired(system, context), expected_pose(skill, t2, X_WTc_MEASURED))
-    # The anchor is taken once: a later measured pose does not move it.
+    # The anchor is taken once: a later measured pose does not move it; and the lift is not
+    # started by the switcher (only by the slide's learned duration).
     system.GetInputPort("X_WT_measured").FixValue(context, RigidTransform([9.0, 9.0, 9.0]))
     run(system, context, forced_step, 3, 1)
-    run(system, context, forced_step, 2, 1)                  # a retry's return to 2: phase restarts
-    assert_same_pose(desired(system, context), expected_pose(skill, t2 - 5 * dt, X_WTc_MEASURED))
+    assert executed(system, context) == 2
+    assert_same_pose(desired(system, context), expected_pose(skill, t2 + dt, X_WTc_MEASURED))
 
 
-def test_phase_clamps_at_the_primitives_end(skill, source, forced_step):
+def test_slide_ends_by_its_learned_duration_and_the_lift_clamps(skill, source, forced_step):
     system, context = source
-    run(system, context, forced_step, 3, skill.primitive_lengths[2] + 40)
-    last = skill.time[np.sum(skill.primitive_lengths) - 1]
+    lengths = skill.primitive_lengths
+    run(system, context, forced_step, 2, 1 + lengths[1])
+    assert executed(system, context) == 3
+    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 1.0
+    run(system, context, forced_step, 2, lengths[2] + 40)
+    last = skill.time[np.sum(lengths) - 1]
     assert_same_pose(desired(system, context), expected_pose(skill, last, X_WTc_NOMINAL))
+
+
+def test_fingers_close_before_the_lift(skill, source, forced_step):
+    system, context = source
+    dt = skill.sample_period
+    run(system, context, forced_step, 2, 1)
+    slide_steps = skill.primitive_lengths[1]
+    open_steps = int(np.ceil((skill.primitive_durations[1] - system.rules.close_lead_s) / dt)) - 1
+    run(system, context, forced_step, 2, open_steps)
+    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 0.0
+    run(system, context, forced_step, 2, 2)
+    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 1.0
+    assert executed(system, context) == 2 and open_steps + 2 < slide_steps
+
+
+def test_without_contact_the_approach_keeps_descending_slowly(skill, source, forced_step):
+    system, context = source
+    dt = skill.sample_period
+    steps = skill.primitive_lengths[0] + 50
+    run(system, context, forced_step, 1, steps)
+    end_of_approach = expected_pose(skill, skill.time[skill.primitive_lengths[0] - 1], X_WTc_NOMINAL)
+    extra = (steps * dt - skill.primitive_durations[0]) * system.rules.guard_speed
+    np.testing.assert_allclose(desired(system, context).translation(),
+                               end_of_approach.translation() - [0, 0, extra], atol=1e-9)
 
 
 def test_hold_freezes_and_stop_retreats(skill, source, forced_step):

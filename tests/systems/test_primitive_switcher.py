@@ -13,7 +13,7 @@ from scipy import signal
 from drake_lfd import rig
 from drake_lfd.errors import ConfigError
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
-from drake_lfd.systems.supervisor import SupervisorMode
+from drake_lfd.skill_execution import SupervisorMode
 
 SCALE = 20.0          # the synthetic skill's wrench scale
 TICKS = 4             # 200 Hz filter, 50 Hz HMM
@@ -83,7 +83,7 @@ def test_periodic_updates_in_a_simulator(skill):
     np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context), expected[-1], atol=1e-9)
 
 
-def test_retry_resets_belief_to_primitive_two(skill, forced_step):
+def test_retry_resets_belief_to_primitive_one_once(skill, forced_step):
     switcher, context = make(skill, filter_rate_hz=50.0)        # one filter tick per HMM step
     lift = np.array([-0.10, 0.0, 0.25, -0.02, 0.35, 0.0]) * SCALE
     X_WT = tool_pose(0)
@@ -91,7 +91,7 @@ def test_retry_resets_belief_to_primitive_two(skill, forced_step):
     switcher.GetInputPort("ft_sensor.wrench").FixValue(context, sensor_reading(lift, X_WT))
     switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RUN])
     context.SetDiscreteState(2, np.eye(3)[2])                   # belief: primitive 3
-    context.SetDiscreteState(3, [5.0])                          # past the first step
+    context.SetDiscreteState(3, [5.0, SupervisorMode.RUN])      # past the first step
     forced_step(switcher, context)
     assert switcher.GetOutputPort("primitive").Eval(context)[0] == 3
     belief_before = context.get_discrete_state(2).value().copy()
@@ -99,10 +99,14 @@ def test_retry_resets_belief_to_primitive_two(skill, forced_step):
     switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RETRY])
     forced_step(switcher, context)
     x = switcher._core(switcher.GetOutputPort("wrench_T").Eval(context))
-    np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context),
-                               skill.hmm.filter_step(np.eye(3)[1], x), atol=1e-12)
+    reset = switcher.GetOutputPort("belief").Eval(context).copy()
+    np.testing.assert_allclose(reset, skill.hmm.filter_step(np.eye(3)[0], x), atol=1e-12)
     assert not np.allclose(filter_state, context.get_discrete_state(0).value())   # filter kept running
     assert belief_before.argmax() == 2
+    forced_step(switcher, context)                               # still RETRY: no second reset
+    x = switcher._core(switcher.GetOutputPort("wrench_T").Eval(context))
+    np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context),
+                               skill.hmm.filter_step(reset, x), atol=1e-12)
 
 
 def test_bad_rates_raise_config_error(skill):

@@ -1,0 +1,84 @@
+"""Which part of the skill runs now: the primitive sequencer, pure Python (no Drake).
+
+The HMM senses the primitive from the wrench, but it cannot start a motion: the lift only
+shows in the wrench once the controller lifts. So the executed primitive advances by two
+kinds of event:
+- 1 -> 2 when the switcher senses contact (the skill re-anchors there);
+- 2 -> 3 when the slide has run its learned duration (the fingers close just before);
+- a supervisor RETRY restarts the end of the approach (a little before the learned
+  contact) and ignores sensed contact until the scoop has backed off.
+Past the end of the learned approach without contact (a stack lower than believed), the
+pose keeps descending slowly, at most `guard_depth`.
+"""
+
+import dataclasses as dc
+import enum
+
+
+class SupervisorMode(enum.IntEnum):
+    RUN = 0
+    RETRY = 1
+    HOLD = 2
+    STOP = 3
+
+
+@dc.dataclass(frozen=True)
+class SequencerRules:
+    # A retry restarts the approach this long before its learned end, s.
+    retry_backoff_s: float = 0.6
+    # After a retry, sensed contact is ignored for this long (the scoop is still backing off), s.
+    retry_lockout_s: float = 0.3
+    # Past the learned approach without contact: descend at this speed, m/s ...
+    guard_speed: float = 0.02
+    # ... at most this far, m.
+    guard_depth: float = 0.04
+    # The fingers close this long before the learned end of the slide, s.
+    close_lead_s: float = 0.5
+
+
+@dc.dataclass(frozen=True)
+class SequencerState:
+    primitive: int = 1       # executed primitive 1, 2, 3
+    elapsed: float = 0.0     # s since it started
+    lockout: float = 0.0     # s left during which sensed contact is ignored
+    last_mode: int = SupervisorMode.RUN
+
+    def as_vector(self):
+        return [float(self.primitive), self.elapsed, self.lockout, float(self.last_mode)]
+
+    @classmethod
+    def from_vector(cls, v):
+        return cls(int(round(v[0])), float(v[1]), float(v[2]), int(round(v[3])))
+
+
+def sequence_step(rules, durations, state, sensed, mode, dt):
+    """Advances the sequencer by dt. durations: the skill's learned primitive durations, s."""
+    mode = SupervisorMode(int(mode))
+    if mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
+        return dc.replace(state, last_mode=mode)
+    if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
+        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0),
+                              rules.retry_lockout_s, mode)
+    elapsed = state.elapsed + dt
+    lockout = max(state.lockout - dt, 0.0)
+    if state.primitive == 1 and sensed >= 2 and lockout == 0.0:
+        return SequencerState(2, 0.0, 0.0, mode)
+    if state.primitive == 2 and elapsed >= durations[1]:
+        return SequencerState(3, 0.0, 0.0, mode)
+    return SequencerState(state.primitive, elapsed, lockout, mode)
+
+
+def guard_descent(rules, durations, state):
+    """Extra descent (m, >= 0) once the approach has run out without contact."""
+    if state.primitive != 1:
+        return 0.0
+    return min(max(state.elapsed - durations[0], 0.0) * rules.guard_speed, rules.guard_depth)
+
+
+def finger_closure(rules, durations, state):
+    """0 open ... 1 closed: closed from `close_lead_s` before the slide's end, and lifting."""
+    if state.primitive == 3:
+        return 1.0
+    if state.primitive == 2 and state.elapsed >= durations[1] - rules.close_lead_s:
+        return 1.0
+    return 0.0
