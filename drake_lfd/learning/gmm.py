@@ -93,23 +93,58 @@ def weighted_moments(X, resp, reg_covar, basis=None):
     return counts / counts.sum(), means, covariances
 
 
+def greedy_kmeans_plus_plus(X, n_clusters, rng):
+    """Initial centers by greedy k-means++ (Arthur & Vassilvitskii; 2 + log k candidates per
+    center, keeping the one that lowers the potential most, as scikit-learn does)."""
+    n_trials = 2 + int(np.log(n_clusters))
+    centers = [X[rng.integers(len(X))]]
+    closest = ((X - centers[0]) ** 2).sum(axis=1)
+    for _ in range(1, n_clusters):
+        candidates = rng.choice(len(X), size=n_trials, p=closest / closest.sum())
+        distances = ((X[None, :, :] - X[candidates][:, None, :]) ** 2).sum(axis=2)
+        potentials = np.minimum(closest, distances).sum(axis=1)
+        best = int(np.argmin(potentials))
+        centers.append(X[candidates[best]])
+        closest = np.minimum(closest, distances[best])
+    return np.array(centers)
+
+
 def _kmeans_responsibilities(X, n_components, rng):
-    """Hard responsibilities from k-means++ (scipy kmeans2, seeded)."""
-    _, labels = kmeans2(X, n_components, minit="++", seed=rng)
+    """Hard responsibilities from k-means (greedy k-means++ seeds, then Lloyd by scipy kmeans2)."""
+    seeds = greedy_kmeans_plus_plus(X, n_components, rng)
+    _, labels = kmeans2(X, seeds, minit="matrix", iter=30)
     resp = np.zeros((len(X), n_components))
     resp[np.arange(len(X)), labels] = 1.0
     return resp
 
 
+def _quadratic_features(X, basis):
+    """Φ = [vec((x-c)(x-c)ᵀ), x-c] (N, D²+D): every component's log-density is then Φ θ_k + const."""
+    center, outer = basis
+    return np.hstack([outer, X - center])
+
+
+def _weighted_log_densities_fast(phi, center, weights, means, covariances):
+    """log w_k + log N(x_n; μ_k, Σ_k) (N, K) as one product Φ Θ; the expansion of the quadratic
+    form on centered data loses a few digits only for extremely tight components."""
+    inverse_chol, log_norm = precision_factors(covariances)
+    precisions = inverse_chol.transpose(0, 2, 1) @ inverse_chol
+    shifted = means - center
+    linear = np.einsum("kij,kj->ki", precisions, shifted)
+    theta = np.hstack([-0.5 * precisions.reshape(len(means), -1), linear]).T
+    constant = np.log(weights) + log_norm - 0.5 * np.einsum("ki,ki->k", shifted, linear)
+    return phi @ theta + constant
+
+
 def _em(X, resp, reg_covar, tol, max_iter):
     basis = scatter_basis(X)
+    phi = _quadratic_features(X, basis)
     trace = []
     previous = -np.inf
     converged = False
     for iteration in range(1, max_iter + 1):
         weights, means, covariances = weighted_moments(X, resp, reg_covar, basis)
-        inverse_chol, log_norm = precision_factors(covariances)
-        weighted = np.log(weights) + log_gaussians(X, means, inverse_chol, log_norm)
+        weighted = _weighted_log_densities_fast(phi, basis[0], weights, means, covariances)
         per_sample = log_sum_exp(weighted, axis=1)
         current = float(per_sample.sum())
         trace.append(current)

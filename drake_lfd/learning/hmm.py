@@ -20,6 +20,7 @@ from drake_lfd.learning.gaussian import log_gaussians, log_sum_exp, precision_fa
 from drake_lfd.learning.gmm import fit_gmm, scatter_basis, weighted_moments
 
 _LOG_FLOOR = -700.0
+_FLOOR = float(np.exp(_LOG_FLOOR))
 
 
 def left_to_right_mask(n_states):
@@ -69,6 +70,8 @@ class GmmHmm:
         # filter_step: z = W x - c for all K·M components at once, scaled by 1/√2.
         self._whiten = inverse_chol.reshape(k * m * d, d) * np.sqrt(0.5)
         self._whiten_offset = np.einsum("kij,kj->ki", inverse_chol, self._flat_means).reshape(-1) * np.sqrt(0.5)
+        self._sum_dims = np.kron(np.eye(k * m), np.ones((d, 1)))        # (K·M·D, K·M): Σ over d
+        self._sum_mixtures = np.kron(np.eye(k), np.ones((m, 1)))        # (K·M, K): Σ over m
 
     # --- emissions -----------------------------------------------------------------------
     def component_log_densities(self, X):
@@ -155,15 +158,14 @@ class GmmHmm:
     def filter_step(self, belief, x):
         """One online forward step: belief p(s_{t-1} | x_..t-1) (K,) or None at t = 0 → p(s_t | x_..t).
 
-        Equal to `filter(X)[t]` when fed the samples one by one.
+        Equal to `filter(X)[t]` when fed the samples one by one (same floor). A dozen small
+        products on precomputed factors; no scipy, no per-call allocation of factors.
         """
         z = self._whiten @ x - self._whiten_offset
-        log_c = self._log_prior - (z * z).reshape(-1, self.dim).sum(axis=1)
-        log_c = log_c.reshape(self.n_states, self.n_mixtures)
-        log_e = log_sum_exp(log_c, axis=1) if self.n_mixtures > 1 else log_c[:, 0]
-        e = np.exp(np.maximum(log_e - log_e.max(), _LOG_FLOOR))
-        predicted = self.startprob if belief is None else belief @ self.transmat
-        a = predicted * e
+        log_c = self._log_prior - (z * z) @ self._sum_dims
+        e = np.exp(log_c - log_c.max()) @ self._sum_mixtures
+        e = np.maximum(e, e.max() * _FLOOR)
+        a = (self.startprob if belief is None else belief @ self.transmat) * e
         return a / a.sum()
 
     # --- training ------------------------------------------------------------------------
