@@ -40,27 +40,28 @@ def references(dataset, config, features):
     mask = training_mask(dataset, config)
     data = primitive_training_data(dataset.time, dataset.pose[mask], dataset.labels[mask],
                                    dataset.primitive_lengths)
-    sweeps = []
+    sweeps, chosen = [], []
     for rows in data:
-        lls = []
+        lls, bics = [], []
         for k in config.candidates:
             model = GaussianMixture(k, covariance_type="full", reg_covar=config.gmm_reg_covar,
                                     tol=config.gmm_tol, max_iter=config.gmm_max_iter, random_state=config.seed)
             model.fit(rows)
             lls.append(model.score(rows) * len(rows))
+            bics.append(model.bic(rows))
         sweeps.append(np.array(lls))
+        chosen.append(config.candidates[int(np.argmin(bics))])
     X = [features(w) for w in dataset.wrench[mask]]
     hmm = GMMHMM(3, config.n_mixtures, covariance_type="full", n_iter=config.hmm_max_iter,
-                 tol=1e-6 * 1e4, init_params="mcw", params="tmcw", random_state=config.seed)
+                 tol=1e-3, init_params="mcw", params="tmcw", random_state=config.seed)
     hmm.startprob_ = np.array([1.0, 0.0, 0.0])
     hmm.transmat_ = np.array([[0.99, 0.01, 0.0], [0.0, 0.99, 0.01], [0.0, 0.0, 1.0]])
     hmm.fit(np.concatenate(X), [len(x) for x in X])
-    return sweeps, hmm, X
+    return sweeps, chosen, hmm, X
 
 
 def main(argv=None):
     from drake_lfd.learning.training import TrainingConfig
-    from drake_lfd.learning.gmm import fit_gmm
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="sweep 3..8 instead of 3..35")
@@ -79,7 +80,7 @@ def main(argv=None):
         hmm, features, pose = ours(dataset, config)
         ours_s = time.perf_counter() - start
         start = time.perf_counter()
-        sweeps, reference_hmm, X = references(dataset, config, features)
+        sweeps, chosen, reference_hmm, X = references(dataset, config, features)
         reference_s = time.perf_counter() - start
     our_sweeps = [c.log_likelihood for c in pose.bic_curves]
     better = sum(int(np.sum(o >= r - 1e-6 * np.abs(r))) for o, r in zip(our_sweeps, sweeps))
@@ -95,24 +96,8 @@ def main(argv=None):
           f"{sum(map(np.sum, sweeps)):.1f} | ours >= ref for {better}/{total} K |")
     print(f"| HMM train log-lik | {our_hmm_ll:.1f} | {reference_hmm_ll:.1f} | "
           f"diff {our_hmm_ll - reference_hmm_ll:+.1f} |")
-    print(f"| chosen K per primitive | {[g.n_components for g in pose.primitive_gmms]} | "
-          f"{[int(config.candidates[np.argmin(-2 * r + _params(config.candidates, 7) * np.log(len(d)))]) for r, d in zip(sweeps, _rows(dataset, config))]} | |")
-    del fit_gmm
+    print(f"| chosen K per primitive | {[g.n_components for g in pose.primitive_gmms]} | {chosen} | |")
     return 0
-
-
-def _params(candidates, dim):
-    k = np.asarray(candidates)
-    return (k - 1) + k * dim + k * dim * (dim + 1) // 2
-
-
-def _rows(dataset, config):
-    from drake_lfd.learning.pose_model import primitive_training_data
-    from drake_lfd.learning.training import training_mask
-
-    mask = training_mask(dataset, config)
-    return primitive_training_data(dataset.time, dataset.pose[mask], dataset.labels[mask],
-                                   dataset.primitive_lengths)
 
 
 if __name__ == "__main__":

@@ -44,3 +44,12 @@ def log_sum_exp(values, axis=-1):
     peak = np.where(np.isfinite(peak), peak, 0.0)
     summed = np.log(np.sum(np.exp(values - peak), axis=axis))
     return summed + np.squeeze(peak, axis=axis)
+
+
+def exp_normal(log_values):
+    """exp(log_values) with results below e^-230 (1e-100) set to exactly 0. Such weights carry
+    no probability mass, but their products with small data values underflow to subnormal
+    floats, which make the following matrix products many times slower."""
+    values = np.exp(log_values)
+    values[log_values < -230.0] = 0.0
+    return values

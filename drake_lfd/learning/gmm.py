@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.cluster.vq import kmeans2
 
-from drake_lfd.learning.gaussian import log_gaussians, log_sum_exp, precision_factors
+from drake_lfd.learning.gaussian import exp_normal, log_gaussians, log_sum_exp, precision_factors
 
 
 @dataclass(frozen=True)
@@ -148,7 +148,7 @@ def _em(X, resp, reg_covar, tol, max_iter):
         per_sample = log_sum_exp(weighted, axis=1)
         current = float(per_sample.sum())
         trace.append(current)
-        resp = np.exp(weighted - per_sample[:, None])
+        resp = exp_normal(weighted - per_sample[:, None])
         if abs(current - previous) <= tol * abs(current):
             converged = True
             break

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drake_lfd.learning.gaussian import log_gaussians, log_sum_exp, precision_factors
+from drake_lfd.learning.gaussian import exp_normal, log_gaussians, log_sum_exp, precision_factors
 from drake_lfd.learning.gmm import fit_gmm, scatter_basis, weighted_moments
 
 _LOG_FLOOR = -700.0
@@ -231,7 +231,7 @@ class GmmHmm:
             total += float(np.log(scale).sum() + peak.sum())
             gamma = alpha * beta
             gamma /= gamma.sum(axis=2, keepdims=True)
-            within = np.exp(log_c - log_e[:, :, None])
+            within = exp_normal(log_c - log_e[:, :, None])
             resps.append(gamma.reshape(-1, self.n_states)[:, :, None] * within)
             weighted_next = e[:, 1:] * beta[:, 1:] / scale[:, 1:, None]
             xi += np.einsum("nti,ntj->ij", alpha[:, :-1], weighted_next) * self.transmat

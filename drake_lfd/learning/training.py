@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drake_lfd.learning.blas_threads import single_blas_thread
 from drake_lfd.learning.features import ForceFeatures, feature_indices
 from drake_lfd.learning.hmm import GmmHmm, fit_best_single_demo
 from drake_lfd.learning.pose_model import fit_pose_model, primitive_training_data
@@ -57,17 +58,18 @@ def train_switcher(dataset, mask, config):
     states = [np.asarray(l, dtype=int) - 1 for l in dataset.labels[mask]]
     options = dict(reg_covar=config.hmm_reg_covar, tol=config.hmm_tol, max_iter=config.hmm_max_iter,
                    seed=config.seed)
-    if config.hmm_variant == "joint":
-        return GmmHmm.fit(sequences, states, config.n_mixtures, **options), features
-    if config.hmm_variant == "best-single-demo":
-        return fit_best_single_demo(sequences, states, config.n_mixtures, **options), features
-    raise ValueError(f"hmm_variant must be one of {HMM_VARIANTS}, got {config.hmm_variant!r}")
+    fit = {"joint": GmmHmm.fit, "best-single-demo": fit_best_single_demo}.get(config.hmm_variant)
+    if fit is None:
+        raise ValueError(f"hmm_variant must be one of {HMM_VARIANTS}, got {config.hmm_variant!r}")
+    with single_blas_thread():
+        return fit(sequences, states, config.n_mixtures, **options), features
 
 
 def train_pose(dataset, mask, config, progress=None):
     """PoseModel (per-primitive GMMs, merged GMM, BIC curves) from the masked demos."""
     data = primitive_training_data(dataset.time, dataset.pose[mask], dataset.labels[mask],
                                    dataset.primitive_lengths)
-    return fit_pose_model(data, config.components, candidates=config.candidates, progress=progress,
-                          reg_covar=config.gmm_reg_covar, tol=config.gmm_tol,
-                          max_iter=config.gmm_max_iter, n_init=config.gmm_n_init, seed=config.seed)
+    with single_blas_thread():
+        return fit_pose_model(data, config.components, candidates=config.candidates, progress=progress,
+                              reg_covar=config.gmm_reg_covar, tol=config.gmm_tol,
+                              max_iter=config.gmm_max_iter, n_init=config.gmm_n_init, seed=config.seed)
