@@ -14,6 +14,8 @@ pose keeps descending slowly, at most `guard_depth`.
 import dataclasses as dc
 import enum
 
+from drake_lfd.profiles import minimum_jerk
+
 
 class SupervisorMode(enum.IntEnum):
     RUN = 0
@@ -34,6 +36,9 @@ class SequencerRules:
     guard_depth: float = 0.04
     # The fingers close this long before the learned end of the slide, s.
     close_lead_s: float = 0.5
+    # Contact counts once the switcher has sensed it for this long, s (a debounce: one
+    # spurious step of the HMM does not start the slide).
+    contact_confirm_s: float = 0.03
 
 
 @dc.dataclass(frozen=True)
@@ -42,13 +47,14 @@ class SequencerState:
     elapsed: float = 0.0     # s since it started
     lockout: float = 0.0     # s left during which sensed contact is ignored
     last_mode: int = SupervisorMode.RUN
+    contact_for: float = 0.0  # s the switcher has sensed contact without a break
 
     def as_vector(self):
-        return [float(self.primitive), self.elapsed, self.lockout, float(self.last_mode)]
+        return [float(self.primitive), self.elapsed, self.lockout, float(self.last_mode), self.contact_for]
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(round(v[0])), float(v[1]), float(v[2]), int(round(v[3])))
+        return cls(int(round(v[0])), float(v[1]), float(v[2]), int(round(v[3])), float(v[4]))
 
 
 def sequence_step(rules, durations, state, sensed, mode, dt):
@@ -61,11 +67,25 @@ def sequence_step(rules, durations, state, sensed, mode, dt):
                               rules.retry_lockout_s, mode)
     elapsed = state.elapsed + dt
     lockout = max(state.lockout - dt, 0.0)
-    if state.primitive == 1 and sensed >= 2 and lockout == 0.0:
+    in_contact = sensed >= 2 and lockout == 0.0
+    contact_for = state.contact_for + dt if in_contact else 0.0
+    if state.primitive == 1 and in_contact and contact_for >= rules.contact_confirm_s - 1e-9:
         return SequencerState(2, 0.0, 0.0, mode)
     if state.primitive == 2 and elapsed >= durations[1]:
         return SequencerState(3, 0.0, 0.0, mode)
-    return SequencerState(state.primitive, elapsed, lockout, mode)
+    return SequencerState(state.primitive, elapsed, lockout, mode, contact_for)
+
+
+def start_blend_weight(state, blend_from, durations):
+    """Weight (1 -> 0, minimum jerk) of the offset between the measured pose at the approach's
+    (re)start and the skill's pose there: the motion starts where the robot is and meets the
+    learned approach by its end. blend_from: the approach's elapsed time at the (re)start."""
+    if state.primitive != 1:
+        return 0.0
+    span = durations[0] - blend_from
+    if span <= 0.0:
+        return 0.0
+    return 1.0 - minimum_jerk((state.elapsed - blend_from) / span)
 
 
 def guard_descent(rules, durations, state):

@@ -5,7 +5,7 @@ import pytest
 from drake_lfd.skill_execution import (SequencerRules, SequencerState, SupervisorMode,
                                        finger_closure, guard_descent, sequence_step)
 
-RULES = SequencerRules()
+RULES = SequencerRules(contact_confirm_s=0.0)
 DURATIONS = [1.7, 1.8, 1.8]
 DT = 0.01
 
@@ -53,3 +53,14 @@ def test_guard_descent_and_finger_closure():
     assert finger_closure(RULES, DURATIONS, SequencerState(2, 1.35)) == 1.0
     assert finger_closure(RULES, DURATIONS, SequencerState(3, 0.0)) == 1.0
     assert finger_closure(RULES, DURATIONS, SequencerState(1, 5.0)) == 0.0
+
+
+def test_one_spurious_contact_step_does_not_start_the_slide():
+    rules = SequencerRules(contact_confirm_s=0.03)
+    state = SequencerState()
+    for sensed in (2, 1, 2, 2, 1):
+        state = sequence_step(rules, DURATIONS, state, sensed, SupervisorMode.RUN, DT)
+    assert state.primitive == 1
+    for _ in range(3):
+        state = sequence_step(rules, DURATIONS, state, 2, SupervisorMode.RUN, DT)
+    assert state.primitive == 2

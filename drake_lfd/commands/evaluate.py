@@ -17,7 +17,7 @@ _SWITCHER_COLUMNS = [("force_components", "Force Components"), ("gaussians", "Ga
 
 def _pose_columns(orientation):
     return [("position_mse", "Position MSE"), ("position_rmse", "Position RMSE"),
-            ("position_variance", "Position Variance"), (f"orientation_mse", f"{orientation} MSE"),
+            ("position_variance", "Position Variance"), ("orientation_mse", f"{orientation} MSE"),
             ("orientation_rmse", f"{orientation} RMSE"), ("orientation_variance", f"{orientation} Variance"),
             ("position_rmse_mm", "Position RMSE (mm)"), ("orientation_rmse_deg", f"{orientation} RMSE (deg)")]
 
@@ -84,17 +84,19 @@ def run(args):
                        ("integrated_metrics", integrated)):
         write_csv(out / f"{name}.csv", rows)
     figures = _plots(out, skill, dataset, runs)
-    _write_report(out / "report.md", skill, dataset, switcher, regression, integrated, (naive, merged), figures)
+    title = f"Evaluation of {Path(args.skill).name} on {Path(args.dataset).name}"
+    _write_report(out / "report.md", title, skill, dataset, switcher, regression, integrated, (naive, merged),
+                  figures)
     print(f"wrote {out / 'report.md'} ({len(figures)} figures, 3 CSV tables)")
     return 0
 
 
-def _write_report(path, skill, dataset, switcher, regression, integrated, jumps, figures):
+def _write_report(path, title, skill, dataset, switcher, regression, integrated, jumps, figures):
     from drake_lfd.io.atomic import atomic_path
 
     orientation = "Euler" if skill.preprocessing.get("orientation_representation") == "euler" else "Rotvec"
     pose_columns = _pose_columns(orientation)
-    parts = [f"# Evaluation of {path.parent.name}",
+    parts = [f"# {title}",
              f"Skill: HMM {skill.hmm.n_states} states x {skill.hmm.n_mixtures} mixtures over "
              f"{', '.join(skill.features.names)}; pose GMM components per primitive "
              f"{', '.join(map(str, skill.primitive_components))}. Demos: "

@@ -11,10 +11,7 @@ import bisect
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-
-def minimum_jerk(tau):
-    tau = min(max(tau, 0.0), 1.0)
-    return tau ** 3 * (10.0 + tau * (-15.0 + 6.0 * tau))
+from drake_lfd.profiles import minimum_jerk
 
 
 class KeyframeTrajectory:

@@ -13,7 +13,7 @@ import dataclasses as dc
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from drake_lfd.demos.keyframes import minimum_jerk
+from drake_lfd.profiles import minimum_jerk
 from drake_lfd.station.objects import OBJECT_SPECS
 
 

@@ -38,14 +38,45 @@ class GmrRegressor:
         with np.errstate(divide="ignore"):
             self._log_prior = np.log(gmm.weights) + log_norm
         self._flat_cov = self.conditional_covariances.reshape(n_components, n_out * n_out)
-        # One query: v = [z/√2; rows g_k = (1, m_k, vec C_k)] = affine x + offset.
+        # One query with d_in > 1: v = [z/√2; rows g_k = (1, m_k, vec C_k)] = affine x + offset.
         self._n_whitened = n_components * n_in
         row_maps = np.zeros((n_components, 1 + n_out + n_out * n_out, n_in))
         row_maps[:, 1:1 + n_out] = self.regression
         row_offsets = np.concatenate([np.ones((n_components, 1)), self.offsets, self._flat_cov], axis=1)
         self._affine = np.vstack([self._whiten * np.sqrt(0.5), row_maps.reshape(-1, n_in)])
         self._affine_offset = np.concatenate([-self._whiten_offset * np.sqrt(0.5), row_offsets.reshape(-1)])
-        self._affine_column = self._affine[:, 0].copy()
+        if n_in == 1:
+            self._prepare_scalar_queries()
+
+    def _prepare_scalar_queries(self):
+        """For d_in == 1 both log h_k(x) and g_k(x) = [1, m_k, vec(C_k + m_k m_kᵀ)] are
+        quadratics in x: precompute their coefficients for p = [x², x, 1]."""
+        n_components, n_out = self.offsets.shape
+        w = self._whiten[:, 0] * np.sqrt(0.5)
+        c = self._whiten_offset * np.sqrt(0.5)
+        self._log_h_coefficients = np.column_stack([-w * w, 2 * w * c, self._log_prior - c * c])
+        a, b = self.regression[:, :, 0], self.offsets
+        outer = lambda u, v: (u[:, :, None] * v[:, None, :]).reshape(n_components, -1)
+        zeros = np.zeros((n_components, 1))
+        g2 = np.hstack([zeros, np.zeros_like(a), outer(a, a)])
+        g1 = np.hstack([zeros, a, outer(a, b) + outer(b, a)])
+        g0 = np.hstack([np.ones((n_components, 1)), b, self._flat_cov + outer(b, b)])
+        self._row_coefficients = np.hstack([g2, g1, g0])             # (K, 3·F): Σ_k h_k [G2 G1 G0]
+
+    def _predict_scalar(self, x):
+        """One query with d_in == 1: a 3-vector, two matrix-vector products, no einsum."""
+        p = np.array((x * x, x, 1.0))
+        log_h = self._log_h_coefficients @ p
+        h = np.exp(log_h)
+        first = p @ (h @ self._row_coefficients).reshape(3, -1)
+        if not first[0] > 1e-250:                   # far from every component: rescale h
+            h = np.exp(log_h - log_h.max())
+            first = p @ (h @ self._row_coefficients).reshape(3, -1)
+        first /= first[0]
+        n_out = self.n_out
+        mean = first[1:1 + n_out]
+        cov = first[1 + n_out:].reshape(n_out, n_out) - mean[:, None] * mean
+        return mean, cov
 
     def responsibilities(self, x_in):
         """h_k(x) = p(k | x) for queries x_in (Q, di) → (Q, K)."""
@@ -68,19 +99,11 @@ class GmrRegressor:
         return means + self.offsets                                          # (Q, K, do)
 
     def _predict_one(self, x):
-        """The single-query path of predict(), in a handful of small products.
-
-        One affine map gives z_k/√2 and the rows g_k = [1, m_k(x), vec C_k]; h·g then holds
-        Σh, Σh m and Σh vec C at once (BLAS matvec is slow for one input, so di == 1 scales).
-        """
-        if self.n_in == 1:
-            v = self._affine_column * x[0] + self._affine_offset
-            z = v[:self._n_whitened]
-            squared = z * z
-        else:
-            v = self._affine @ x + self._affine_offset
-            z = v[:self._n_whitened]
-            squared = (z * z).reshape(-1, self.n_in).sum(axis=1)
+        """One query with d_in > 1: one affine map gives z_k/√2 and the rows
+        g_k = [1, m_k(x), vec C_k]; h·g then holds Σh, Σh m and Σh vec C at once."""
+        v = self._affine @ x + self._affine_offset
+        z = v[:self._n_whitened]
+        squared = (z * z).reshape(-1, self.n_in).sum(axis=1)
         h = np.exp(self._log_prior - squared)
         rows = v[self._n_whitened:].reshape(len(h), -1)
         first = h @ rows
@@ -97,9 +120,11 @@ class GmrRegressor:
 
     def predict(self, x_in):
         """Conditional mean and covariance: one query → ((do,), (do, do)); Q → ((Q, do), (Q, do, do))."""
+        if self.n_in == 1 and isinstance(x_in, (float, int)):
+            return self._predict_scalar(float(x_in))
         queries, single = self._queries(x_in)
         if single:
-            return self._predict_one(queries[0])
+            return self._predict_scalar(queries[0, 0]) if self.n_in == 1 else self._predict_one(queries[0])
         h = self.responsibilities(queries)                                  # (Q, K)
         component_means = self._component_means(queries)
         mean = np.einsum("qk,qko->qo", h, component_means)

@@ -3,13 +3,15 @@
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.common.value import AbstractValue
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
+from scipy.spatial.transform import Rotation
 from pydrake.systems.framework import BasicVector, LeafSystem
 
+from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
 from drake_lfd.preprocess.normalize import denormalize
 from drake_lfd.preprocess.relativize import absolute_pose
 from drake_lfd.skill_execution import (SequencerRules, SequencerState, SupervisorMode, finger_closure,
-                                       guard_descent, sequence_step)
+                                       guard_descent, sequence_step, start_blend_weight)
 
 
 def _pose_vector(X):
@@ -27,7 +29,9 @@ class GmrPoseSource(LeafSystem):
     reference sample once it has run its duration; past the approach without contact the
     pose keeps descending slowly (guard). Anchor: the skill's poses are relative to the
     contact tool frame Tc (position offsets along W's axes, orientation of R_TcT, with W =
-    the base frame B the demos were recorded in); until contact the anchor is
+    the base frame B the demos were recorded in). The approach starts where the robot is:
+    the offset between the measured pose and the skill's at the (re)start of the approach
+    fades out (minimum jerk) by the approach's learned end. Until contact the anchor is
     X_WTc_nominal, and when primitive 2 starts it becomes X_WT_measured, once (retries keep
     it). supervisor_mode HOLD or STOP freezes the phase; STOP adds `retreat_W` (m, in W).
 
@@ -47,9 +51,13 @@ class GmrPoseSource(LeafSystem):
     """
 
     def __init__(self, skill, X_WTc_nominal, period=None, retreat_W=(0.0, 0.0, 0.05),
-                 rules=SequencerRules()):
+                 rules=SequencerRules(), trajectory_cutoff_hz=DEFAULT_CUTOFF_HZ):
         super().__init__()
         self._skill = skill
+        # The GMR mean, low-passed (learning/trajectory.py); None = the exact GMR per query.
+        self._trajectory = (skill.pose_regressor.predict if trajectory_cutoff_hz is None else
+                            smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1],
+                                                trajectory_cutoff_hz))
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
         self._durations = np.asarray(skill.primitive_durations, dtype=float)
@@ -61,13 +69,18 @@ class GmrPoseSource(LeafSystem):
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
         self._sequence = self.DeclareDiscreteState(SequencerState().as_vector())
-        self._flags = self.DeclareDiscreteState(2)
+        # [anchored, stopped, time of the last update].
+        self._flags = self.DeclareDiscreteState(3)
+        # Start blend: [started, elapsed at the (re)start, p offset (3), rotation vector (3)].
+        self._blend = self.DeclareDiscreteState(8)
         self._anchor = self.DeclareDiscreteState(_pose_vector(X_WTc_nominal))
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
-        state = {self.discrete_state_ticket(i) for i in (self._sequence, self._flags, self._anchor)}
+        state = {self.discrete_state_ticket(i) for i in (self._sequence, self._flags, self._anchor,
+                                                         self._blend)}
+        moving = state | {self.time_ticket()}
         self.DeclareAbstractOutputPort("X_WT_desired", lambda: AbstractValue.Make(RigidTransform()),
-                                       self._calc_pose, prerequisites_of_calc=state)
+                                       self._calc_pose, prerequisites_of_calc=moving)
         self.DeclareVectorOutputPort("pose_covariance", 36, self._calc_covariance,
                                      prerequisites_of_calc=state)
         self.DeclareVectorOutputPort("primitive_executed", 1,
@@ -81,7 +94,7 @@ class GmrPoseSource(LeafSystem):
 
     def _update(self, context, discrete_state):
         before = self._state(context)
-        anchored, stopped = context.get_discrete_state(self._flags).value()
+        anchored, stopped, _ = context.get_discrete_state(self._flags).value()
         mode = int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN
         sensed = int(round(self._primitive.Eval(context)[0]))
         if stopped:  # STOP is final, whatever the mode says afterwards
@@ -91,22 +104,58 @@ class GmrPoseSource(LeafSystem):
             discrete_state.set_value(self._anchor, _pose_vector(self._X_WT.Eval(context)))
             anchored = 1.0
         stopped = stopped or mode == SupervisorMode.STOP
+        started = context.get_discrete_state(self._blend).GetAtIndex(0)
+        if self._X_WT.HasValue(context) and (not started or (after.primitive == 1 and before.primitive != 1)):
+            discrete_state.set_value(self._blend, self._start_offset(context, after))
         discrete_state.set_value(self._sequence, after.as_vector())
-        discrete_state.set_value(self._flags, [anchored, float(stopped)])
+        discrete_state.set_value(self._flags, [anchored, float(stopped), context.get_time()])
+
+    def set_start_pose(self, context, X_WT):
+        """Starts the approach from the robot's pose X_WT (call before the first step, like
+        the diff IK's SetPositions): the motion begins where the robot is."""
+        context.SetDiscreteState(self._blend, self._start_offset(context, self._state(context), X_WT))
+
+    def _start_offset(self, context, state, X_WT=None):
+        """The measured pose minus the skill's pose at the (re)start of the approach."""
+        X_WT_skill = self._skill_pose(context, state)
+        X_WT = self._X_WT.Eval(context) if X_WT is None else X_WT
+        dp = X_WT.translation() - X_WT_skill.translation()
+        rotvec = Rotation.from_matrix(X_WT.rotation().matrix() @ X_WT_skill.rotation().matrix().T).as_rotvec()
+        return np.concatenate([[1.0, state.elapsed], dp, rotvec])
+
+    def _skill_pose(self, context, state):
+        t = self._skill.merged_time(state.primitive - 1, state.elapsed)
+        pose = denormalize(self._trajectory(t)[0], self._scales)
+        p_WT, quat_WT = absolute_pose(pose, context.get_discrete_state(self._anchor).value(), self._representation)
+        return RigidTransform(Quaternion(quat_WT[0]), p_WT[0])
 
     def _regression(self, context):
         state = self._state(context)
         t = self._skill.merged_time(state.primitive - 1, state.elapsed)
-        mean, cov = self._skill.pose_regressor.predict(t)
+        mean, cov = self._trajectory(t)
         return denormalize(mean, self._scales), cov * np.outer(self._scales, self._scales), state
 
+    def _running_state(self, context):
+        """The sequencer's state, its phase advanced to the context's time (the desired pose
+        moves continuously between the updates, not in steps of `period`)."""
+        state = self._state(context)
+        _, stopped, updated_at = context.get_discrete_state(self._flags).value()
+        if stopped or state.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
+            return state
+        since = min(max(context.get_time() - updated_at, 0.0), self.period)
+        return SequencerState(state.primitive, state.elapsed + since, state.lockout, state.last_mode,
+                              state.contact_for)
+
     def _calc_pose(self, context, output):
-        pose, _, state = self._regression(context)
-        p_WT, quat_WT = absolute_pose(pose, context.get_discrete_state(self._anchor).value(), self._representation)
-        p = p_WT[0] - [0.0, 0.0, guard_descent(self.rules, self._durations, state)]
+        blend = context.get_discrete_state(self._blend).value()
+        state = self._running_state(context)
+        X_WT = self._skill_pose(context, state)
+        w = start_blend_weight(state, blend[1], self._durations) if blend[0] else 0.0
+        R = Rotation.from_rotvec(w * blend[5:8]).as_matrix() @ X_WT.rotation().matrix()
+        p = X_WT.translation() + w * blend[2:5] - [0.0, 0.0, guard_descent(self.rules, self._durations, state)]
         if context.get_discrete_state(self._flags).GetAtIndex(1):
             p = p + self._retreat_W
-        output.set_value(RigidTransform(Quaternion(quat_WT[0]), p))
+        output.set_value(RigidTransform(RotationMatrix(R), p))
 
     def _calc_covariance(self, context, output: BasicVector):
         output.SetFromVector(self._regression(context)[1].reshape(-1))

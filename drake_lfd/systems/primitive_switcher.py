@@ -20,7 +20,9 @@ class PrimitiveSwitcher(LeafSystem):
     one forward step. `period` defaults to the skill's sample period (its transition matrix
     is per sample of that rate); filter_rate_hz to the wrench rate the skill's low-pass was
     designed at. When `supervisor_mode` turns to RETRY, the belief is reset to primitive 1
-    (the scoop backs off and must find contact again) before the next step.
+    (the scoop backs off and must find contact again) before the next step. For the first
+    `settle_s` seconds nothing is read: before its first sample a sensor driver (and the
+    simulated plant, before its first step) reports zeros.
 
     Input ports:
       ft_sensor.wrench (6): F_S_S [Fx Fy Fz Tx Ty Tz] in S, N and N*m.
@@ -34,13 +36,15 @@ class PrimitiveSwitcher(LeafSystem):
     updates run one tick (for tests and stepping by hand).
     """
 
-    def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True):
+    def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True, settle_s=0.02):
         super().__init__()
+        self.settle_s = float(settle_s)
         self._hmm = skill.hmm
         self.period = float(skill.sample_period if period is None else period)
         rate = float(skill.preprocessing["sample_rate_hz"] if filter_rate_hz is None else filter_rate_hz)
         ticks = round(self.period * rate)
-        if ticks < 1 or abs(ticks - self.period * rate) > 1e-6 * ticks:
+        # Recorded stamps (epoch seconds) carry ~0.2 us of jitter: 1 % of a tick is "whole".
+        if ticks < 1 or abs(ticks - self.period * rate) > 0.01:
             raise ConfigError(f"PrimitiveSwitcher: period {self.period} s must be a whole number of filter "
                               f"ticks at {rate} Hz")
         self.ticks_per_step = int(ticks)
@@ -63,6 +67,8 @@ class PrimitiveSwitcher(LeafSystem):
         self.DeclareStateOutputPort("wrench_T", self._filtered)
 
     def _update(self, context, discrete_state):
+        if context.get_time() < self.settle_s:
+            return  # no valid wrench yet: the sensor (or its driver) is still starting up
         tick, last_mode = context.get_discrete_state(self._tick).value()
         tick = int(tick)
         R_WS = self._X_WT.Eval(context).rotation().matrix() @ self._R_TS

@@ -8,7 +8,7 @@ from gmr import GMM
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
-from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.skill_execution import SequencerRules, SupervisorMode
 
 SCALES = np.repeat([0.25, 0.8], 3)        # the synthetic skill's position, orientation scales
 X_WTc_NOMINAL = RigidTransform(RollPitchYaw(0.0, 0.15, 0.0), [0.55, 0.0, 0.20])
@@ -37,7 +37,9 @@ def assert_same_pose(X, Y):
 
 @pytest.fixture
 def source(skill):
-    system = GmrPoseSource(skill, X_WTc_NOMINAL)
+    # The exact GMR, and contact counted at the first sensed step (no debounce).
+    system = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None,
+                           rules=SequencerRules(contact_confirm_s=0.0))
     context = system.CreateDefaultContext()
     return system, context
 
@@ -60,13 +62,13 @@ def executed(system, context):
 def test_pose_follows_gmr_and_reanchors_at_contact(skill, source, forced_step):
     system, context = source
     dt = skill.sample_period
-    system.GetInputPort("X_WT_measured").FixValue(context, X_WTc_MEASURED)
     run(system, context, forced_step, 1, 10)                 # 10 steps into the approach
     assert_same_pose(desired(system, context), expected_pose(skill, 10 * dt, X_WTc_NOMINAL))
     mean, cov = reference(skill, 10 * dt)
     np.testing.assert_allclose(system.GetOutputPort("pose_covariance").Eval(context).reshape(6, 6),
                                cov * np.outer(SCALES, SCALES), rtol=1e-7, atol=1e-12)
 
+    system.GetInputPort("X_WT_measured").FixValue(context, X_WTc_MEASURED)
     run(system, context, forced_step, 2, 6)                  # contact sensed: entry + 5 steps
     assert executed(system, context) == 2
     t2 = skill.time[skill.primitive_lengths[0]] + 5 * dt
@@ -125,3 +127,23 @@ def test_hold_freezes_and_stop_retreats(skill, source, forced_step):
     X = desired(system, context)
     np.testing.assert_allclose(X.translation(), held.translation() + [0.0, 0.0, 0.05], atol=1e-12)
     np.testing.assert_allclose(X.rotation().matrix(), held.rotation().matrix(), atol=1e-12)
+
+
+def test_the_approach_starts_where_the_robot_is_and_meets_the_skill(skill, forced_step):
+    system = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None)
+    context = system.CreateDefaultContext()
+    X_start = RigidTransform(RollPitchYaw(0.0, 0.3, 0.1), [0.40, 0.05, 0.45])
+    system.set_start_pose(context, X_start)
+    assert_same_pose(desired(system, context), X_start)
+    run(system, context, forced_step, 1, skill.primitive_lengths[0])
+    end = expected_pose(skill, skill.time[skill.primitive_lengths[0] - 1], X_WTc_NOMINAL)
+    assert_same_pose(desired(system, context), end)
+
+
+def test_smoothed_trajectory_stays_close_to_the_gmr(skill):
+    smooth = GmrPoseSource(skill, X_WTc_NOMINAL)
+    exact = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None)
+    for t in np.linspace(skill.time[0], skill.time[-1], 25):
+        a = smooth._trajectory(t)[0] * SCALES
+        b = np.atleast_2d(exact._trajectory(t)[0])[0] * SCALES
+        np.testing.assert_allclose(a[:3], b[:3], atol=0.01)       # within 1 cm of the GMR mean

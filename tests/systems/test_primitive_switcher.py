@@ -37,7 +37,7 @@ def tool_pose(k):
 
 
 def make(skill, **kwargs):
-    switcher = PrimitiveSwitcher(skill, **kwargs)
+    switcher = PrimitiveSwitcher(skill, **{"settle_s": 0.0, **kwargs})
     return switcher, switcher.CreateDefaultContext()
 
 
@@ -122,3 +122,16 @@ def test_separate_force_and_torque_scales_are_used(skill):
     broken = dataclasses.replace(skill, preprocessing=dict(skill.preprocessing, wrench_scale=0.0))
     with pytest.raises(ConfigError, match="wrench_scale"):
         PrimitiveSwitcher(broken)
+
+
+def test_nothing_is_read_while_the_sensor_settles(skill, forced_step):
+    switcher = PrimitiveSwitcher(skill, settle_s=0.05)
+    context = switcher.CreateDefaultContext()
+    X_WT = tool_pose(0)
+    switcher.GetInputPort("X_WT_measured").FixValue(context, X_WT)
+    switcher.GetInputPort("ft_sensor.wrench").FixValue(context, np.zeros(6))   # a driver's zeros
+    before = [context.get_discrete_state(i).value().copy() for i in range(context.num_discrete_state_groups())]
+    forced_step(switcher, context)
+    after = [context.get_discrete_state(i).value() for i in range(context.num_discrete_state_groups())]
+    for b, a in zip(before, after):
+        np.testing.assert_array_equal(a, b)

@@ -1,0 +1,120 @@
+"""The learned controller as a Drake diagram, and its wiring to a station (sim or hardware).
+
+`build_controller(skill, X_WTc_nominal, q_initial)` returns a Diagram:
+
+Input ports:
+  panda.state_estimated (14): the station's arm state [q, v].
+  ft_sensor.wrench (6): the station's F/T reading in the sensor frame S.
+Output ports:
+  panda.position (7): joint position command (diff IK, within the Panda's limits).
+  gripper.command (1): finger closure, 0 open ... 1 closed.
+  primitive (1): the executed primitive 1 approach, 2 contact + sliding, 3 lifting.
+  primitive_sensed (1): the HMM switcher's primitive (argmax of its belief).
+  belief (K): the switcher's belief.
+  X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
+  supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
+Inside: ToolPoseFromState (FK on the controller's own robot model) -> PrimitiveSwitcher ->
+GmrPoseSource (sequencer, anchoring, finger closure) -> DifferentialInverseKinematicsIntegrator;
+the Supervisor watches the wrench and the executed primitive. The controller reads only the
+contract's sensor ports: it never sees the simulator's ground truth.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import SharedPointerSystem
+
+from drake_lfd.skill_execution import SequencerRules
+from drake_lfd.station.robot_model import TOOL_FRAME, make_controller_plant
+from drake_lfd.systems.diff_ik import make_diff_ik
+from drake_lfd.systems.gmr_pose_source import GmrPoseSource
+from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
+from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
+from drake_lfd.systems.tool_pose import ToolPoseFromState
+
+CONTROLLER_INPUTS = ("panda.state_estimated", "ft_sensor.wrench")
+CONTROLLER_COMMANDS = ("panda.position", "gripper.command")
+
+
+@dc.dataclass(frozen=True)
+class ControllerOptions:
+    # Diff IK integration step, s (the Panda's 1 kHz interface).
+    time_step: float = 0.001
+    supervisor: SupervisorRules = SupervisorRules()
+    sequencer: SequencerRules = SequencerRules()
+
+
+def nominal_contact_pose(skill, X_WK_believed):
+    """Where the skill expects contact, for a stack believed at X_WK_believed: the demos'
+    mean contact pose relative to the stack they were recorded with, moved with the stack."""
+    p = np.asarray(skill.preprocessing["contact_pose_K"], dtype=float)
+    from pydrake.common.eigen_geometry import Quaternion
+    from pydrake.math import RotationMatrix
+    X_KTc = RigidTransform(RotationMatrix(Quaternion(p[3:] / np.linalg.norm(p[3:]))), p[:3])
+    return X_WK_believed @ X_KTc
+
+
+def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions()):
+    """The controller Diagram (see the module doc). Before the first step, set its diff IK
+    to the robot's measured q with `initialize_controller`."""
+    builder = DiagramBuilder()
+    robot_model = make_controller_plant()
+    SharedPointerSystem.AddToBuilder(builder, robot_model)
+    tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
+    switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill))
+    pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
+        skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer))
+    supervisor = builder.AddNamedSystem("supervisor", Supervisor(options.supervisor, period=switcher.period))
+    diff_ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, options.time_step, q_initial))
+
+    builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
+    builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
+    builder.ExportInput(switcher.GetInputPort("ft_sensor.wrench"), "ft_sensor.wrench")
+    builder.ConnectInput("ft_sensor.wrench", supervisor.GetInputPort("ft_sensor.wrench"))
+
+    X_WT = tool_pose.get_output_port()
+    builder.Connect(X_WT, switcher.GetInputPort("X_WT_measured"))
+    builder.Connect(X_WT, pose_source.GetInputPort("X_WT_measured"))
+    builder.Connect(switcher.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
+    builder.Connect(switcher.GetOutputPort("wrench_T"), supervisor.GetInputPort("wrench_T"))
+    builder.Connect(pose_source.GetOutputPort("primitive_executed"), supervisor.GetInputPort("primitive"))
+    mode = supervisor.GetOutputPort("mode")
+    builder.Connect(mode, switcher.GetInputPort("supervisor_mode"))
+    builder.Connect(mode, pose_source.GetInputPort("supervisor_mode"))
+    builder.Connect(pose_source.GetOutputPort("X_WT_desired"), diff_ik.GetInputPort("X_AE_desired"))
+
+    builder.ExportOutput(diff_ik.GetOutputPort("joint_positions"), "panda.position")
+    builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
+    builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
+    builder.ExportOutput(switcher.GetOutputPort("primitive"), "primitive_sensed")
+    builder.ExportOutput(switcher.GetOutputPort("belief"), "belief")
+    builder.ExportOutput(pose_source.GetOutputPort("X_WT_desired"), "X_WT_desired")
+    builder.ExportOutput(mode, "supervisor.mode")
+    diagram = builder.Build()
+    diagram.set_name("lfd_controller")
+    return diagram
+
+
+def initialize_controller(controller, root_context, q_measured):
+    """Starts the controller from the measured joint positions (call before simulating): the
+    diff IK integrates from them and the skill's motion starts at the tool pose they give."""
+    diff_ik = controller.GetSubsystemByName("diff_ik")
+    diff_ik.SetPositions(diff_ik.GetMyMutableContextFromRoot(root_context), np.asarray(q_measured))
+    robot_model = controller.GetSubsystemByName("tool_pose").robot_model
+    plant_context = robot_model.CreateDefaultContext()
+    robot_model.SetPositions(plant_context, np.asarray(q_measured))
+    X_WT = robot_model.CalcRelativeTransform(plant_context, robot_model.world_frame(),
+                                             robot_model.GetFrameByName(TOOL_FRAME))
+    pose_source = controller.GetSubsystemByName("pose_source")
+    pose_source.set_start_pose(pose_source.GetMyMutableContextFromRoot(root_context), X_WT)
+
+
+def connect(builder, station, controller):
+    """Wires a station with the contract (sim or hardware) to the controller, both already
+    added to `builder`."""
+    for name in CONTROLLER_INPUTS:
+        builder.Connect(station.GetOutputPort(name), controller.GetInputPort(name))
+    for name in CONTROLLER_COMMANDS:
+        builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
