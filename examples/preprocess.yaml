@@ -35,6 +35,9 @@ orientation_representation: rotvec
 # 7. Contact (pose relativization) = first peak of this signal: pitch_torque or normal_force.
 # normal_force by default: at the blade tip (T's origin) the stack's push has no pitch lever arm.
 contact_signal: normal_force
+# The contact pose the demos are relative to: "onset" (the impact's first sample, when the online
+# switcher senses contact and the controller re-anchors) or "peak" (the thesis: contact_signal's peak).
+contact_event: onset
 # Sign of that peak: +1, -1, or 0 = the first large excursion of either sign.
 contact_sign: 0
 # End of approach = onset of the first large excursion of this signal, of this sign (0 = either).

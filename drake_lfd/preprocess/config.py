@@ -12,6 +12,7 @@ from drake_lfd.errors import ConfigError
 ORIENTATION_REPRESENTATIONS = ("euler", "rotvec")
 WRENCH_RESAMPLING = ("mean", "linear")
 EVENT_SIGNALS = ("normal_force", "pitch_torque")
+CONTACT_EVENTS = ("onset", "peak")
 
 
 @dataclass
@@ -46,6 +47,10 @@ class PreprocessConfig:
     # (origin at the blade tip, where the stack pushes) the pitch torque of the stack contact
     # has no lever arm and stays near zero; the thesis's frame had one.
     contact_signal: str = "normal_force"
+    # The contact pose every demo is made relative to: "onset" (the impact's first sample:
+    # the moment the online switcher senses contact and the controller re-anchors) or
+    # "peak" (the thesis: the first peak of contact_signal, after the press has built up).
+    contact_event: str = "onset"
     contact_sign: int = 0
     impact_signal: str = "normal_force"
     impact_sign: int = 0
@@ -70,6 +75,8 @@ class PreprocessConfig:
             fail("orientation_representation", f"one of {ORIENTATION_REPRESENTATIONS}")
         if self.wrench_resampling not in WRENCH_RESAMPLING:
             fail("wrench_resampling", f"one of {WRENCH_RESAMPLING}")
+        if self.contact_event not in CONTACT_EVENTS:
+            fail("contact_event", f"one of {CONTACT_EVENTS}")
         for name in ("contact_signal", "impact_signal", "lift_signal"):
             if getattr(self, name) not in EVENT_SIGNALS:
                 fail(name, f"one of {EVENT_SIGNALS}")

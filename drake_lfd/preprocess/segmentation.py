@@ -44,8 +44,9 @@ def detect_events(wrench_T, sample_rate, config, name="demo"):
     n_baseline = int(round(config.baseline_duration_s * sample_rate))
     impact = _with_fallback(signals, config.impact_signal, lambda s: onset(
         s, config.event_threshold, config.onset_fraction, config.impact_sign, n_baseline))
-    contact = _with_fallback(signals, config.contact_signal, lambda s: first_peak(
-        s, config.event_threshold, config.contact_sign, n_baseline))
+    contact = impact if config.contact_event == "onset" else _with_fallback(
+        signals, config.contact_signal, lambda s: first_peak(s, config.event_threshold, config.contact_sign,
+                                                             n_baseline))
     if impact is None or contact is None:
         raise DemoFormatError(f"{name}: wrench: no contact event (no excursion of the normal force "
                               f"or pitch torque above {config.event_threshold} of its scale)")

@@ -10,8 +10,8 @@ Rules, in priority order, at every step of `period` seconds:
    simulation at rest can be, so pass None there to disable.)
 4. RETRY ends when the switcher reports primitive 2 again -> RUN.
 5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
-   wrench, |F_T[normal_force_index]|, must carry at least `min_load_N` (an object's weight
-   on the blade; without an object the tare leaves ~0). Less -> RETRY (retries + 1), or
+   wrench, load_sign * F_T[normal_force_index], must carry at least `min_load_N` (an
+   object's weight on the blade, pressing along -z_T; without an object the tare leaves ~0). Less -> RETRY (retries + 1), or
    STOP after `max_retries` retries. Judged once per entry into primitive 3.
 """
 
@@ -32,6 +32,10 @@ class SupervisorRules:
     judge_delay_s: float = 0.5
     watchdog_timeout_s: Optional[float] = 0.25
     normal_force_index: int = 2
+    # An object on the blade presses on its top face: a force along -z_T on the tool. The
+    # load is load_sign * F_T[normal]; pushing into the stack (the slide failed and the
+    # blade is still under the object's edge or on the stack) reads the other sign.
+    load_sign: float = -1.0
 
 
 @dataclass(frozen=True)
@@ -78,16 +82,16 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
     if state.judged or state.lift_elapsed < rules.judge_delay_s or state.mode != SupervisorMode.RUN:
         return state, decisions
     state = replace(state, judged=True)
-    load = abs(float(wrench_T[rules.normal_force_index]))
+    load = rules.load_sign * float(wrench_T[rules.normal_force_index])
     if load >= rules.min_load_N:
-        return state, decisions + [("RUN", f"lift carries a load: |F_normal| = {load:.2f} N >= "
+        return state, decisions + [("RUN", f"lift carries a load: {load:.2f} N >= "
                                            f"{rules.min_load_N} N")]
     if state.retries < rules.max_retries:
         return replace(state, mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
-            ("RETRY", f"slide failed: |F_normal| = {load:.2f} N < {rules.min_load_N} N at lift, "
+            ("RETRY", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift, "
                       f"retry {state.retries + 1} of {rules.max_retries}")]
     return replace(state, mode=SupervisorMode.STOP), decisions + [
-        ("STOP", f"slide failed: |F_normal| = {load:.2f} N < {rules.min_load_N} N at lift after "
+        ("STOP", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift after "
                  f"{state.retries} retries")]
 
 

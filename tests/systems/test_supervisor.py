@@ -69,9 +69,14 @@ def test_failed_slides_retry_then_stop(feed):
 
 
 def test_loaded_lift_runs_on(feed):
-    feed.run(1, 3).run(2, 5).run(3, 20, normal_force=-2.0)  # |F_normal| = weight, either sign
+    feed.run(1, 3).run(2, 5).run(3, 20, normal_force=-2.0)  # the object's weight presses along -z_T
     assert (feed.mode, feed.retries) == (SupervisorMode.RUN, 0)
     assert feed.decisions == ["RUN"] and "carries a load" in feed.system.events[0][2]
+
+
+def test_pushing_into_the_stack_at_lift_is_no_load(feed):
+    feed.run(1, 3).run(2, 5).run(3, 20, normal_force=+1.6)  # the blade still pressed up by the stack
+    assert (feed.mode, feed.retries) == (SupervisorMode.RETRY, 1)
 
 
 def test_force_limit_stops(feed):
