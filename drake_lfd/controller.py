@@ -22,7 +22,8 @@ contract's sensor ports: it never sees the simulator's ground truth.
 import dataclasses as dc
 
 import numpy as np
-from pydrake.math import RigidTransform
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import SharedPointerSystem
 
@@ -48,12 +49,13 @@ class ControllerOptions:
 
 def nominal_contact_pose(skill, X_WK_believed):
     """Where the skill expects contact, for a stack believed at X_WK_believed: the demos'
-    mean contact pose relative to the stack they were recorded with, moved with the stack."""
-    p = np.asarray(skill.preprocessing["contact_pose_K"], dtype=float)
-    from pydrake.common.eigen_geometry import Quaternion
-    from pydrake.math import RotationMatrix
-    X_KTc = RigidTransform(RotationMatrix(Quaternion(p[3:] / np.linalg.norm(p[3:]))), p[:3])
-    return X_WK_believed @ X_KTc
+    mean contact pose, relative to the stack they were recorded with, moved with the stack."""
+    pre = skill.preprocessing
+    p = np.asarray(pre["contact_pose_B"], dtype=float)
+    X_BTc = RigidTransform(RotationMatrix(Quaternion(p[3:] / np.linalg.norm(p[3:]))), p[:3])
+    x, y, z, yaw_deg = pre["demo_stack_pose"]
+    X_WK_demos = RigidTransform(RotationMatrix.MakeZRotation(np.radians(yaw_deg)), [x, y, z])
+    return X_WK_believed @ X_WK_demos.inverse() @ X_BTc
 
 
 def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions()):
@@ -79,6 +81,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(X_WT, pose_source.GetInputPort("X_WT_measured"))
     builder.Connect(switcher.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
     builder.Connect(switcher.GetOutputPort("wrench_T"), supervisor.GetInputPort("wrench_T"))
+    builder.Connect(switcher.GetOutputPort("wrench_T"), pose_source.GetInputPort("wrench_T"))
     builder.Connect(pose_source.GetOutputPort("primitive_executed"), supervisor.GetInputPort("primitive"))
     mode = supervisor.GetOutputPort("mode")
     builder.Connect(mode, switcher.GetInputPort("supervisor_mode"))

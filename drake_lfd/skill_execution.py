@@ -39,6 +39,12 @@ class SequencerRules:
     # Contact counts once the switcher has sensed it for this long, s (a debounce: one
     # spurious step of the HMM does not start the slide).
     contact_confirm_s: float = 0.03
+    # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
+    # integrates the normal-force error against the demonstrated profile, m/(N*s): with the
+    # arm's ~2 N/mm contact stiffness, a ~25 ms time constant.
+    press_gain: float = 0.02
+    # The press offset stays within [0, press_max], m.
+    press_max: float = 0.012
 
 
 @dc.dataclass(frozen=True)
@@ -102,3 +108,13 @@ def finger_closure(rules, durations, state):
     if state.primitive == 2 and state.elapsed >= durations[1] - rules.close_lead_s:
         return 1.0
     return 0.0
+
+
+def press_step(rules, offset, primitive, force_desired, force_measured, dt):
+    """The press offset (m, along -z_T) after one step: integrates the normal-force error
+    while sliding; zero on the approach; held while lifting (the lift moves away anyway)."""
+    if primitive == 1:
+        return 0.0
+    if primitive == 2:
+        offset += rules.press_gain * (force_desired - force_measured) * dt
+    return min(max(offset, 0.0), rules.press_max)

@@ -11,7 +11,8 @@ from drake_lfd.errors import ConfigError, DatasetFileError
 from drake_lfd.learning.training import (HMM_VARIANTS, TrainingConfig, train_pose, train_switcher,
                                          training_mask)
 
-_PREPROCESSING_FIELDS = ("position_scale", "orientation_scale", "wrench_scale", "orientation_representation",
+_PREPROCESSING_FIELDS = ("position_scale", "orientation_scale", "wrench_scale", "force_scale", "torque_scale",
+                         "orientation_representation",
                          "cutoff_hz", "order", "sample_rate_hz", "normal_force_index", "pitch_torque_index",
                          "reference_index")
 
@@ -44,18 +45,37 @@ def register(subparsers):
                         help="joint Baum-Welch over all demos, or the thesis's best single-demo model")
     parser.add_argument("--drop-outliers", action="store_true", help="leave demos flagged as outliers out")
     parser.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")
+    parser.add_argument("--hmm-reg-covar", type=float, default=TrainingConfig.hmm_reg_covar,
+                        help="variance floor added to the HMM's emission covariances, in standardized "
+                             f"units (default {TrainingConfig.hmm_reg_covar})")
+    parser.add_argument("--demo-stack", type=float, nargs=4, default=DEFAULT_DEMO_STACK,
+                        metavar=("X", "Y", "Z", "YAW_DEG"),
+                        help="where the stack stood during the demos: its frame K in the base frame "
+                             "(default: the default scenario's 0.5 0 0.4 0)")
     parser.set_defaults(func=run)
 
 
-def build_skill(dataset, config, progress=None):
+# Where the stack stood while the demos were recorded ([x, y, z] of its frame K in B, and its
+# yaw in degrees): the default scenario's, where the shipped demos were made.
+DEFAULT_DEMO_STACK = (0.5, 0.0, 0.40, 0.0)
+
+
+def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
     """Trains on the dataset's training demos and returns a Skill (not yet saved)."""
     from drake_lfd.io.skill_file import Skill
+    from drake_lfd.learning.contact_profile import mean_contact_pose, normal_force_profile
 
     mask = training_mask(dataset, config)
     hmm, features = train_switcher(dataset, mask, config)
     pose = train_pose(dataset, mask, config, progress=progress)
     curves = pose.bic_curves
-    preprocessing = {name: _plain(getattr(dataset, name)) for name in _PREPROCESSING_FIELDS}
+    preprocessing = {name: _plain(getattr(dataset, name)) for name in _PREPROCESSING_FIELDS
+                     if hasattr(dataset, name)}
+    preprocessing["contact_pose_B"] = mean_contact_pose(dataset.contact_pose[mask]).tolist()
+    preprocessing["demo_stack_pose"] = [float(v) for v in demo_stack]
+    preprocessing["normal_force_profile"] = normal_force_profile(
+        dataset.wrench[mask], getattr(dataset, "force_scale", dataset.wrench_scale),
+        int(dataset.normal_force_index)).tolist()
     names = [str(n) for n in np.asarray(dataset.demo_names)]
     provenance = {
         "train_demos": [n for n, used in zip(names, mask) if used],
@@ -94,10 +114,12 @@ def run(args):
     config = TrainingConfig(n_features=args.features, n_mixtures=args.mixtures,
                             components=_components(args.components),
                             candidates=tuple(range(args.min_components, args.max_components + 1)),
-                            hmm_variant=args.hmm_variant, drop_outliers=args.drop_outliers, seed=args.seed)
+                            hmm_variant=args.hmm_variant, drop_outliers=args.drop_outliers, seed=args.seed,
+                            hmm_reg_covar=args.hmm_reg_covar)
     dataset = load_dataset(args.dataset)
     try:
-        skill = build_skill(dataset, config, progress=functools.partial(tqdm, leave=False))
+        skill = build_skill(dataset, config, progress=functools.partial(tqdm, leave=False),
+                            demo_stack=tuple(args.demo_stack))
     except ValueError as error:
         raise DatasetFileError(f"{args.dataset}: cannot train on this dataset: {error}") from None
     path = save_skill(skill, args.output)

@@ -11,7 +11,7 @@ from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
 from drake_lfd.preprocess.normalize import denormalize
 from drake_lfd.preprocess.relativize import absolute_pose
 from drake_lfd.skill_execution import (SequencerRules, SequencerState, SupervisorMode, finger_closure,
-                                       guard_descent, sequence_step, start_blend_weight)
+                                       guard_descent, press_step, sequence_step, start_blend_weight)
 
 
 def _pose_vector(X):
@@ -40,6 +40,9 @@ class GmrPoseSource(LeafSystem):
       X_WT_measured (abstract RigidTransform, optional): the measured tool pose; unconnected
         = keep the nominal anchor.
       supervisor_mode (1, optional): SupervisorMode; unconnected = RUN.
+      wrench_T (6, optional): the switcher's filtered tool wrench; while sliding, the pose
+        presses along -z_T until the normal force follows the demonstrated one (the skill's
+        normal_force_profile). Unconnected = the pose alone.
     Output ports:
       X_WT_desired (abstract RigidTransform): desired tool pose in W.
       pose_covariance (36): row-major 6x6 GMR covariance of [position (m), orientation
@@ -68,16 +71,22 @@ class GmrPoseSource(LeafSystem):
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
+        self._wrench_T = self.DeclareVectorInputPort("wrench_T", 6)
+        profile = pre.get("normal_force_profile")
+        self._force_profile = None if profile is None else np.asarray(profile, dtype=float)
+        self._normal = int(pre.get("normal_force_index", 2))
         self._sequence = self.DeclareDiscreteState(SequencerState().as_vector())
         # [anchored, stopped, time of the last update].
         self._flags = self.DeclareDiscreteState(3)
         # Start blend: [started, elapsed at the (re)start, p offset (3), rotation vector (3)].
         self._blend = self.DeclareDiscreteState(8)
+        # Press: offset along -z_T while sliding, m (tracks the demonstrated normal force).
+        self._press = self.DeclareDiscreteState(1)
         self._anchor = self.DeclareDiscreteState(_pose_vector(X_WTc_nominal))
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         state = {self.discrete_state_ticket(i) for i in (self._sequence, self._flags, self._anchor,
-                                                         self._blend)}
+                                                         self._blend, self._press)}
         moving = state | {self.time_ticket()}
         self.DeclareAbstractOutputPort("X_WT_desired", lambda: AbstractValue.Make(RigidTransform()),
                                        self._calc_pose, prerequisites_of_calc=moving)
@@ -109,6 +118,17 @@ class GmrPoseSource(LeafSystem):
             discrete_state.set_value(self._blend, self._start_offset(context, after))
         discrete_state.set_value(self._sequence, after.as_vector())
         discrete_state.set_value(self._flags, [anchored, float(stopped), context.get_time()])
+        discrete_state.set_value(self._press, [self._next_press(context, after)])
+
+    def _next_press(self, context, state):
+        offset = context.get_discrete_state(self._press).GetAtIndex(0)
+        if self._force_profile is None or not self._wrench_T.HasValue(context) or \
+                state.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
+            return offset
+        t = self._skill.merged_time(state.primitive - 1, state.elapsed)
+        desired = float(np.interp(t, self._skill.time, self._force_profile))
+        measured = float(self._wrench_T.Eval(context)[self._normal])
+        return press_step(self.rules, offset, state.primitive, desired, measured, self.period)
 
     def set_start_pose(self, context, X_WT):
         """Starts the approach from the robot's pose X_WT (call before the first step, like
@@ -152,7 +172,9 @@ class GmrPoseSource(LeafSystem):
         X_WT = self._skill_pose(context, state)
         w = start_blend_weight(state, blend[1], self._durations) if blend[0] else 0.0
         R = Rotation.from_rotvec(w * blend[5:8]).as_matrix() @ X_WT.rotation().matrix()
-        p = X_WT.translation() + w * blend[2:5] - [0.0, 0.0, guard_descent(self.rules, self._durations, state)]
+        press = context.get_discrete_state(self._press).GetAtIndex(0)
+        p = (X_WT.translation() + w * blend[2:5] - press * R[:, 2]
+             - [0.0, 0.0, guard_descent(self.rules, self._durations, state)])
         if context.get_discrete_state(self._flags).GetAtIndex(1):
             p = p + self._retreat_W
         output.set_value(RigidTransform(RotationMatrix(R), p))
