@@ -11,6 +11,7 @@ Output ports:
   primitive (1): the executed primitive 1 approach, 2 contact + sliding, 3 lifting.
   primitive_sensed (1): the HMM switcher's primitive (argmax of its belief).
   belief (K): the switcher's belief.
+  wrench_T (6): the tared, low-passed wrench about the tool frame T, in T (N, N*m).
   X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
   supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
 Inside: ToolPoseFromState (FK on the controller's own robot model) -> PrimitiveSwitcher ->
@@ -93,6 +94,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
     builder.ExportOutput(switcher.GetOutputPort("primitive"), "primitive_sensed")
     builder.ExportOutput(switcher.GetOutputPort("belief"), "belief")
+    builder.ExportOutput(switcher.GetOutputPort("wrench_T"), "wrench_T")
     builder.ExportOutput(pose_source.GetOutputPort("X_WT_desired"), "X_WT_desired")
     builder.ExportOutput(mode, "supervisor.mode")
     diagram = builder.Build()

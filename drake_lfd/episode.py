@@ -44,6 +44,7 @@ def build_episode_diagram(scenario, skill, X_WK_believed=None, options=Controlle
         "primitive_sensed": LogVectorOutput(controller.GetOutputPort("primitive_sensed"), builder, LOG_PERIOD_STATE),
         "gripper": LogVectorOutput(controller.GetOutputPort("gripper.command"), builder, LOG_PERIOD_STATE),
         "mode": LogVectorOutput(controller.GetOutputPort("supervisor.mode"), builder, LOG_PERIOD_STATE),
+        "wrench_T": LogVectorOutput(controller.GetOutputPort("wrench_T"), builder, LOG_PERIOD_STATE),
     }
     if scenario.object:
         loggers["object"] = LogVectorOutput(station.GetOutputPort("truth.object_state"), builder, LOG_PERIOD_STATE)

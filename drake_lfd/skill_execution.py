@@ -41,8 +41,8 @@ class SequencerRules:
     contact_confirm_s: float = 0.03
     # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
     # integrates the normal-force error against the demonstrated profile, m/(N*s): with the
-    # arm's ~2 N/mm contact stiffness, a ~25 ms time constant.
-    press_gain: float = 0.02
+    # arm's ~2 N/mm contact stiffness, a ~0.1 s time constant (0.02 overshot to 47 N).
+    press_gain: float = 0.005
     # The press offset stays within [0, press_max], m.
     press_max: float = 0.012
 

@@ -34,9 +34,30 @@ class SmoothedTrajectory:
         return self.mean(t), (1 - w) * self.covariance[i] + w * self.covariance[i + 1]
 
 
+def monotone_progress(positions, direction):
+    """positions (G, 3) with the progress along `direction` made non-decreasing (a running
+    maximum): the slide only ever advances. Averaging demos whose
+    strokes differ (each object its own depth) gives a mean that wiggles back and forth by
+    centimetres where they stop; a blade that backs up under a riding object lets the stack
+    hold the object while the blade withdraws, and ratchets it off the tip."""
+    positions = np.asarray(positions, dtype=float)
+    direction = np.asarray(direction, dtype=float)
+    norm = np.linalg.norm(direction)
+    if norm == 0.0:
+        return positions.copy()
+    direction /= norm
+    progress = (positions - positions[0]) @ direction
+    return positions + np.outer(np.maximum.accumulate(progress) - progress, direction)
+
+
 def smoothed_trajectory(regressor, t_start, t_end, cutoff_hz=DEFAULT_CUTOFF_HZ,
-                        grid_period=DEFAULT_GRID_PERIOD):
-    """regressor.predict(t) -> (mean, covariance) of the output given time (gmr's regressor)."""
+                        grid_period=DEFAULT_GRID_PERIOD, monotone_segments=()):
+    """regressor.predict(t) -> (mean, covariance) of the output given time (gmr's regressor).
+
+    monotone_segments: (t0, t_direction, t1) triples: from t0 to t1 the position progress
+    (the first 3 outputs) is made non-decreasing, after smoothing, along the direction the
+    trajectory moves from t0 to t_direction (monotone_progress).
+    """
     grid = np.arange(t_start, t_end + 0.5 * grid_period, grid_period)
     means, covariances = regressor.predict(grid[:, None])
     means = np.asarray(means).reshape(len(grid), -1)
@@ -45,4 +66,11 @@ def smoothed_trajectory(regressor, t_start, t_end, cutoff_hz=DEFAULT_CUTOFF_HZ,
     if cutoff_hz is not None and 0 < cutoff_hz < nyquist:
         sos = butter(2, cutoff_hz / nyquist, output="sos")
         means = sosfiltfilt(sos, means, axis=0, padtype="odd", padlen=min(len(grid) - 1, 200))
+    for t0, t_direction, t1 in monotone_segments:
+        half = 0.5 * grid_period  # the skill's float32 time axis may end a hair before the grid
+        inside = (grid >= t0 - half) & (grid <= t1 + half)
+        if inside.sum() > 1:
+            i0, i1 = np.searchsorted(grid, [t0, t_direction])
+            direction = means[min(i1, len(grid) - 1), :3] - means[i0, :3]
+            means[inside, :3] = monotone_progress(means[inside, :3], direction)
     return SmoothedTrajectory(grid, CubicSpline(grid, means, axis=0), covariances)

@@ -58,9 +58,11 @@ class GmrPoseSource(LeafSystem):
         super().__init__()
         self._skill = skill
         # The GMR mean, low-passed (learning/trajectory.py); None = the exact GMR per query.
+        # The slide only advances, through the lift (which must not pull the blade back out).
+        slide = (skill.primitive_offsets[1], skill.primitive_offsets[2], skill.time[-1])
         self._trajectory = (skill.pose_regressor.predict if trajectory_cutoff_hz is None else
                             smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1],
-                                                trajectory_cutoff_hz))
+                                                trajectory_cutoff_hz, monotone_segments=[slide]))
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
         self._durations = np.asarray(skill.primitive_durations, dtype=float)
