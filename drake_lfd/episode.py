@@ -100,3 +100,45 @@ def _time_in_primitive(log, primitive):
     idx = np.flatnonzero(data != primitive)
     start = t[idx[-1] + 1] if len(idx) and idx[-1] + 1 < len(t) else t[0]
     return float(t[-1] - start) if data[-1] == primitive else 0.0
+
+
+def episode_demonstration(episode, t0=0.0):
+    """The run as a Demonstration (what the rig would have recorded), for bags and comparison."""
+    from drake_lfd.demos.recording import flange_poses
+    from drake_lfd.io.demonstration import Demonstration
+
+    t_state, state = episode.logs["state"]
+    t_wrench, wrench = episode.logs["wrench"]
+    first = np.searchsorted(t_wrench, 1e-4)  # the plant's pre-step zero sample (see scripted.py)
+    p_BF, quat_BF = flange_poses(state[:, :7])
+    return Demonstration(pose_t=t0 + t_state, p_BF=p_BF, quat_BF=quat_BF,
+                         wrench_t=t0 + t_wrench[first:], F_S=wrench[first:],
+                         joints_t=t0 + t_state, q=state[:, :7], source={"name": "run"})
+
+
+def episode_header(episode, scenario, skill_path=None):
+    r = episode.result
+    return {
+        "scenario": dc.asdict(scenario), "skill": None if skill_path is None else str(skill_path),
+        "success": bool(r.success) if r else None, "reason": r.reason if r else None,
+        "lift_height": float(r.lift_height) if r else None, "retries": episode.retries,
+        "attempts": episode.retries + 1, "stopped": episode.stopped, "sim_time": episode.sim_time,
+        "wall_time": episode.wall_time,
+        "events": [[float(t), d, why] for t, d, why in episode.events],
+    }
+
+
+def save_episode(episode, scenario, out_dir, skill_path=None):
+    """Writes run.npz and run.bag (+ run.bag.json) into out_dir; returns their paths."""
+    from pathlib import Path
+
+    from drake_lfd.io.bags import write_demo_bag
+    from drake_lfd.io.run_file import save_run
+
+    out_dir = Path(out_dir)
+    header = episode_header(episode, scenario, skill_path)
+    npz = save_run(out_dir / "run.npz", episode.logs, header)
+    demo = episode_demonstration(episode)
+    bag = out_dir / "run.bag"
+    write_demo_bag(bag, dc.replace(demo, sidecar=header))
+    return [npz, bag]

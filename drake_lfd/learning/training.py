@@ -30,7 +30,10 @@ class TrainingConfig:
     gmm_tol: float = 1e-10
     gmm_max_iter: int = 500
     gmm_n_init: int = 1
-    hmm_reg_covar: float = 1e-6
+    # Variance floor on the HMM's emissions, standardized units: a few demos teach very tight
+    # free-air statistics (the pitch torque's std is 0.04 N*m); 0.3 keeps a single inertial
+    # spike in closed loop from flipping the left-to-right filter into contact for good.
+    hmm_reg_covar: float = 0.3
     hmm_tol: float = 1e-6
     hmm_max_iter: int = 100
     seed: int = 0

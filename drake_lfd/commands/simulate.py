@@ -1,0 +1,45 @@
+"""`drake-lfd simulate`: one closed-loop episode of a learned skill in the simulated station."""
+
+from pathlib import Path
+
+from drake_lfd.paths import DIAGRAMS_DIR
+from drake_lfd.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
+
+
+def register(subparsers):
+    parser = subparsers.add_parser(
+        "simulate", help="run a learned skill in the simulated station (one episode)",
+        description="Builds the sim station and the controller diagram (wired through the station "
+                    "contract only), runs one episode, judges it by ground truth, writes the logs "
+                    "(run.npz, run.bag) and the diagram graph.")
+    parser.add_argument("--skill", required=True, type=Path, help="skill file (drake-lfd train)")
+    parser.add_argument("--scenario", type=Path, help="scenario YAML (default: the book's)")
+    parser.add_argument("--out", type=Path, default=Path("runs/latest"), help="log folder (default runs/latest)")
+    parser.add_argument("--diagrams", type=Path, default=DIAGRAMS_DIR, help="graph folder (default diagrams/)")
+    add_viewer_arguments(parser)
+    parser.set_defaults(func=run)
+
+
+def run(args):
+    from drake_lfd.episode import build_episode_diagram, run_episode, save_episode
+    from drake_lfd.io.skill_file import load_skill
+    from drake_lfd.station.diagram_export import export_diagram_graph
+    from drake_lfd.station.scenario import load_scenario
+
+    skill = load_skill(args.skill)
+    scenario = load_scenario(args.scenario)
+    diagram = build_episode_diagram(scenario, skill)[0]
+    graphs = export_diagram_graph(diagram, args.diagrams, "closed_loop", max_depth=2)
+    meshcat = start_meshcat(args)
+    episode = run_episode(scenario, skill, meshcat=meshcat)
+    finish_meshcat(meshcat, args)
+    paths = save_episode(episode, scenario, args.out, skill_path=args.skill)
+    r = episode.result
+    print(f"{scenario.object}: {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}); lifted "
+          f"{r.lift_height * 100:.1f} cm; attempts {episode.retries + 1}; "
+          f"{episode.sim_time:.2f} s simulated in {episode.wall_time:.1f} s")
+    for t, decision, reason in episode.events:
+        print(f"  {t:6.2f} s  {decision:5s} {reason}")
+    for path in paths + graphs:
+        print(f"wrote {path}")
+    return 0 if r.success else 1
