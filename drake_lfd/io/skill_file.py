@@ -55,13 +55,13 @@ class Skill:
     def sample_period(self) -> float:
         return float(self.time[1] - self.time[0])
 
-    @property
+    @cached_property
     def primitive_offsets(self):
         """Start time of each primitive on the merged time axis, (K,)."""
         starts = np.concatenate([[0], np.cumsum(self.primitive_lengths)[:-1]]).astype(int)
         return self.time[starts]
 
-    @property
+    @cached_property
     def primitive_durations(self):
         """Duration of each primitive on the reference, s, (K,)."""
         return np.asarray(self.primitive_lengths) * self.sample_period

@@ -9,7 +9,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
 from drake_lfd.preprocess.normalize import denormalize
-from drake_lfd.preprocess.relativize import absolute_pose
+from drake_lfd.preprocess.orientation import rotation_matrix
 from drake_lfd.skill_execution import (SequencerRules, SequencerState, SupervisorMode, finger_closure,
                                        guard_descent, press_step, sequence_step, start_blend_weight)
 
@@ -60,9 +60,13 @@ class GmrPoseSource(LeafSystem):
         # The GMR mean, low-passed (learning/trajectory.py); None = the exact GMR per query.
         # The slide only advances, through the lift (which must not pull the blade back out).
         slide = (skill.primitive_offsets[1], skill.primitive_offsets[2], skill.time[-1])
-        self._trajectory = (skill.pose_regressor.predict if trajectory_cutoff_hz is None else
-                            smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1],
-                                                trajectory_cutoff_hz, monotone_segments=[slide]))
+        if trajectory_cutoff_hz is None:
+            self._trajectory = skill.pose_regressor.predict
+            self._mean = skill.pose_regressor.predict_mean
+        else:
+            self._trajectory = smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1],
+                                                   trajectory_cutoff_hz, monotone_segments=[slide])
+            self._mean = self._trajectory.mean
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
         self._durations = np.asarray(skill.primitive_durations, dtype=float)
@@ -70,6 +74,7 @@ class GmrPoseSource(LeafSystem):
         self._scales = np.repeat([float(pre["position_scale"]), float(pre["orientation_scale"])], 3)
         self._representation = pre["orientation_representation"]
         self._retreat_W = np.asarray(retreat_W, dtype=float)
+        self._anchor_key, self._R_WTc = None, None
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
@@ -139,17 +144,27 @@ class GmrPoseSource(LeafSystem):
 
     def _start_offset(self, context, state, X_WT=None):
         """The measured pose minus the skill's pose at the (re)start of the approach."""
-        X_WT_skill = self._skill_pose(context, state)
+        p_skill, R_skill = self._skill_pose(context, state)
         X_WT = self._X_WT.Eval(context) if X_WT is None else X_WT
-        dp = X_WT.translation() - X_WT_skill.translation()
-        rotvec = Rotation.from_matrix(X_WT.rotation().matrix() @ X_WT_skill.rotation().matrix().T).as_rotvec()
+        dp = X_WT.translation() - p_skill
+        rotvec = Rotation.from_matrix(X_WT.rotation().matrix() @ R_skill.T).as_rotvec()
         return np.concatenate([[1.0, state.elapsed], dp, rotvec])
 
     def _skill_pose(self, context, state):
+        """(p_WT, R_WT) of the skill at the state's phase, anchored: p = p_WTc + dp (W axes),
+        R = R_WTc R_TcT (as absolute_pose, one sample, without scipy objects)."""
         t = self._skill.merged_time(state.primitive - 1, state.elapsed)
-        pose = denormalize(self._trajectory(t)[0], self._scales)
-        p_WT, quat_WT = absolute_pose(pose, context.get_discrete_state(self._anchor).value(), self._representation)
-        return RigidTransform(Quaternion(quat_WT[0]), p_WT[0])
+        pose = np.ravel(self._mean(t)) * self._scales
+        anchor = context.get_discrete_state(self._anchor).value()
+        return anchor[:3] + pose[:3], self._anchor_rotation(anchor) @ rotation_matrix(pose[3:], self._representation)
+
+    def _anchor_rotation(self, anchor):
+        """R_WTc of the anchor's quaternion (memoized: the anchor changes once per episode)."""
+        key = tuple(anchor[3:])
+        if key != self._anchor_key:
+            self._anchor_key = key
+            self._R_WTc = RotationMatrix(Quaternion(anchor[3:] / np.linalg.norm(anchor[3:]))).matrix()
+        return self._R_WTc
 
     def _regression(self, context):
         state = self._state(context)
@@ -171,11 +186,11 @@ class GmrPoseSource(LeafSystem):
     def _calc_pose(self, context, output):
         blend = context.get_discrete_state(self._blend).value()
         state = self._running_state(context)
-        X_WT = self._skill_pose(context, state)
+        p_WT, R_WT = self._skill_pose(context, state)
         w = start_blend_weight(state, blend[1], self._durations) if blend[0] else 0.0
-        R = Rotation.from_rotvec(w * blend[5:8]).as_matrix() @ X_WT.rotation().matrix()
+        R = rotation_matrix(w * blend[5:8], "rotvec") @ R_WT
         press = context.get_discrete_state(self._press).GetAtIndex(0)
-        p = (X_WT.translation() + w * blend[2:5] - press * R[:, 2]
+        p = (p_WT + w * blend[2:5] - press * R[:, 2]
              - [0.0, 0.0, guard_descent(self.rules, self._durations, state)])
         if context.get_discrete_state(self._flags).GetAtIndex(1):
             p = p + self._retreat_W

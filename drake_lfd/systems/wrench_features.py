@@ -13,11 +13,10 @@ state starts at zero, which is the tared wrench at rest in free space.
 
 import numpy as np
 from scipy import signal
-from scipy.spatial.transform import Rotation
 
 from drake_lfd import rig
 from drake_lfd.errors import ConfigError
-from drake_lfd.preprocess.frames import shift_wrench, tool_weight_wrench_S
+from drake_lfd.preprocess.frames import shift_wrench
 
 
 def skill_wrench_scales(preprocessing):
@@ -52,6 +51,10 @@ class OnlineWrenchFeatures:
                               f"below the online filter's Nyquist rate {nyquist:.1f} Hz")
         self.sos = signal.butter(order, cutoff, btype="low", fs=sample_rate_hz, output="sos")
         self.X_ST = np.asarray(skill.X_ST, dtype=float)
+        # The shift S -> T as one 6x6 map of [f; tau] (shift_wrench is linear), and the tool's
+        # weight moment arm: precomputed, so a sample costs a few small products.
+        self._shift = shift_wrench(np.eye(6), self.X_ST).T
+        self._p_SGcm_S = np.asarray(rig.p_SGcm_S, dtype=float)
         self.scales = skill_wrench_scales(pre)
         self.features = skill.features
         self.tare_tool_weight = tare_tool_weight
@@ -68,15 +71,22 @@ class OnlineWrenchFeatures:
         """Tared wrench about T's origin in T (6,), N and N*m; R_WS a 3x3 matrix."""
         F_S_S = np.asarray(F_S_S, dtype=float)
         if self.tare_tool_weight:
-            weight = tool_weight_wrench_S(Rotation.from_matrix(R_WS), rig.TOOL_MASS, rig.p_SGcm_S, self.gravity)
-            F_S_S = F_S_S - weight[0]
-        return shift_wrench(F_S_S, self.X_ST)
+            # tool_weight_wrench_S for one sample: f_S = R_SW m g_W, g_W = -gravity z_W.
+            fx, fy, fz = -rig.TOOL_MASS * self.gravity * np.asarray(R_WS, dtype=float)[2]
+            px, py, pz = self._p_SGcm_S
+            F_S_S = F_S_S - np.array([fx, fy, fz, py * fz - pz * fy, pz * fx - px * fz, px * fy - py * fx])
+        return self._shift @ F_S_S
 
     def filter_step(self, wrench_T, state):
         """One causal low-pass step: (filtered (6,), new state) from state (filter_state_size,)."""
-        zi = np.asarray(state, dtype=float).reshape(self.sos.shape[0], 2, 6)
-        y, zf = signal.sosfilt(self.sos, np.asarray(wrench_T, dtype=float)[None], axis=0, zi=zi)
-        return y[0], zf.reshape(-1)
+        z = np.array(state, dtype=float).reshape(self.sos.shape[0], 2, 6)
+        x = np.asarray(wrench_T, dtype=float)
+        for (b0, b1, b2, _, a1, a2), zi in zip(self.sos, z):  # scipy's sosfilt, one sample
+            y = b0 * x + zi[0]
+            zi[0] = b1 * x - a1 * y + zi[1]
+            zi[1] = b2 * x - a2 * y
+            x = y
+        return x, z.reshape(-1)
 
     def __call__(self, filtered_T):
         """HMM features (D,) of a filtered tool wrench (6,) in N and N*m."""
