@@ -1,0 +1,1 @@
+"""Analysis of closed-loop runs: comparison with the demonstrations, and its figures."""
