@@ -1,6 +1,10 @@
-"""`drake-lfd emulate-robot`: the simulated Panda behind the hardware station's LCM protocol."""
+"""`drake-lfd emulate-robot`: the simulated Panda behind the hardware station's LCM protocol.
+`drake-lfd run --hardware`: a learned skill on the robot (or the emulator) over LCM."""
 
+import sys
 from pathlib import Path
+
+import numpy as np
 
 
 def register(subparsers):
@@ -14,12 +18,29 @@ def register(subparsers):
                          help="seconds to run (default: until interrupted)")
     emulate.set_defaults(func=run_emulate_robot)
 
+    run = subparsers.add_parser(
+        "run", help="run a learned skill on the Panda over LCM (drake-franka-driver or emulate-robot)",
+        description="Builds the hardware station and the controller, waits for the first "
+                    "PANDA_STATUS, runs in real time until the lift completes, the supervisor "
+                    "stops or --duration; exits non-zero if the robot or the F/T sensor goes "
+                    "silent for longer than the config's stale_abort_after.")
+    run.add_argument("--hardware", required=True, type=Path, metavar="CONFIG",
+                     help="hardware config YAML (e.g. models/hardware/default.yaml)")
+    run.add_argument("--skill", required=True, type=Path, help="skill file (drake-lfd train)")
+    run.add_argument("--stack", type=float, nargs=4, metavar=("X", "Y", "Z", "YAW_DEG"),
+                     help="believed stack pose in the base frame (default: the config's stack_pose)")
+    run.add_argument("--duration", type=float, help="stop after this many seconds (default: no limit)")
+    run.add_argument("--realtime-rate", type=float, default=1.0,
+                     help="target real-time rate (default 1; below 1 only to pace a slow emulator)")
+    run.add_argument("--log", type=Path, metavar="DIR", help="write DIR/run.npz with the logged signals")
+    run.set_defaults(func=run_hardware)
+
 
 def run_emulate_robot(args):
     from pydrake.lcm import DrakeLcm
     from pydrake.systems.analysis import Simulator
 
-    from drake_lfd.station.emulator import build_emulator
+    from drake_lfd.station.emulator import build_emulator, dropped_commands
     from drake_lfd.station.hardware_config import load_hardware_config
     from drake_lfd.station.scenario import load_scenario
 
@@ -39,4 +60,38 @@ def run_emulate_robot(args):
     context = simulator.get_context()
     print(f"stopped at t = {context.get_time():.2f} s, real-time factor "
           f"{simulator.get_actual_realtime_rate():.2f}")
+    dropped = dropped_commands(emulator, context)
+    print("dropped commands: " + (", ".join(f"{n} ({why})" for why, n in sorted(dropped.items()))
+                                  if dropped else "none"), flush=True)
+    return 0
+
+
+def run_hardware(args):
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    from drake_lfd.controller import nominal_contact_pose
+    from drake_lfd.io.run_file import save_run
+    from drake_lfd.io.skill_file import load_skill
+    from drake_lfd.station.hardware_config import load_hardware_config
+    from drake_lfd.station.hardware_run import hardware_run_header, run_on_hardware
+
+    config = load_hardware_config(args.hardware)
+    skill = load_skill(args.skill)
+    x, y, z, yaw_deg = args.stack if args.stack else config.stack_pose
+    X_WK = RigidTransform(RotationMatrix.MakeZRotation(np.radians(yaw_deg)), [x, y, z])
+    print(f"waiting for {config.panda_status_channel} on {config.lcm_url} ...", flush=True)
+    run = run_on_hardware(config, skill, nominal_contact_pose(skill, X_WK), duration=args.duration,
+                          realtime_rate=args.realtime_rate, on_start=lambda q: print(
+                              f"running from q = {np.round(q, 3).tolist()}", flush=True))
+    if args.log:
+        print(f"wrote {save_run(args.log / 'run.npz', run.logs, hardware_run_header(run, config, args.skill, (x, y, z, yaw_deg)))}")
+    if run.outcome == "stale":
+        silent = ", ".join(f"{name} for {age:.2f} s" for name, age in run.stale.items())
+        print(f"STALE: no new message on {silent} (limit {config.stale_abort_after} s): held the "
+              f"arm at its last command and gave up at t = {run.time:.2f} s", file=sys.stderr, flush=True)
+        return 2
+    print(f"{run.outcome}: attempts {run.attempts}, furthest primitive {run.highest_primitive}, "
+          f"{run.time:.2f} s in {run.wall_time:.1f} s wall")
+    for t, decision, reason in run.events:
+        print(f"  {t:6.2f} s  {decision:5s} {reason}")
     return 0

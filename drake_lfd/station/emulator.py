@@ -1,7 +1,8 @@
 """The robot emulator: the simulated station behind the hardware station's LCM protocol.
 
 `build_emulator(scenario, config, lcm)` plays drake-franka-driver and the sensors:
-PANDA_COMMAND (lcmt_panda_command, position mode) -> PandaCommandReceiver -> the sim
+PANDA_COMMAND (lcmt_panda_command, position mode) -> PandaCommandGate (drops commands the
+driver would not execute: stale utime, not position mode; `dropped_commands`) -> PandaCommandReceiver -> the sim
 station's panda.position (before the first command it holds the measured position);
 the station's state and external torques -> PandaStatusSender -> PANDA_STATUS every
 status_publish_period (commanded
@@ -18,6 +19,7 @@ from pydrake.systems.lcm import LcmInterfaceSystem, LcmPublisherSystem, LcmSubsc
 from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
 
 from drake_lfd.station.hardware import NUM_JOINTS
+from drake_lfd.station.hardware_command_gate import PandaCommandGate
 from drake_lfd.station.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder
 from drake_lfd.station.sim import build_sim_station
 
@@ -28,9 +30,12 @@ def _add_arm(builder, station, config, lcm):
     subscriber = builder.AddNamedSystem("panda.command_subscriber", LcmSubscriberSystem.Make(
         channel=config.panda_command_channel, lcm_type=lcmt_panda_command, lcm=lcm,
         use_cpp_serializer=True))
+    gate = builder.AddNamedSystem("panda.command_gate", PandaCommandGate(
+        config.status_publish_period, config.command_expire_sec))
+    builder.Connect(subscriber.get_output_port(), gate.get_input_port())
     receiver = builder.AddNamedSystem("panda.command_receiver",
                                       PandaCommandReceiver(NUM_JOINTS, PandaControlMode.kPosition))
-    builder.Connect(subscriber.get_output_port(), receiver.get_message_input_port())
+    builder.Connect(gate.get_output_port(), receiver.get_message_input_port())
     builder.Connect(state.get_output_port(0), receiver.get_position_measured_input_port())
     builder.Connect(receiver.get_commanded_position_output_port(),
                     station.GetInputPort("panda.position"))
@@ -85,3 +90,9 @@ def build_emulator(scenario, config, lcm, meshcat=None):
     diagram = builder.Build()
     diagram.set_name("robot_emulator")
     return diagram
+
+
+def dropped_commands(emulator, root_context):
+    """{reason: count} of the commands the emulator's gate dropped so far."""
+    gate = emulator.GetSubsystemByName("panda.command_gate")
+    return gate.dropped(gate.GetMyContextFromRoot(root_context))

@@ -39,6 +39,16 @@ class HardwareConfig:
     wrench_timeout: float = 0.05
     # How long Simulator.Initialize waits for the first PANDA_STATUS before failing, s.
     first_status_timeout: float = 5.0
+    # watchdog.stale held this long (the arm holding all the while): `drake-lfd run --hardware`
+    # gives up and exits non-zero, s.
+    stale_abort_after: float = 1.0
+    # Where the stack of boxes is believed to be, [x, y, z, yaw_deg] in the robot base frame
+    # (m, degrees): the skill's nominal contact pose moves with it. Measure it on the rig;
+    # `drake-lfd run --stack X Y Z YAW_DEG` overrides it. Default: the book scenario's stack.
+    stack_pose: list[float] = dc.field(default_factory=lambda: [0.5, 0.0, 0.4, 0.0])
+    # Emulator: drop commands whose utime is further than this from the wall clock, s
+    # (drake-franka-driver's --expire_sec, default 0.1).
+    command_expire_sec: float = 0.1
     # Emulator: period of its PANDA_STATUS messages, s (the driver's rate is 1 kHz).
     status_publish_period: float = 0.001
     # Emulator: period of its wrench messages, s.
@@ -51,14 +61,16 @@ class HardwareConfig:
             raise ConfigError(f"{where}: the four channels must be non-empty and distinct, "
                               f"got {channels}")
         for name in ("control_period", "gripper_command_period", "status_timeout",
-                     "wrench_timeout", "first_status_timeout", "status_publish_period",
-                     "wrench_publish_period"):
+                     "wrench_timeout", "first_status_timeout", "stale_abort_after",
+                     "command_expire_sec", "status_publish_period", "wrench_publish_period"):
             if not getattr(self, name) > 0.0:
                 raise ConfigError(f"{where}: {name} must be > 0 s, got {getattr(self, name)}")
         for name in ("status_timeout", "wrench_timeout"):
             if getattr(self, name) < 2 * self.control_period:
                 raise ConfigError(f"{where}: {name} must be at least two control periods "
                                   f"({2 * self.control_period} s), got {getattr(self, name)}")
+        if len(self.stack_pose) != 4:
+            raise ConfigError(f"{where}: stack_pose must be [x, y, z, yaw_deg], got {self.stack_pose}")
         if not self.lcm_url.startswith(("udpm://", "memq://")):
             raise ConfigError(f"{where}: lcm_url must be udpm://... or memq://, got {self.lcm_url!r}")
         return self

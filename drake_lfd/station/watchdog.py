@@ -53,12 +53,16 @@ class MessageWatchdog(LeafSystem):
         state[n:][changed] = context.get_time()
         discrete_state.set_value(state)
 
+    def stale_ages(self, context):
+        """{name: s since its stamp last changed} of the streams older than their timeout."""
+        n = len(self._names)
+        ages = context.get_time() - context.get_discrete_state_vector().value()[n:]
+        return {name: float(age) for name, age, timeout in zip(self._names, ages, self._timeouts)
+                if age > timeout}
+
     def stale_streams(self, context):
         """Names of the streams currently older than their timeout."""
-        n = len(self._names)
-        seen = context.get_discrete_state_vector().value()[n:]
-        old = context.get_time() - seen > self._timeouts
-        return [name for name, is_old in zip(self._names, old) if is_old]
+        return list(self.stale_ages(context))
 
     def _calc_stale(self, context, output):
         output.SetAtIndex(0, float(bool(self.stale_streams(context))))

@@ -19,6 +19,14 @@ status_timeout: 0.05
 wrench_timeout: 0.05
 # Initialization fails if no PANDA_STATUS arrives within this time, s.
 first_status_timeout: 5.0
+# drake-lfd run --hardware: give up (exit non-zero) after watchdog.stale this long, s.
+stale_abort_after: 1.0
+# Believed stack pose [x, y, z, yaw_deg] in the robot base frame (m, deg); the nominal
+# contact pose moves with it. Measure it on the rig; `drake-lfd run --stack` overrides it.
+stack_pose: [0.5, 0.0, 0.4, 0.0]
+# Emulator only: drop commands whose utime is further than this from the wall clock, s
+# (drake-franka-driver's --expire_sec).
+command_expire_sec: 0.1
 # Emulator only: period of its PANDA_STATUS messages, s.
 status_publish_period: 0.001
 # Emulator only: period of its wrench messages, s.

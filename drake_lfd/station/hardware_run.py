@@ -1,0 +1,115 @@
+"""One run of a learned skill on the robot: the hardware station + the controller, in real time.
+
+`run_on_hardware(config, skill, X_WK_believed)` builds the hardware station on the config's
+LCM URL, waits for the first PANDA_STATUS (HardwareLinkError on timeout), builds the
+controller from that status's joint positions (never from a constant), and runs the diagram
+at `realtime_rate` until one of:
+  "lift complete": the executed primitive has been 3 for its learned duration + 0.5 s;
+  "supervisor stopped": the supervisor reached STOP (retries exhausted, force limit);
+  "duration": `duration` s of diagram time passed;
+  "stale": watchdog.stale held for longer than config.stale_abort_after (the limiter held
+    the arm all the while); `HardwareRun.stale` names the streams and their ages.
+"""
+
+import dataclasses as dc
+import time
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import LogVectorOutput
+
+from drake_lfd.controller import ControllerOptions, build_controller, connect, initialize_controller
+from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.station.hardware import build_hardware_station, make_lcm, wait_for_first_status
+
+LOG_PERIOD = 0.01
+# Diagram time between two checks of the stop conditions, s.
+CHECK_PERIOD = 0.05
+LIFT_HOLD = 0.5
+
+
+@dc.dataclass
+class HardwareRun:
+    outcome: str                   # see the module doc
+    attempts: int
+    events: list                   # the supervisor's (time, decision, reason)
+    stale: dict                    # stream -> s since its last message, when outcome == "stale"
+    highest_primitive: int         # the furthest executed primitive reached
+    time: float                    # diagram time at the end, s
+    wall_time: float
+    logs: dict                     # name -> (t (N,), data (N, d))
+
+
+def build_hardware_run(config, skill, X_WTc_nominal, lcm, options=ControllerOptions()):
+    """Station, first status, controller: (diagram, controller, loggers, q_initial)."""
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", build_hardware_station(config, lcm))
+    q_initial = np.array(wait_for_first_status(lcm, config).joint_position)
+    controller = builder.AddNamedSystem("controller", build_controller(
+        skill, X_WTc_nominal, q_initial, options))
+    connect(builder, station, controller)
+    loggers = {
+        "state": LogVectorOutput(station.GetOutputPort("panda.state_estimated"), builder, LOG_PERIOD),
+        "wrench": LogVectorOutput(station.GetOutputPort("ft_sensor.wrench"), builder, LOG_PERIOD),
+        "stale": LogVectorOutput(station.GetOutputPort("watchdog.stale"), builder, LOG_PERIOD),
+        "primitive": LogVectorOutput(controller.GetOutputPort("primitive"), builder, LOG_PERIOD),
+        "mode": LogVectorOutput(controller.GetOutputPort("supervisor.mode"), builder, LOG_PERIOD),
+        "gripper": LogVectorOutput(controller.GetOutputPort("gripper.command"), builder, LOG_PERIOD),
+    }
+    return builder.Build(), controller, loggers, q_initial
+
+
+def run_on_hardware(config, skill, X_WTc_nominal, duration=None, realtime_rate=1.0, lcm=None,
+                    options=ControllerOptions(), on_start=None):
+    """Runs the skill on the robot behind `config` (see the module doc) -> HardwareRun.
+    `on_start(q_initial)` is called once the first status arrived, just before moving."""
+    lcm = lcm if lcm is not None else make_lcm(config)
+    diagram, controller, loggers, q_initial = build_hardware_run(config, skill, X_WTc_nominal, lcm, options)
+    simulator = Simulator(diagram)
+    simulator.set_target_realtime_rate(realtime_rate)
+    context = simulator.get_mutable_context()
+    initialize_controller(controller, context, q_initial)
+    simulator.Initialize()
+    if on_start:
+        on_start(q_initial)
+    station = diagram.GetSubsystemByName("station")
+    watchdog = station.GetSubsystemByName("watchdog")
+    controller_context = controller.GetMyContextFromRoot(context)
+    lift_for = float(np.asarray(skill.primitive_durations)[2]) + LIFT_HOLD
+    duration = float("inf") if duration is None else duration
+    lift_since = stale_since = None
+    highest, outcome, stale = 0, "duration", {}
+    wall = time.perf_counter()
+    while context.get_time() < duration:
+        simulator.AdvanceTo(min(context.get_time() + CHECK_PERIOD, duration))
+        now = context.get_time()
+        primitive = int(controller.GetOutputPort("primitive").Eval(controller_context)[0])
+        highest = max(highest, primitive)
+        if controller.GetOutputPort("supervisor.mode").Eval(controller_context)[0] == SupervisorMode.STOP:
+            outcome = "supervisor stopped"
+            break
+        lift_since = (lift_since if lift_since is not None else now) if primitive == 3 else None
+        if lift_since is not None and now - lift_since >= lift_for:
+            outcome = "lift complete"
+            break
+        ages = watchdog.stale_ages(watchdog.GetMyContextFromRoot(context))
+        stale_since = (stale_since if stale_since is not None else now) if ages else None
+        if stale_since is not None and now - stale_since > config.stale_abort_after:
+            outcome, stale = "stale", ages
+            break
+    wall = time.perf_counter() - wall
+    supervisor = controller.GetSubsystemByName("supervisor")
+    retries = int(supervisor.GetOutputPort("retries").Eval(supervisor.GetMyContextFromRoot(context))[0])
+    logs = {name: (logger.FindLog(context).sample_times().copy(), logger.FindLog(context).data().T.copy())
+            for name, logger in loggers.items()}
+    return HardwareRun(outcome, retries + 1, list(supervisor.events), stale, highest,
+                       context.get_time(), wall, logs)
+
+
+def hardware_run_header(run, config, skill_path, X_WK_pose):
+    """The JSON header of a hardware run's log file."""
+    return {"hardware_config": dc.asdict(config), "skill": str(skill_path), "stack_pose": list(X_WK_pose),
+            "outcome": run.outcome, "attempts": run.attempts, "stale": run.stale,
+            "highest_primitive": run.highest_primitive, "time": run.time, "wall_time": run.wall_time,
+            "events": [[float(t), d, why] for t, d, why in run.events]}

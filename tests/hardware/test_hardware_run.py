@@ -1,0 +1,177 @@
+"""The hardware path end to end: the emulator's command gate, `drake-lfd run --hardware`
+without a robot, and (slow) the emulator and the run as two processes over udpm ttl=0."""
+
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from drake import lcmt_panda_command, lcmt_panda_status
+from pydrake.lcm import DrakeLcm
+
+from drake_lfd.cli import main
+from drake_lfd.errors import ConfigError
+from drake_lfd.station.hardware_command_gate import STALE, WRONG_MODE, PandaCommandGate
+from drake_lfd.station.hardware_config import HardwareConfig, load_hardware_config
+from drake_lfd.station.hardware_run import run_on_hardware
+from drake_lfd.station.watchdog import HardwareLinkError
+from drake_lfd.station.lcm_codecs import cpp_serializer
+from drake_lfd.station.robot_model import Q_SCOOP_READY
+
+NOW = 1765584000.0
+REPO = Path(__file__).resolve().parents[2]
+DRAKE_LFD = [sys.executable, "-m", "drake_lfd.cli"]
+
+
+def command(utime, mode=lcmt_panda_status.CONTROL_MODE_POSITION, q=Q_SCOOP_READY):
+    message = lcmt_panda_command()
+    message.utime, message.control_mode_expected = utime, mode
+    message.num_joint_position, message.joint_position = 7, list(q)
+    return message
+
+
+def gate_after(messages, expire_sec=0.1):
+    """Feeds `messages` to a PandaCommandGate, one per 1 ms update: (accepted message, dropped)."""
+    from pydrake.systems.analysis import Simulator
+
+    gate = PandaCommandGate(period=0.001, expire_sec=expire_sec, clock=lambda: NOW)
+    serializer = cpp_serializer(lcmt_panda_command)
+    simulator = Simulator(gate)
+    context = simulator.get_mutable_context()
+    for k, message in enumerate(messages):
+        value = serializer.CreateDefaultValue()
+        serializer.Deserialize(message.encode(), value)
+        gate.get_input_port().FixValue(context, value)
+        simulator.AdvanceTo(0.001 * k + 0.0005)  # exactly one update (at k ms) sees it
+    accepted = lcmt_panda_command.decode(serializer.Serialize(gate.get_output_port().EvalAbstract(context)))
+    return accepted, gate.dropped(context)
+
+
+def test_gate_drops_commands_whose_utime_is_far_from_the_wall_clock():
+    fresh, late = command(int((NOW - 0.05) * 1e6)), command(int((NOW - 0.2) * 1e6), q=np.zeros(7))
+    early = command(int((NOW + 0.2) * 1e6), q=np.ones(7))
+    accepted, dropped = gate_after([fresh, late, late, early])  # `late` held 2 ms: one message
+    assert accepted.utime == fresh.utime  # the last command within 0.1 s of the clock stays
+    np.testing.assert_array_equal(accepted.joint_position, Q_SCOOP_READY)
+    assert dropped == {STALE: 2}
+    accepted, dropped = gate_after([late], expire_sec=0.5)  # the tolerance is the config's
+    assert accepted.utime == late.utime and dropped == {}
+
+
+def test_gate_drops_commands_not_in_position_mode():
+    velocity = command(int(NOW * 1e6), mode=lcmt_panda_status.CONTROL_MODE_VELOCITY)
+    accepted, dropped = gate_after([velocity])
+    assert accepted.num_joint_position == 0  # nothing accepted: the receiver holds the arm
+    assert dropped == {WRONG_MODE: 1}
+
+
+def test_stack_pose_is_in_the_config(tmp_path):
+    assert load_hardware_config().stack_pose == [0.5, 0.0, 0.4, 0.0]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("stack_pose: [0.5, 0.0]\n")
+    with pytest.raises(ConfigError, match="stack_pose"):
+        load_hardware_config(bad)
+
+
+def test_run_without_a_robot_fails_before_building_the_controller():
+    config = HardwareConfig(lcm_url="memq://", first_status_timeout=0.1)
+    with pytest.raises(HardwareLinkError, match="no PANDA_STATUS message on memq://"):
+        run_on_hardware(config, skill=None, X_WTc_nominal=None, lcm=DrakeLcm("memq://"))
+
+
+# Two processes over real LCM: udpm multicast with ttl=0 (never leaves this machine) on a
+# private port. Every subprocess is bounded and killed in a finally.
+
+@pytest.fixture(scope="module")
+def skill(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("skill")
+    demos = sorted(str(p) for p in (REPO / "data" / "demos").glob("*.bag"))
+    assert main(["preprocess", *demos, "-o", str(folder / "ds.npz")]) == 0
+    assert main(["train", str(folder / "ds.npz"), "-o", str(folder / "skill.npz"), "--components", "15"]) == 0
+    return folder / "skill.npz"
+
+
+def loopback_config(tmp_path):
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        probe.bind(("", 0))
+        port = probe.getsockname()[1]
+    config = tmp_path / "loopback.yaml"
+    config.write_text(f'lcm_url: "udpm://239.255.76.67:{port}?ttl=0"\n')
+    return config
+
+
+def start(args, out):
+    return subprocess.Popen([*DRAKE_LFD, *args], stdout=out, stderr=subprocess.STDOUT, cwd=REPO, text=True)
+
+
+def stop(process):
+    if process.poll() is None:
+        process.kill()
+        process.wait(timeout=10)
+
+
+def wait_for_line(path, pattern, process, timeout):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and process.poll() is None:
+        if re.search(pattern, path.read_text()):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+@pytest.mark.slow
+def test_two_processes_pick_the_book_over_udpm(tmp_path, skill):
+    config = loopback_config(tmp_path)
+    emulator_log, run_log = tmp_path / "emulator.txt", tmp_path / "run.txt"
+    with open(emulator_log, "w") as emulator_out, open(run_log, "w") as run_out:
+        emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config)],
+                         emulator_out)
+        run = None
+        try:
+            assert wait_for_line(emulator_log, "emulating the Panda", emulator, timeout=60)
+            run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "40"], run_out)
+            assert run.wait(timeout=120) == 0, run_log.read_text()
+            emulator.send_signal(signal.SIGINT)  # the emulator reports its dropped commands at exit
+            emulator.wait(timeout=20)
+        finally:
+            stop(emulator)
+            if run is not None:
+                stop(run)
+    out = run_log.read_text()
+    assert "lift complete: attempts" in out, out
+    assert "lift carries a load" in out  # the supervisor felt the book on the blade
+    dropped = re.search(r"dropped commands: (.*)", emulator_log.read_text()).group(1)
+    assert "control mode" not in dropped  # every command was in position mode
+
+
+@pytest.mark.slow
+def test_run_exits_non_zero_when_the_robot_goes_silent(tmp_path, skill):
+    config = loopback_config(tmp_path)
+    limit = load_hardware_config(config).stale_abort_after + load_hardware_config(config).status_timeout
+    emulator_log, run_log = tmp_path / "emulator.txt", tmp_path / "run.txt"
+    with open(emulator_log, "w") as emulator_out, open(run_log, "w") as run_out:
+        emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config)],
+                         emulator_out)
+        run = None
+        try:
+            assert wait_for_line(emulator_log, "emulating the Panda", emulator, timeout=60)
+            run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "60"], run_out)
+            assert wait_for_line(run_log, "running from q", run, timeout=60), run_log.read_text()
+            time.sleep(1.0)  # mid-approach
+            emulator.kill()
+            killed = time.monotonic()
+            code = run.wait(timeout=limit + 30)
+            waited = time.monotonic() - killed
+        finally:
+            stop(emulator)
+            if run is not None:
+                stop(run)
+    out = run_log.read_text()
+    assert code != 0, out
+    assert waited < limit + 2.0, f"exited {waited:.2f} s after the kill"
+    assert re.search(r"STALE: no new message on PANDA_STATUS for [0-9.]+ s", out), out
