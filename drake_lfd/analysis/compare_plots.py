@@ -35,7 +35,8 @@ def _phase_strip(ax, run, demos):
     ax.invert_yaxis()
     ax.set_xlabel("time from contact [s]")
     handles = [_pyplot().Rectangle((0, 0), 1, 1, color=PHASE_COLORS[p]) for p in PHASE_COLORS]
-    ax.legend(handles, [PHASE_NAMES[p] for p in PHASE_COLORS], loc="upper right", fontsize=6)
+    ax.legend(handles, [PHASE_NAMES[p] for p in PHASE_COLORS], loc="lower right", bbox_to_anchor=(1.0, 1.0),
+              ncol=3, fontsize=6, frameon=False)
 
 
 def _overlay(run, demos, channels, title, path):

@@ -114,11 +114,12 @@ def load_run_recording(path, config):
 
 
 def load_demo_recordings(paths, config, progress=False) -> List[ContactRelative]:
-    """ContactRelative of each demo bag (true phase bands from the sidecars)."""
+    """ContactRelative of each demo bag (true phase bands from the sidecars); `progress` shows
+    a bar when stderr is a terminal."""
     from tqdm import tqdm
 
     from drake_lfd.io.bags import load_demonstration
 
     return [contact_relative(load_demonstration(p), config, p)
-            for p in tqdm(list(paths), desc="reading demos", disable=not progress)]
+            for p in tqdm(list(paths), desc="reading demos", disable=None if progress else True)]
 
