@@ -46,6 +46,8 @@ class ControllerOptions:
     time_step: float = 0.001
     supervisor: SupervisorRules = SupervisorRules()
     sequencer: SequencerRules = SequencerRules()
+    # Shift of the first attempt's approach, m in W: an injected miss that exercises the retry.
+    first_attempt_offset_W: tuple = (0.0, 0.0, 0.0)
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -68,7 +70,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
     switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
-        skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer))
+        skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,
+        first_attempt_offset_W=options.first_attempt_offset_W))
     supervisor = builder.AddNamedSystem("supervisor", Supervisor(options.supervisor, period=switcher.period))
     diff_ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, options.time_step, q_initial))
 

@@ -26,10 +26,17 @@ class SupervisorMode(enum.IntEnum):
 
 @dc.dataclass(frozen=True)
 class SequencerRules:
-    # A retry restarts the approach this long before its learned end, s.
-    retry_backoff_s: float = 0.6
-    # After a retry, sensed contact is ignored for this long (the scoop is still backing off), s.
-    retry_lockout_s: float = 0.3
+    # A retry restarts the approach this long before its learned end, s: far enough back
+    # (~5 cm above and behind the contact) for the motion to meet the learned approach again.
+    retry_backoff_s: float = 1.0
+    # After a retry, sensed contact is ignored for this long (the scoop is still backing off
+    # and blending back onto the approach), s.
+    retry_lockout_s: float = 0.8
+    # A retry's motion joins the learned approach within this long, s (before contact is
+    # sensed again: joining later would bring the blade down on the object's edge).
+    retry_blend_s: float = 0.6
+    # ... lifting over whatever lies between (the object, pushed aside) by up to this much, m.
+    retry_hop: float = 0.05
     # Past the learned approach without contact: descend at this speed, m/s ...
     guard_speed: float = 0.02
     # ... at most this far, m.
@@ -39,6 +46,10 @@ class SequencerRules:
     # Contact counts once the switcher has sensed it for this long, s (a debounce: one
     # spurious step of the HMM does not start the slide).
     contact_confirm_s: float = 0.03
+    # ... and only while the blade feels at least this fraction of the demonstrated sliding
+    # normal force (the median of the skill's profile): inertial wrenches of a fast motion
+    # can fool the HMM, but they do not push the blade up with newtons.
+    contact_force_fraction: float = 0.25
     # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
     # integrates the normal-force error against the demonstrated profile, m/(N*s): with the
     # arm's ~2 N/mm contact stiffness, a ~0.1 s time constant (0.02 overshot to 47 N).
@@ -82,13 +93,16 @@ def sequence_step(rules, durations, state, sensed, mode, dt):
     return SequencerState(state.primitive, elapsed, lockout, mode, contact_for)
 
 
-def start_blend_weight(state, blend_from, durations):
+def start_blend_weight(state, blend_from, durations, blend_span=None):
     """Weight (1 -> 0, minimum jerk) of the offset between the measured pose at the approach's
     (re)start and the skill's pose there: the motion starts where the robot is and meets the
-    learned approach by its end. blend_from: the approach's elapsed time at the (re)start."""
+    learned approach by its end (or within blend_span s). blend_from: the approach's elapsed
+    time at the (re)start."""
     if state.primitive != 1:
         return 0.0
     span = durations[0] - blend_from
+    if blend_span is not None:
+        span = min(span, blend_span)
     if span <= 0.0:
         return 0.0
     return 1.0 - minimum_jerk((state.elapsed - blend_from) / span)

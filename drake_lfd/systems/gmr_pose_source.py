@@ -32,8 +32,11 @@ class GmrPoseSource(LeafSystem):
     the base frame B the demos were recorded in). The approach starts where the robot is:
     the offset between the measured pose and the skill's at the (re)start of the approach
     fades out (minimum jerk) by the approach's learned end. Until contact the anchor is
-    X_WTc_nominal, and when primitive 2 starts it becomes X_WT_measured, once (retries keep
-    it). supervisor_mode HOLD or STOP freezes the phase; STOP adds `retreat_W` (m, in W).
+    X_WTc_nominal, and when primitive 2 starts it becomes X_WT_measured, once per attempt (a
+    retry aims at the nominal contact again and re-anchors at its own contact).
+    first_attempt_offset_W shifts the first attempt's approach (m, in W): an injected miss, to
+    exercise the retry. supervisor_mode HOLD or STOP freezes the phase; STOP adds `retreat_W`
+    (m, in W).
 
     Input ports:
       primitive (1): the switcher's sensed primitive 1, 2, 3.
@@ -54,7 +57,8 @@ class GmrPoseSource(LeafSystem):
     """
 
     def __init__(self, skill, X_WTc_nominal, period=None, retreat_W=(0.0, 0.0, 0.05),
-                 rules=SequencerRules(), trajectory_cutoff_hz=DEFAULT_CUTOFF_HZ):
+                 rules=SequencerRules(), trajectory_cutoff_hz=DEFAULT_CUTOFF_HZ,
+                 first_attempt_offset_W=(0.0, 0.0, 0.0)):
         super().__init__()
         self._skill = skill
         # The GMR mean, low-passed (learning/trajectory.py); None = the exact GMR per query.
@@ -82,11 +86,19 @@ class GmrPoseSource(LeafSystem):
         profile = pre.get("normal_force_profile")
         self._force_profile = None if profile is None else np.asarray(profile, dtype=float)
         self._normal = int(pre.get("normal_force_index", 2))
+        if self._force_profile is None:
+            self._contact_force = 0.0
+        else:
+            sliding = (skill.time >= skill.primitive_offsets[1]) & (skill.time < skill.primitive_offsets[2])
+            self._contact_force = rules.contact_force_fraction * float(np.median(self._force_profile[sliding]))
         self._sequence = self.DeclareDiscreteState(SequencerState().as_vector())
-        # [anchored, stopped, time of the last update].
-        self._flags = self.DeclareDiscreteState(3)
-        # Start blend: [started, elapsed at the (re)start, p offset (3), rotation vector (3)].
-        self._blend = self.DeclareDiscreteState(8)
+        # [anchored, stopped, time of the last update, attempt (0 = first)].
+        self._flags = self.DeclareDiscreteState(4)
+        self._X_WTc_nominal = _pose_vector(X_WTc_nominal)
+        self._first_attempt_offset_W = np.asarray(first_attempt_offset_W, dtype=float)
+        # Start blend: [started, elapsed at the (re)start, p offset (3), rotation vector (3),
+        # span (s; 0 = until the approach's end)].
+        self._blend = self.DeclareDiscreteState(9)
         # Press: offset along -z_T while sliding, m (tracks the demonstrated normal force).
         self._press = self.DeclareDiscreteState(1)
         self._anchor = self.DeclareDiscreteState(_pose_vector(X_WTc_nominal))
@@ -110,22 +122,34 @@ class GmrPoseSource(LeafSystem):
 
     def _update(self, context, discrete_state):
         before = self._state(context)
-        anchored, stopped, _ = context.get_discrete_state(self._flags).value()
+        anchored, stopped, _, attempt = context.get_discrete_state(self._flags).value()
         mode = int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN
         sensed = int(round(self._primitive.Eval(context)[0]))
+        if sensed >= 2 and not self._feels_contact(context):
+            sensed = 1  # the HMM says contact, but the blade is not pushed up: not yet
         if stopped:  # STOP is final, whatever the mode says afterwards
             mode = SupervisorMode.STOP
         after = sequence_step(self.rules, self._durations, before, sensed, mode, self.period)
+        anchor = context.get_discrete_state(self._anchor).value()
+        retrying = after.primitive == 1 and before.primitive != 1
+        if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
+            anchor, anchored, attempt = self._X_WTc_nominal, 0.0, attempt + 1
         if after.primitive == 2 and before.primitive == 1 and not anchored and self._X_WT.HasValue(context):
-            discrete_state.set_value(self._anchor, _pose_vector(self._X_WT.Eval(context)))
-            anchored = 1.0
+            anchor, anchored = _pose_vector(self._X_WT.Eval(context)), 1.0
+        discrete_state.set_value(self._anchor, anchor)
         stopped = stopped or mode == SupervisorMode.STOP
         started = context.get_discrete_state(self._blend).GetAtIndex(0)
-        if self._X_WT.HasValue(context) and (not started or (after.primitive == 1 and before.primitive != 1)):
-            discrete_state.set_value(self._blend, self._start_offset(context, after))
+        if self._X_WT.HasValue(context) and (not started or retrying):
+            span = self.rules.retry_blend_s if retrying else 0.0
+            discrete_state.set_value(self._blend, self._start_offset(context, after, anchor=anchor, span=span))
         discrete_state.set_value(self._sequence, after.as_vector())
-        discrete_state.set_value(self._flags, [anchored, float(stopped), context.get_time()])
+        discrete_state.set_value(self._flags, [anchored, float(stopped), context.get_time(), attempt])
         discrete_state.set_value(self._press, [self._next_press(context, after)])
+
+    def _feels_contact(self, context):
+        if not self._wrench_T.HasValue(context):
+            return True
+        return float(self._wrench_T.Eval(context)[self._normal]) >= self._contact_force
 
     def _next_press(self, context, state):
         offset = context.get_discrete_state(self._press).GetAtIndex(0)
@@ -142,20 +166,26 @@ class GmrPoseSource(LeafSystem):
         the diff IK's SetPositions): the motion begins where the robot is."""
         context.SetDiscreteState(self._blend, self._start_offset(context, self._state(context), X_WT))
 
-    def _start_offset(self, context, state, X_WT=None):
+    def _start_offset(self, context, state, X_WT=None, anchor=None, span=0.0):
         """The measured pose minus the skill's pose at the (re)start of the approach."""
-        p_skill, R_skill = self._skill_pose(context, state)
+        p_skill, R_skill = self._skill_pose(context, state, anchor)
+        p_skill = p_skill + self._attempt_offset(context)
         X_WT = self._X_WT.Eval(context) if X_WT is None else X_WT
         dp = X_WT.translation() - p_skill
         rotvec = Rotation.from_matrix(X_WT.rotation().matrix() @ R_skill.T).as_rotvec()
-        return np.concatenate([[1.0, state.elapsed], dp, rotvec])
+        return np.concatenate([[1.0, state.elapsed], dp, rotvec, [span]])
 
-    def _skill_pose(self, context, state):
+    def _attempt_offset(self, context):
+        """first_attempt_offset_W during the first attempt (an injected miss), else zero."""
+        anchored, _, _, attempt = context.get_discrete_state(self._flags).value()
+        return self._first_attempt_offset_W if attempt == 0 and not anchored else 0.0
+
+    def _skill_pose(self, context, state, anchor=None):
         """(p_WT, R_WT) of the skill at the state's phase, anchored: p = p_WTc + dp (W axes),
         R = R_WTc R_TcT (as absolute_pose, one sample, without scipy objects)."""
         t = self._skill.merged_time(state.primitive - 1, state.elapsed)
         pose = np.ravel(self._mean(t)) * self._scales
-        anchor = context.get_discrete_state(self._anchor).value()
+        anchor = context.get_discrete_state(self._anchor).value() if anchor is None else anchor
         return anchor[:3] + pose[:3], self._anchor_rotation(anchor) @ rotation_matrix(pose[3:], self._representation)
 
     def _anchor_rotation(self, anchor):
@@ -176,7 +206,7 @@ class GmrPoseSource(LeafSystem):
         """The sequencer's state, its phase advanced to the context's time (the desired pose
         moves continuously between the updates, not in steps of `period`)."""
         state = self._state(context)
-        _, stopped, updated_at = context.get_discrete_state(self._flags).value()
+        _, stopped, updated_at, _ = context.get_discrete_state(self._flags).value()
         if stopped or state.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
             return state
         since = min(max(context.get_time() - updated_at, 0.0), self.period)
@@ -187,10 +217,11 @@ class GmrPoseSource(LeafSystem):
         blend = context.get_discrete_state(self._blend).value()
         state = self._running_state(context)
         p_WT, R_WT = self._skill_pose(context, state)
-        w = start_blend_weight(state, blend[1], self._durations) if blend[0] else 0.0
+        w = start_blend_weight(state, blend[1], self._durations, blend[8] or None) if blend[0] else 0.0
         R = rotation_matrix(w * blend[5:8], "rotvec") @ R_WT
         press = context.get_discrete_state(self._press).GetAtIndex(0)
-        p = (p_WT + w * blend[2:5] - press * R[:, 2]
+        hop = 4.0 * w * (1.0 - w) * self.rules.retry_hop if blend[8] else 0.0  # retries hop over
+        p = (p_WT + self._attempt_offset(context) + w * blend[2:5] + [0.0, 0.0, hop] - press * R[:, 2]
              - [0.0, 0.0, guard_descent(self.rules, self._durations, state)])
         if context.get_discrete_state(self._flags).GetAtIndex(1):
             p = p + self._retreat_W
