@@ -38,7 +38,7 @@ def run(args):
     from drake_lfd.analysis.compare import compare_run, summarize
     from drake_lfd.analysis.compare_plots import save_comparison_figures
     from drake_lfd.analysis.recording import load_demo_recordings, load_run_recording, recorded_object
-    from drake_lfd.commands.evaluate import markdown_table, write_csv
+    from drake_lfd.io.tables import markdown_table, write_csv
     from drake_lfd.commands.preprocess import load_config
     from drake_lfd.io.atomic import atomic_path
 

@@ -1,7 +1,6 @@
 """`drake-lfd evaluate skill.npz dataset.npz -o DIR`: the thesis's tables 5.1–5.4, the
 integrated HMM + GMR run, boundary jumps, and figures, as markdown + CSV + PNG."""
 
-import csv
 import dataclasses
 import functools
 from pathlib import Path
@@ -9,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_lfd.errors import DatasetFileError
+from drake_lfd.io.tables import markdown_table, write_csv
 
 _SWITCHER_COLUMNS = [("force_components", "Force Components"), ("gaussians", "Gaussians"),
                      ("accuracy", "Accuracy"), ("precision", "Precision"), ("recall", "Recall"),
@@ -31,26 +31,6 @@ def register(subparsers):
     parser.add_argument("--components", type=int, nargs="+", default=None,
                         help="component counts of tables 5.3/5.4 (default 5 10 15 20 30)")
     parser.set_defaults(func=run)
-
-
-def _format(value):
-    return f"{value:.4g}" if isinstance(value, float) else str(value)
-
-
-def markdown_table(rows, columns):
-    lines = ["| " + " | ".join(title for _, title in columns) + " |",
-             "|" + "---|" * len(columns)]
-    lines += ["| " + " | ".join(_format(row[key]) for key, _ in columns) + " |" for row in rows]
-    return "\n".join(lines)
-
-
-def write_csv(path, rows):
-    from drake_lfd.io.atomic import atomic_path
-
-    with atomic_path(path) as tmp, open(tmp, "w", newline="") as stream:
-        writer = csv.DictWriter(stream, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
 
 
 def run(args):

@@ -1,0 +1,63 @@
+"""`drake-lfd campaign`: N randomized closed-loop episodes in parallel, and their report."""
+
+from pathlib import Path
+
+from drake_lfd.errors import ConfigError
+from drake_lfd.station.scenario import OBJECTS
+
+COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "successes"),
+           ("success_rate", "success rate"), ("wilson_lo", "95 % lo"), ("wilson_hi", "95 % hi"),
+           ("mean_attempts", "mean attempts"), ("failures", "failure reasons (count)")]
+
+
+def register(subparsers):
+    parser = subparsers.add_parser(
+        "campaign", help="randomized closed-loop episodes in parallel: success table per object",
+        description="Each episode moves the stack (+-3 cm x/y, +-2 cm height) and the object "
+                    "(+-1 cm, +-10 deg); the controller knows the stack's x/y within 5 mm and "
+                    "finds its height by contact.")
+    parser.add_argument("--skill", required=True, type=Path, help="skill file (drake-lfd train)")
+    parser.add_argument("--episodes", type=int, default=20, help="number of episodes (default 20)")
+    parser.add_argument("--objects", default="all", help="all, or a comma list of " + ", ".join(OBJECTS))
+    parser.add_argument("--seed", type=int, default=0, help="seed of the draws (default 0)")
+    parser.add_argument("--workers", type=int, default=0, help="processes (default: all cores)")
+    parser.add_argument("--inject-miss", action="store_true",
+                        help="shift every first slide beside the object, to measure the retry")
+    parser.add_argument("-o", "--out", type=Path, default=Path("runs/campaign"), help="report folder")
+    parser.set_defaults(func=run)
+
+
+def parse_objects(text):
+    if text == "all":
+        return OBJECTS
+    names = tuple(name.strip() for name in text.split(",") if name.strip())
+    unknown = [name for name in names if name not in OBJECTS]
+    if unknown or not names:
+        raise ConfigError(f"--objects: unknown {', '.join(unknown) or '(none given)'}; "
+                          f"expected all or some of {', '.join(OBJECTS)}")
+    return names
+
+
+def run(args):
+    from tqdm import tqdm
+
+    from drake_lfd.campaign import draw_episodes, run_campaign, summarize
+    from drake_lfd.campaign_report import write_campaign_report
+    from drake_lfd.io.skill_file import load_skill
+
+    objects = parse_objects(args.objects)
+    if args.episodes < 1:
+        raise ConfigError(f"--episodes: expected a positive number, got {args.episodes}")
+    load_skill(args.skill)  # fail here, in one line, not in every worker
+    specs = draw_episodes(args.episodes, objects, args.seed, inject_miss=args.inject_miss)
+    results = run_campaign(args.skill, specs, workers=args.workers or None,
+                           progress=lambda it, total: tqdm(it, total=total, desc="episodes"))
+    rows = summarize(results)
+    paths = write_campaign_report(args.out, results, rows, COLUMNS, header={
+        "skill": str(args.skill), "episodes": args.episodes, "objects": list(objects),
+        "seed": args.seed, "inject_miss": args.inject_miss})
+    from drake_lfd.io.tables import markdown_table
+    print(markdown_table(rows, COLUMNS))
+    for path in paths:
+        print(f"wrote {path}")
+    return 0
