@@ -1,0 +1,145 @@
+"""Closed-loop cost of the learned controller, in one process: (a) the station alone (as
+benchmarks/sim_rtf.py), (b) one closed-loop episode (book, default scenario) with its RTF
+against (a) (target ratio >= 0.8), (c) the controller's own 1 ms tick, run alone on the
+episode's recorded sensor logs (target p99 <= 250 us), with a per-system cProfile breakdown.
+
+    python benchmarks/closed_loop.py [--skill skill.npz] [--seconds 10] [--repeats 3] [--ticks N]
+"""
+
+import argparse
+import cProfile
+import glob
+import pstats
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from sim_rtf import station_rtf  # noqa: E402
+
+from drake_lfd.controller import build_controller, initialize_controller, nominal_contact_pose  # noqa: E402
+from drake_lfd.episode import run_episode  # noqa: E402
+from drake_lfd.paths import DATA_DIR  # noqa: E402
+from drake_lfd.station.robot_model import Q_SCOOP_READY  # noqa: E402
+from drake_lfd.station.scenario import default_scenario_path, load_scenario  # noqa: E402
+from drake_lfd.station.sim import X_WK_of  # noqa: E402
+
+TICK = 0.001
+SYSTEM_FILES = ("drake_lfd/systems/", "drake_lfd/skill_execution.py")
+
+
+def train_skill(out_dir):
+    """A skill from the shipped demos (15 pose components per primitive), saved and reloaded."""
+    from drake_lfd.commands.train import build_skill
+    from drake_lfd.io.bags import load_demonstration
+    from drake_lfd.io.skill_file import load_skill, save_skill
+    from drake_lfd.learning.training import TrainingConfig
+    from drake_lfd.preprocess.pipeline import preprocess_demonstrations
+
+    bags = sorted(glob.glob(str(DATA_DIR / "demos" / "*.bag")))
+    dataset = preprocess_demonstrations([load_demonstration(b) for b in bags])
+    path = save_skill(build_skill(dataset, TrainingConfig(components=15)), Path(out_dir) / "skill.npz")
+    return load_skill(path)
+
+
+def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
+    """Wall time (ns) of each 1 ms tick of the controller diagram alone: AdvanceTo by one tick
+    (its discrete updates) + Eval of panda.position, inputs fixed from the episode's logs."""
+    q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
+    controller = build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0)
+    simulator = Simulator(controller)
+    context = simulator.get_mutable_context()
+    state_in, wrench_in = (controller.GetInputPort(n) for n in ("panda.state_estimated", "ft_sensor.wrench"))
+    position = controller.GetOutputPort("panda.position")
+    t_state, state = logs["state"]
+    t_wrench, wrench = logs["wrench"]
+    state_in.FixValue(context, state[0])
+    wrench_in.FixValue(context, wrench[0])
+    initialize_controller(controller, context, q0)
+    simulator.Initialize()
+    ticks = np.empty(n_ticks, dtype=np.int64)
+    for i in range(n_ticks):
+        t = (i + 1) * TICK
+        # Zero-order hold of each log at the tick (the state log is at 10 ms).
+        state_in.FixValue(context, state[max(np.searchsorted(t_state, t, side="right") - 1, 0)])
+        wrench_in.FixValue(context, wrench[max(np.searchsorted(t_wrench, t, side="right") - 1, 0)])
+        if profiler:
+            profiler.enable()
+        start = time.perf_counter_ns()
+        simulator.AdvanceTo(t)
+        position.Eval(context)
+        ticks[i] = time.perf_counter_ns() - start
+        if profiler:
+            profiler.disable()
+    return ticks
+
+
+def _drake_call(key):
+    """A pstats key of a pydrake C++ entry point that may run Python callbacks."""
+    return key[0] == "~" and "pydrake" in key[2]
+
+
+def system_breakdown(skill, scenario, logs, n_ticks):
+    """us per tick (under cProfile) of each system callback Drake calls, exclusive of the
+    callbacks it triggers in turn through Eval/HasValue of its inputs (those count as theirs)."""
+    profiler = cProfile.Profile()
+    total = controller_ticks(skill, scenario, logs, n_ticks, profiler).sum() / n_ticks / 1e3
+    stats = pstats.Stats(profiler).stats
+    rows = []
+    for key, (_, calls, _, cumulative, callers) in stats.items():
+        path, _, name = key
+        if all(_drake_call(c) for c in callers) and any(f in Path(path).as_posix() for f in SYSTEM_FILES):
+            nested = sum(stats[d][4][key][3] for d in stats if _drake_call(d) and key in stats[d][4])
+            rows.append((f"{Path(path).stem}.{name}", (cumulative - nested) * 1e6 / n_ticks, calls / n_ticks))
+    rows.sort(key=lambda r: -r[1])
+    rows.append(("(the rest: Drake framework, diff IK, timing; C++)", total - sum(r[1] for r in rows),
+                 float("nan")))
+    return total, rows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--skill", type=Path, help="skill file (default: train one from data/demos)")
+    parser.add_argument("--seconds", type=float, default=10.0, help="station-alone simulated time (default 10)")
+    parser.add_argument("--repeats", type=int, default=3, help="runs of (a) and (b) each (default 3)")
+    parser.add_argument("--ticks", type=int, help="controller ticks timed (default: the whole episode)")
+    args = parser.parse_args()
+    from drake_lfd.io.skill_file import load_skill
+
+    with tempfile.TemporaryDirectory() as tmp:
+        skill = load_skill(args.skill) if args.skill else train_skill(tmp)
+    scenario = load_scenario(default_scenario_path("book"))
+    station = [station_rtf(args.seconds)[0] for _ in range(args.repeats)]
+    episodes = [run_episode(scenario, skill) for _ in range(args.repeats)]
+    closed = [e.sim_time / e.wall_time for e in episodes]
+    a, b = statistics.median(station), statistics.median(closed)
+    n_ticks = args.ticks or int(round(episodes[-1].sim_time / TICK))
+    ticks_us = controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3
+    p50, p99 = np.percentile(ticks_us, [50, 99])
+    profiled_total, rows = system_breakdown(skill, scenario, episodes[-1].logs, n_ticks)
+    r = episodes[-1].result
+
+    print(f"episode: {scenario.object} {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}), "
+          f"{episodes[-1].sim_time:.2f} s simulated; {args.repeats} runs each, medians\n")
+    print("| measure | value | target |")
+    print("|---|---|---|")
+    print(f"| (a) station alone RTF ({args.seconds:g} s) | {a:.3f} ({', '.join(f'{x:.3f}' for x in station)}) | |")
+    print(f"| (b) closed loop RTF | {b:.3f} ({', '.join(f'{x:.3f}' for x in closed)}) | |")
+    print(f"| (b)/(a) | {b / a:.3f} | >= 0.8 {'ok' if b / a >= 0.8 else 'MISSED'} |")
+    print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
+          f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
+    print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled, cumulative):\n")
+    print("| callback | us / tick | calls / tick |")
+    print("|---|---|---|")
+    for name, us, calls in rows:
+        print(f"| {name} | {us:.1f} | {'' if np.isnan(calls) else f'{calls:.2f}'} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
