@@ -1,0 +1,54 @@
+"""The learned controller against the simulated station, through the contract only."""
+
+import re
+
+import pytest
+
+from drake_lfd.controller import CONTROLLER_COMMANDS, CONTROLLER_INPUTS, ControllerOptions
+from drake_lfd.episode import build_episode_diagram, run_episode
+from drake_lfd.station.objects import OBJECT_SPECS
+from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
+
+
+def test_the_controller_reads_only_the_contract(shipped_skill):
+    scenario = load_scenario(default_scenario_path("book"))
+    diagram, controller, _, _ = build_episode_diagram(scenario, shipped_skill)
+    inputs = {controller.get_input_port(i).get_name() for i in range(controller.num_input_ports())}
+    assert inputs == set(CONTROLLER_INPUTS)
+    station = diagram.GetSubsystemByName("station")
+    feeding = {}
+    for (dst, dst_port), (src, src_port) in diagram.connection_map().items():
+        if dst is controller:
+            feeding[controller.get_input_port(dst_port).get_name()] = (src, src.get_output_port(src_port).get_name())
+        if src is controller and dst is station:
+            assert controller.get_output_port(src_port).get_name() in CONTROLLER_COMMANDS
+    assert feeding == {name: (station, name) for name in CONTROLLER_INPUTS}  # never truth.*
+
+
+def test_the_learned_skill_picks_the_book(shipped_skill):
+    episode = run_episode(load_scenario(default_scenario_path("book")), shipped_skill)
+    assert episode.result.success, (episode.result, episode.events)
+    assert episode.retries == 0 and not episode.stopped
+    # The supervisor judged the lift from the wrench alone: the book's weight, within 25 %.
+    judged = [reason for _, _, reason in episode.events if "carries a load" in reason]
+    assert len(judged) == 1, episode.events
+    load_N = float(re.search(r"load: ([-0-9.]+) N", judged[0]).group(1))
+    assert load_N == pytest.approx(OBJECT_SPECS["book"].mass * 9.81, rel=0.25)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("object_name", OBJECTS)
+def test_the_learned_skill_picks_each_object(shipped_skill, object_name):
+    episode = run_episode(load_scenario(default_scenario_path(object_name)), shipped_skill)
+    assert episode.result.success, (episode.result, episode.events)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("object_name", ["book", "notebook"])
+def test_a_missed_first_slide_is_recovered_by_the_retry(shipped_skill, object_name):
+    miss = OBJECT_SPECS[object_name].width / 2 + 0.08
+    options = ControllerOptions(first_attempt_offset_W=(0.0, miss, 0.0))
+    episode = run_episode(load_scenario(default_scenario_path(object_name)), shipped_skill, options=options)
+    assert episode.result.success, (episode.result, episode.events)
+    assert episode.retries >= 1
+    assert any(decision == "RETRY" for _, decision, _ in episode.events)
