@@ -133,7 +133,7 @@ def main():
     print(f"| (b)/(a) | {b / a:.3f} | >= 0.8 {'ok' if b / a >= 0.8 else 'MISSED'} |")
     print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
           f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
-    print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled, cumulative):\n")
+    print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
     print("| callback | us / tick | calls / tick |")
     print("|---|---|---|")
     for name, us, calls in rows:
