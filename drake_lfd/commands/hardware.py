@@ -73,7 +73,7 @@ def run_hardware(args):
     from drake_lfd.io.run_file import save_run
     from drake_lfd.io.skill_file import load_skill
     from drake_lfd.station.hardware_config import load_hardware_config
-    from drake_lfd.station.hardware_run import hardware_run_header, run_on_hardware
+    from drake_lfd.hardware_episode import hardware_run_header, run_on_hardware
 
     config = load_hardware_config(args.hardware)
     skill = load_skill(args.skill)
