@@ -37,18 +37,21 @@ def build_episode_diagram(scenario, skill, X_WK_believed=None, options=Controlle
     controller = builder.AddNamedSystem("controller", build_controller(
         skill, nominal_contact_pose(skill, X_WK), q0, options))
     connect(builder, station, controller)
-    loggers = {
-        "wrench": LogVectorOutput(station.GetOutputPort("ft_sensor.wrench"), builder, LOG_PERIOD_WRENCH),
-        "state": LogVectorOutput(station.GetOutputPort("panda.state_estimated"), builder, LOG_PERIOD_STATE),
-        "primitive": LogVectorOutput(controller.GetOutputPort("primitive"), builder, LOG_PERIOD_STATE),
-        "primitive_sensed": LogVectorOutput(controller.GetOutputPort("primitive_sensed"), builder, LOG_PERIOD_STATE),
-        "gripper": LogVectorOutput(controller.GetOutputPort("gripper.command"), builder, LOG_PERIOD_STATE),
-        "mode": LogVectorOutput(controller.GetOutputPort("supervisor.mode"), builder, LOG_PERIOD_STATE),
-        "wrench_T": LogVectorOutput(controller.GetOutputPort("wrench_T"), builder, LOG_PERIOD_STATE),
-    }
+    loggers = add_loggers(builder, station, controller)
     if scenario.object:
         loggers["object"] = LogVectorOutput(station.GetOutputPort("truth.object_state"), builder, LOG_PERIOD_STATE)
     return builder.Build(), controller, loggers, q0
+
+
+def add_loggers(builder, station, controller, wrench_period=LOG_PERIOD_WRENCH, period=LOG_PERIOD_STATE):
+    """Loggers on the contract's sensors (wrench at the sensor's rate) and the controller's
+    outputs; name -> VectorLogSink. Sim and hardware episodes log the same signals."""
+    ports = {"wrench": (station.GetOutputPort("ft_sensor.wrench"), wrench_period),
+             "state": (station.GetOutputPort("panda.state_estimated"), period)}
+    for name, port in (("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
+                       ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T")):
+        ports[name] = (controller.GetOutputPort(port), period)
+    return {name: LogVectorOutput(port, builder, publish_period) for name, (port, publish_period) in ports.items()}
 
 
 def episode_duration(skill, options):

@@ -20,6 +20,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 from drake_lfd.controller import ControllerOptions, build_controller, connect, initialize_controller
+from drake_lfd.episode import add_loggers
 from drake_lfd.skill_execution import SupervisorMode
 from drake_lfd.station.hardware import build_hardware_station, make_lcm, wait_for_first_status
 
@@ -49,14 +50,8 @@ def build_hardware_run(config, skill, X_WTc_nominal, lcm, options=ControllerOpti
     controller = builder.AddNamedSystem("controller", build_controller(
         skill, X_WTc_nominal, q_initial, options))
     connect(builder, station, controller)
-    loggers = {
-        "state": LogVectorOutput(station.GetOutputPort("panda.state_estimated"), builder, LOG_PERIOD),
-        "wrench": LogVectorOutput(station.GetOutputPort("ft_sensor.wrench"), builder, LOG_PERIOD),
-        "stale": LogVectorOutput(station.GetOutputPort("watchdog.stale"), builder, LOG_PERIOD),
-        "primitive": LogVectorOutput(controller.GetOutputPort("primitive"), builder, LOG_PERIOD),
-        "mode": LogVectorOutput(controller.GetOutputPort("supervisor.mode"), builder, LOG_PERIOD),
-        "gripper": LogVectorOutput(controller.GetOutputPort("gripper.command"), builder, LOG_PERIOD),
-    }
+    loggers = add_loggers(builder, station, controller, wrench_period=LOG_PERIOD, period=LOG_PERIOD)
+    loggers["stale"] = LogVectorOutput(station.GetOutputPort("watchdog.stale"), builder, LOG_PERIOD)
     return builder.Build(), controller, loggers, q_initial
 
 

@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+from drake_lfd.commands.demos import parse_objects
 from drake_lfd.errors import ConfigError
 from drake_lfd.station.scenario import OBJECTS
 
@@ -25,17 +26,6 @@ def register(subparsers):
                         help="shift every first slide beside the object, to measure the retry")
     parser.add_argument("-o", "--out", type=Path, default=Path("runs/campaign"), help="report folder")
     parser.set_defaults(func=run)
-
-
-def parse_objects(text):
-    if text == "all":
-        return OBJECTS
-    names = tuple(name.strip() for name in text.split(",") if name.strip())
-    unknown = [name for name in names if name not in OBJECTS]
-    if unknown or not names:
-        raise ConfigError(f"--objects: unknown {', '.join(unknown) or '(none given)'}; "
-                          f"expected all or some of {', '.join(OBJECTS)}")
-    return names
 
 
 def run(args):
