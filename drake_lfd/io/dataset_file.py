@@ -7,13 +7,13 @@ dtype and shape, and the labels, and raises DatasetFileError naming the file and
 """
 
 import json
-import zipfile
 from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
 
 from drake_lfd.errors import DatasetFileError
+from drake_lfd.io.npz_archive import read_npz_with_header
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.preprocess.aligned_dataset import FORMAT_VERSION, AlignedDataset
 from drake_lfd.preprocess.config import ORIENTATION_REPRESENTATIONS
@@ -53,19 +53,7 @@ def load_dataset(path):
     def fail(field, expected):
         raise DatasetFileError(f"{path}: field '{field}': expected {expected}")
 
-    try:
-        with np.load(path, allow_pickle=False) as archive:
-            arrays = {k: archive[k] for k in archive.files}
-    except FileNotFoundError:
-        raise DatasetFileError(f"{path}: no such dataset file") from None
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile, KeyError) as error:
-        raise DatasetFileError(f"{path}: not a readable .npz dataset ({error})") from None
-    if "header" not in arrays:
-        fail("header", "a JSON header")
-    try:
-        header = json.loads(str(arrays.pop("header")))
-    except json.JSONDecodeError as error:
-        fail("header", f"valid JSON ({error})")
+    arrays, header = read_npz_with_header(path, DatasetFileError, "dataset")
     if not isinstance(header, dict) or header.get("format_version") != FORMAT_VERSION:
         fail("header", f"format_version {FORMAT_VERSION}, got "
                        f"{header.get('format_version') if isinstance(header, dict) else header!r}")

@@ -7,6 +7,7 @@ import numpy as np
 
 from drake_lfd.errors import DatasetFileError
 from drake_lfd.io.atomic import atomic_path
+from drake_lfd.io.npz_archive import read_npz_with_header
 
 RUN_FORMAT = "drake-lfd-run"
 RUN_VERSION = 1
@@ -27,13 +28,12 @@ def save_run(path, signals, header):
 
 def load_run(path):
     """(signals, header) of a run file; DatasetFileError naming the file and field otherwise."""
+    arrays, header = read_npz_with_header(path, DatasetFileError, "run")
+    if header.get("format") != RUN_FORMAT or header.get("version") != RUN_VERSION:
+        raise DatasetFileError(f"{path}: header: expected {RUN_FORMAT} version {RUN_VERSION}, "
+                               f"got {header.get('format')} version {header.get('version')}")
     try:
-        with np.load(path, allow_pickle=False) as archive:
-            header = json.loads(str(archive["header"]))
-            if header.get("format") != RUN_FORMAT or header.get("version") != RUN_VERSION:
-                raise DatasetFileError(f"{path}: header: expected {RUN_FORMAT} version {RUN_VERSION}, "
-                                       f"got {header.get('format')} version {header.get('version')}")
-            signals = {name: (archive[f"{name}.t"], archive[f"{name}.data"]) for name in header["signals"]}
-    except (OSError, ValueError, KeyError) as error:
-        raise DatasetFileError(f"{path}: not a readable run file ({error})") from None
+        signals = {name: (arrays[f"{name}.t"], arrays[f"{name}.data"]) for name in header["signals"]}
+    except KeyError as error:
+        raise DatasetFileError(f"{path}: field {error}: expected every signal the header lists") from None
     return signals, header

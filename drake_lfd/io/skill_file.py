@@ -9,7 +9,6 @@ the file and field. No pickle; writes are atomic.
 """
 
 import json
-import zipfile
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import Optional
 import numpy as np
 
 from drake_lfd.errors import SkillFileError
+from drake_lfd.io.npz_archive import read_npz_with_header
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
@@ -113,19 +113,7 @@ def save_skill(skill, path):
 def load_skill(path):
     """Reads and validates a skill file; SkillFileError on any defect."""
     path = Path(path)
-    try:
-        with np.load(path, allow_pickle=False) as archive:
-            arrays = {name: archive[name] for name in archive.files}
-    except FileNotFoundError:
-        raise SkillFileError(f"{path}: no such skill file") from None
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile, KeyError) as error:
-        raise SkillFileError(f"{path}: not a readable .npz skill file ({error})") from None
-    if "header" not in arrays:
-        raise SkillFileError(f"{path}: field 'header' missing (expected the JSON header)")
-    try:
-        header = json.loads(str(arrays.pop("header")))
-    except json.JSONDecodeError as error:
-        raise SkillFileError(f"{path}: field 'header' is not JSON ({error})") from None
+    arrays, header = read_npz_with_header(path, SkillFileError, "skill")
     _validate(path, arrays, header)
     hmm = GmmHmm(arrays["hmm_startprob"], arrays["hmm_transmat"], arrays["hmm_weights"],
                  arrays["hmm_means"], arrays["hmm_covariances"])
