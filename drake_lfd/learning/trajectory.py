@@ -4,15 +4,15 @@ GMR's conditional mean switches between its components' local regressions as fas
 components are narrow in time: with the 15-35 components BIC picks, the mean wiggles with
 accelerations of several m/s^2 (the demonstrations' own: below 1 m/s^2), which a stiff arm
 turns into inertial forces the wrench-driven switcher then mistakes for contact. So the
-controller follows the GMR mean low-passed at `cutoff_hz` (zero-phase: no lag), evaluated
-by a cubic spline; the covariance is interpolated linearly. One query costs a spline lookup
-instead of a mixture regression.
+controller follows the GMR mean low-passed at `cutoff_hz` (zero-phase: no lag), tabulated
+on a 2 ms grid and interpolated linearly (for a signal below 4 Hz the interpolation error is
+below a micrometre); the covariance likewise. One query costs a table lookup instead of a
+mixture regression.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 from scipy.signal import butter, sosfiltfilt
 
 # Demonstrated motions are minimum-jerk segments of 0.3 s or longer: below ~3 Hz.
@@ -22,16 +22,25 @@ DEFAULT_GRID_PERIOD = 0.002
 
 @dataclass(frozen=True)
 class SmoothedTrajectory:
-    time: np.ndarray          # (G,) grid
-    mean: CubicSpline         # t -> (D,)
-    covariance: np.ndarray    # (G, D, D)
+    t0: float                 # the grid's first time
+    period: float             # its spacing
+    means: np.ndarray         # (G, D)
+    covariances: np.ndarray   # (G, D, D)
+
+    def _locate(self, t):
+        x = min(max((float(t) - self.t0) / self.period, 0.0), len(self.means) - 1.0)
+        i = min(int(x), len(self.means) - 2)
+        return i, x - i
+
+    def mean(self, t):
+        """The mean (D,) at time t (clamped to the grid)."""
+        i, w = self._locate(t)
+        return (1.0 - w) * self.means[i] + w * self.means[i + 1]
 
     def __call__(self, t):
         """(mean (D,), covariance (D, D)) at time t (clamped to the grid)."""
-        t = float(min(max(t, self.time[0]), self.time[-1]))
-        i = min(int(np.searchsorted(self.time, t, side="right")) - 1, len(self.time) - 2)
-        w = (t - self.time[i]) / (self.time[i + 1] - self.time[i])
-        return self.mean(t), (1 - w) * self.covariance[i] + w * self.covariance[i + 1]
+        i, w = self._locate(t)
+        return self.mean(t), (1.0 - w) * self.covariances[i] + w * self.covariances[i + 1]
 
 
 def monotone_progress(positions, direction):
@@ -73,4 +82,4 @@ def smoothed_trajectory(regressor, t_start, t_end, cutoff_hz=DEFAULT_CUTOFF_HZ,
             i0, i1 = np.searchsorted(grid, [t0, t_direction])
             direction = means[min(i1, len(grid) - 1), :3] - means[i0, :3]
             means[inside, :3] = monotone_progress(means[inside, :3], direction)
-    return SmoothedTrajectory(grid, CubicSpline(grid, means, axis=0), covariances)
+    return SmoothedTrajectory(float(grid[0]), float(grid_period), means, covariances)

@@ -74,6 +74,9 @@ class GmrPoseSource(LeafSystem):
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
         self._durations = np.asarray(skill.primitive_durations, dtype=float)
+        # Skill.merged_time's clamp per primitive, as plain floats (it runs every millisecond).
+        self._phase_span = [(float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
+                            for k in range(len(self._durations))]
         pre = skill.preprocessing
         self._scales = np.repeat([float(pre["position_scale"]), float(pre["orientation_scale"])], 3)
         self._representation = pre["orientation_representation"]
@@ -183,8 +186,8 @@ class GmrPoseSource(LeafSystem):
     def _skill_pose(self, context, state, anchor=None):
         """(p_WT, R_WT) of the skill at the state's phase, anchored: p = p_WTc + dp (W axes),
         R = R_WTc R_TcT (as absolute_pose, one sample, without scipy objects)."""
-        t = self._skill.merged_time(state.primitive - 1, state.elapsed)
-        pose = np.ravel(self._mean(t)) * self._scales
+        offset, last = self._phase_span[state.primitive - 1]
+        pose = np.ravel(self._mean(min(max(offset + state.elapsed, offset), last))) * self._scales
         anchor = context.get_discrete_state(self._anchor).value() if anchor is None else anchor
         return anchor[:3] + pose[:3], self._anchor_rotation(anchor) @ rotation_matrix(pose[3:], self._representation)
 
