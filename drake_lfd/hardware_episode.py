@@ -3,7 +3,8 @@
 `run_on_hardware(config, skill, X_WK_believed)` builds the hardware station on the config's
 LCM URL, waits for the first PANDA_STATUS (HardwareLinkError on timeout), builds the
 controller from that status's joint positions (never from a constant), and runs the diagram
-at `realtime_rate` until one of:
+at `realtime_rate` (or, with `pace_on_status`, on the robot's clock: see `StatusPacer`) until
+one of:
   "lift complete": the executed primitive has been 3 for its learned duration + 0.5 s;
   "supervisor stopped": the supervisor reached STOP (retries exhausted, force limit);
   "duration": `duration` s of diagram time passed;
@@ -15,6 +16,7 @@ import dataclasses as dc
 import time
 
 import numpy as np
+from drake import lcmt_panda_status
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
@@ -42,27 +44,61 @@ class HardwareRun:
     logs: dict                     # name -> (t (N,), data (N, d))
 
 
+class StatusPacer:
+    """Paces the run on PANDA_STATUS, as a Franka control loop is driven by the robot's state.
+
+    The diagram time follows the status stamps: `next_target(now)` pumps `lcm` until a status
+    newer than the last one arrives and returns its utime, relative to the first status, in s
+    (the run advances to it, so every command is computed from the state of its own tick). For a
+    robot (or emulator) slower than real time: both ends then share the robot's clock. When no
+    status arrives for `silence_after` s of wall time, the diagram time runs on with the wall
+    clock instead, so the watchdog still sees a silent robot (and the run aborts as "stale").
+    """
+
+    def __init__(self, lcm, channel, first_utime, silence_after, clock=time.monotonic):
+        self._lcm, self._clock, self._silence_after = lcm, clock, silence_after
+        self._first = self._latest = self._consumed = first_utime
+        lcm.Subscribe(channel, self._on_status)
+
+    def _on_status(self, data):
+        self._latest = lcmt_panda_status.decode(data).utime
+
+    def next_target(self, now):
+        deadline = self._clock() + self._silence_after
+        while self._latest == self._consumed and self._clock() < deadline:
+            self._lcm.HandleSubscriptions(1)
+        if self._latest == self._consumed:
+            return now + self._silence_after
+        self._consumed = self._latest
+        return (self._latest - self._first) * 1e-6
+
+
 def build_hardware_run(config, skill, X_WTc_nominal, lcm, options=ControllerOptions()):
-    """Station, first status, controller: (diagram, controller, loggers, q_initial)."""
+    """Station, first status, controller: (diagram, controller, loggers, first status)."""
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", build_hardware_station(config, lcm))
-    q_initial = np.array(wait_for_first_status(lcm, config).joint_position)
+    first_status = wait_for_first_status(lcm, config)
+    q_initial = np.array(first_status.joint_position)
     controller = builder.AddNamedSystem("controller", build_controller(
         skill, X_WTc_nominal, q_initial, options))
     connect(builder, station, controller)
     loggers = add_loggers(builder, station, controller, wrench_period=LOG_PERIOD, period=LOG_PERIOD)
     loggers["stale"] = LogVectorOutput(station.GetOutputPort("watchdog.stale"), builder, LOG_PERIOD)
-    return builder.Build(), controller, loggers, q_initial
+    return builder.Build(), controller, loggers, first_status
 
 
 def run_on_hardware(config, skill, X_WTc_nominal, duration=None, realtime_rate=1.0, lcm=None,
-                    options=ControllerOptions(), on_start=None):
+                    options=ControllerOptions(), on_start=None, pace_on_status=False):
     """Runs the skill on the robot behind `config` (see the module doc) -> HardwareRun.
-    `on_start(q_initial)` is called once the first status arrived, just before moving."""
+    `on_start(q_initial)` is called once the first status arrived, just before moving.
+    `pace_on_status`: advance on the status stamps (StatusPacer) instead of `realtime_rate`."""
     lcm = lcm if lcm is not None else make_lcm(config)
-    diagram, controller, loggers, q_initial = build_hardware_run(config, skill, X_WTc_nominal, lcm, options)
+    diagram, controller, loggers, first_status = build_hardware_run(config, skill, X_WTc_nominal, lcm, options)
+    q_initial = np.array(first_status.joint_position)
+    pacer = (StatusPacer(lcm, config.panda_status_channel, first_status.utime, config.status_timeout)
+             if pace_on_status else None)
     simulator = Simulator(diagram)
-    simulator.set_target_realtime_rate(realtime_rate)
+    simulator.set_target_realtime_rate(0.0 if pace_on_status else realtime_rate)
     context = simulator.get_mutable_context()
     initialize_controller(controller, context, q_initial)
     simulator.Initialize()
@@ -75,10 +111,16 @@ def run_on_hardware(config, skill, X_WTc_nominal, duration=None, realtime_rate=1
     duration = float("inf") if duration is None else duration
     lift_since = stale_since = None
     highest, outcome, stale = 0, "duration", {}
+    next_check = CHECK_PERIOD
     wall = time.perf_counter()
     while context.get_time() < duration:
-        simulator.AdvanceTo(min(context.get_time() + CHECK_PERIOD, duration))
+        target = pacer.next_target(context.get_time()) if pacer else context.get_time() + CHECK_PERIOD
+        if target > context.get_time():  # a late status (after a silence) does not go back
+            simulator.AdvanceTo(min(target, duration))
         now = context.get_time()
+        if now < next_check:
+            continue
+        next_check = now + CHECK_PERIOD
         primitive = int(controller.GetOutputPort("primitive").Eval(controller_context)[0])
         highest = max(highest, primitive)
         if controller.GetOutputPort("supervisor.mode").Eval(controller_context)[0] == SupervisorMode.STOP:

@@ -1,6 +1,9 @@
 """`drake-lfd emulate-robot`: the simulated Panda behind the hardware station's LCM protocol.
 `drake-lfd run --hardware`: a learned skill on the robot (or the emulator) over LCM."""
 
+import dataclasses as dc
+import json
+import signal
 import sys
 from pathlib import Path
 
@@ -16,6 +19,10 @@ def register(subparsers):
                          help="hardware config YAML (default: models/hardware/default.yaml)")
     emulate.add_argument("--duration", type=float, default=float("inf"),
                          help="seconds to run (default: until interrupted)")
+    emulate.add_argument("--result", type=Path, metavar="FILE",
+                         help="when it stops (duration or Ctrl-C/SIGINT), write FILE (JSON): time, "
+                              "real-time factor, dropped commands and the ground truth of the pick "
+                              "(lifted on the scoop?)")
     emulate.set_defaults(func=run_emulate_robot)
 
     run = subparsers.add_parser(
@@ -31,16 +38,24 @@ def register(subparsers):
                      help="believed stack pose in the base frame (default: the config's stack_pose)")
     run.add_argument("--duration", type=float, help="stop after this many seconds (default: no limit)")
     run.add_argument("--realtime-rate", type=float, default=1.0,
-                     help="target real-time rate (default 1; below 1 only to pace a slow emulator)")
+                     help="target real-time rate (default 1; ignored with --pace-on-status)")
+    run.add_argument("--pace-on-status", action="store_true",
+                     help="advance on the PANDA_STATUS stamps instead of the wall clock: for an "
+                          "emulator slower than real time (a real Panda needs no pacing)")
     run.add_argument("--log", type=Path, metavar="DIR", help="write DIR/run.npz with the logged signals")
     run.set_defaults(func=run_hardware)
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
 
 
 def run_emulate_robot(args):
     from pydrake.lcm import DrakeLcm
     from pydrake.systems.analysis import Simulator
 
-    from drake_lfd.station.emulator import build_emulator, dropped_commands
+    from drake_lfd.io.atomic import atomic_path
+    from drake_lfd.station.emulator import build_emulator, dropped_commands, lift_result
     from drake_lfd.station.hardware_config import load_hardware_config
     from drake_lfd.station.scenario import load_scenario
 
@@ -52,17 +67,29 @@ def run_emulate_robot(args):
     simulator.Initialize()
     print(f"emulating the Panda on {config.lcm_url}: commands on {config.panda_command_channel}, "
           f"status on {config.panda_status_channel}, wrench on {config.ft_channel}, gripper on "
-          f"{config.gripper_command_channel} (Ctrl-C stops)", flush=True)
+          f"{config.gripper_command_channel} (Ctrl-C or SIGTERM stops)", flush=True)
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops it like Ctrl-C
     try:
         simulator.AdvanceTo(args.duration)
     except KeyboardInterrupt:
         pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     context = simulator.get_context()
     print(f"stopped at t = {context.get_time():.2f} s, real-time factor "
           f"{simulator.get_actual_realtime_rate():.2f}")
     dropped = dropped_commands(emulator, context)
     print("dropped commands: " + (", ".join(f"{n} ({why})" for why, n in sorted(dropped.items()))
                                   if dropped else "none"), flush=True)
+    lift = lift_result(emulator, context, scenario)
+    if lift is not None:
+        print(f"ground truth: {lift.reason} (rise {lift.lift_height * 100:.1f} cm)", flush=True)
+    if args.result:
+        result = {"time": context.get_time(), "real_time_factor": simulator.get_actual_realtime_rate(),
+                  "dropped_commands": dropped, "lift": None if lift is None else dc.asdict(lift)}
+        with atomic_path(args.result) as tmp:
+            tmp.write_text(json.dumps(result, indent=1))
+        print(f"wrote {args.result}", flush=True)
     return 0
 
 
@@ -81,7 +108,8 @@ def run_hardware(args):
     X_WK = RigidTransform(RotationMatrix.MakeZRotation(np.radians(yaw_deg)), [x, y, z])
     print(f"waiting for {config.panda_status_channel} on {config.lcm_url} ...", flush=True)
     run = run_on_hardware(config, skill, nominal_contact_pose(skill, X_WK), duration=args.duration,
-                          realtime_rate=args.realtime_rate, on_start=lambda q: print(
+                          realtime_rate=args.realtime_rate, pace_on_status=args.pace_on_status,
+                          on_start=lambda q: print(
                               f"running from q = {np.round(q, 3).tolist()}", flush=True))
     if args.log:
         print(f"wrote {save_run(args.log / 'run.npz', run.logs, hardware_run_header(run, config, args.skill, (x, y, z, yaw_deg)))}")

@@ -9,6 +9,10 @@ status_publish_period (commanded
 velocity/acceleration/torque and measured torque as zeros: the sim does not model them); ft_sensor.wrench -> lcmt_force_torque every wrench_publish_period;
 the gripper channel (lcmt_robot_state) -> gripper.command (scenario.gripper_initial until
 the first message). Run it in real time to stand in for the robot in another process.
+PANDA_STATUS is stamped with the simulation time (as the driver stamps its robot's clock),
+so a run paced on status (`run_on_hardware(pace_on_status=True)`) shares the emulator's
+clock even when it cannot keep real time. `lift_result` judges the pick by ground truth
+(the emulator knows it; the controller never does).
 """
 
 import numpy as np
@@ -18,9 +22,11 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.lcm import LcmInterfaceSystem, LcmPublisherSystem, LcmSubscriberSystem
 from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
 
+from drake_lfd.station.ground_truth import judge_lift
 from drake_lfd.station.hardware import NUM_JOINTS
 from drake_lfd.station.hardware_command_gate import PandaCommandGate
 from drake_lfd.station.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder
+from drake_lfd.station.robot_model import TOOL_FRAME
 from drake_lfd.station.sim import build_sim_station
 
 
@@ -78,14 +84,15 @@ def _add_sensor_and_gripper(builder, station, scenario, config, lcm):
 
 
 def build_emulator(scenario, config, lcm, meshcat=None):
-    """Builds the emulator Diagram (no input ports; the sim station's truth.* outputs are
-    exported for tests); it pumps `lcm` itself."""
+    """Builds the emulator Diagram (no input ports; the sim station's state, wrench and, with
+    an object, truth.object_state are exported for tests); it pumps `lcm` itself."""
     builder = DiagramBuilder()
     builder.AddNamedSystem("lcm", LcmInterfaceSystem(lcm))
     station = builder.AddNamedSystem("sim_station", build_sim_station(scenario, meshcat=meshcat))
     _add_arm(builder, station, config, lcm)
     _add_sensor_and_gripper(builder, station, scenario, config, lcm)
-    for name in ("panda.state_estimated", "ft_sensor.wrench"):
+    names = ["panda.state_estimated", "ft_sensor.wrench"] + (["truth.object_state"] if scenario.object else [])
+    for name in names:
         builder.ExportOutput(station.GetOutputPort(name), f"station.{name}")
     diagram = builder.Build()
     diagram.set_name("robot_emulator")
@@ -96,3 +103,15 @@ def dropped_commands(emulator, root_context):
     """{reason: count} of the commands the emulator's gate dropped so far."""
     gate = emulator.GetSubsystemByName("panda.command_gate")
     return gate.dropped(gate.GetMyContextFromRoot(root_context))
+
+
+def lift_result(emulator, root_context, scenario):
+    """Ground truth now: the object's judge_lift LiftResult (None without an object)."""
+    if not scenario.object:
+        return None
+    station = emulator.GetSubsystemByName("sim_station")
+    plant = station.GetSubsystemByName("plant")
+    X_WT = plant.CalcRelativeTransform(plant.GetMyContextFromRoot(root_context), plant.world_frame(),
+                                       plant.GetFrameByName(TOOL_FRAME))
+    object_state = emulator.GetOutputPort("station.truth.object_state").Eval(root_context)
+    return judge_lift(scenario, object_state, X_WT)

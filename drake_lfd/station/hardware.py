@@ -103,8 +103,8 @@ def wait_for_first_status(lcm, config):
     """Pumps `lcm` until a message arrives on the status channel (the station's subscriber,
     built on the same lcm, keeps it for initialization); HardwareLinkError after
     config.first_status_timeout s of wall time. Returns that first lcmt_panda_status."""
-    received = []
-    lcm.Subscribe(config.panda_status_channel, received.append)  # stays, but is trivial
+    received = {}  # keeps only the latest message: the subscription stays for the whole run
+    lcm.Subscribe(config.panda_status_channel, lambda data: received.update(latest=data))
     deadline = time.monotonic() + config.first_status_timeout
     while not received:
         if time.monotonic() > deadline:
@@ -113,7 +113,7 @@ def wait_for_first_status(lcm, config):
                 f"{config.first_status_timeout} s: is drake-franka-driver (or drake-lfd "
                 "emulate-robot) running with the same channels and URL?")
         lcm.HandleSubscriptions(10)
-    return lcmt_panda_status.decode(received[0])
+    return lcmt_panda_status.decode(received["latest"])
 
 
 def build_hardware_station(config, lcm=None):
