@@ -14,7 +14,8 @@ Output ports:
   wrench_T (6): the tared, low-passed wrench about the tool frame T, in T (N, N*m).
   X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
   supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
-Inside: ToolPoseFromState (FK on the controller's own robot model) -> PrimitiveSwitcher ->
+Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
+(C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> DifferentialInverseKinematicsIntegrator;
 the Supervisor watches the wrench and the executed primitive. The controller reads only the
 contract's sensor ports: it never sees the simulator's ground truth.
@@ -35,6 +36,7 @@ from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
 from drake_lfd.systems.tool_pose import ToolPoseFromState
+from drake_lfd.systems.wrench_filter import make_wrench_filter
 
 CONTROLLER_INPUTS = ("panda.state_estimated", "ft_sensor.wrench")
 CONTROLLER_COMMANDS = ("panda.position", "gripper.command")
@@ -68,7 +70,9 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     robot_model = make_controller_plant()
     SharedPointerSystem.AddToBuilder(builder, robot_model)
     tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
-    switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill))
+    # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
+    wrench_filter = builder.AddNamedSystem("wrench_filter", make_wrench_filter(skill))
+    switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill, prefiltered=True, settle_s=0.05))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
         skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,
         first_attempt_offset_W=options.first_attempt_offset_W))
@@ -77,7 +81,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 
     builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
     builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
-    builder.ExportInput(switcher.GetInputPort("ft_sensor.wrench"), "ft_sensor.wrench")
+    builder.ExportInput(wrench_filter.get_input_port(), "ft_sensor.wrench")
+    builder.Connect(wrench_filter.get_output_port(), switcher.GetInputPort("ft_sensor.wrench"))
     builder.ConnectInput("ft_sensor.wrench", supervisor.GetInputPort("ft_sensor.wrench"))
 
     X_WT = tool_pose.get_output_port()

@@ -1,5 +1,7 @@
 """The desired scoop pose: the skill's merged-GMM regression at the active primitive's phase."""
 
+import dataclasses as dc
+
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.common.value import AbstractValue
@@ -205,28 +207,33 @@ class GmrPoseSource(LeafSystem):
         mean, cov = self._trajectory(t)
         return denormalize(mean, self._scales), cov * np.outer(self._scales, self._scales), state
 
-    def _running_state(self, context):
+    def _running_state(self, context, flags=None):
         """The sequencer's state, its phase advanced to the context's time (the desired pose
         moves continuously between the updates, not in steps of `period`)."""
         state = self._state(context)
-        _, stopped, updated_at, _ = context.get_discrete_state(self._flags).value()
+        _, stopped, updated_at, _ = context.get_discrete_state(self._flags).value() if flags is None else flags
         if stopped or state.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
             return state
         since = min(max(context.get_time() - updated_at, 0.0), self.period)
-        return SequencerState(state.primitive, state.elapsed + since, state.lockout, state.last_mode,
-                              state.contact_for)
+        return dc.replace(state, elapsed=state.elapsed + since)
 
     def _calc_pose(self, context, output):
-        blend = context.get_discrete_state(self._blend).value()
-        state = self._running_state(context)
-        p_WT, R_WT = self._skill_pose(context, state)
+        # Runs every millisecond (the diff IK's step): each state group is read once.
+        xd = context.get_discrete_state()
+        flags = xd.get_vector(self._flags).value()
+        blend = xd.get_vector(self._blend).value()
+        state = self._running_state(context, flags)
+        p_WT, R_WT = self._skill_pose(context, state, xd.get_vector(self._anchor).value())
         w = start_blend_weight(state, blend[1], self._durations, blend[8] or None) if blend[0] else 0.0
-        R = rotation_matrix(w * blend[5:8], "rotvec") @ R_WT
-        press = context.get_discrete_state(self._press).GetAtIndex(0)
+        R = rotation_matrix(w * blend[5:8], "rotvec") @ R_WT if w else R_WT
+        press = xd.get_vector(self._press).GetAtIndex(0)
         hop = 4.0 * w * (1.0 - w) * self.rules.retry_hop if blend[8] else 0.0  # retries hop over
-        p = (p_WT + self._attempt_offset(context) + w * blend[2:5] + [0.0, 0.0, hop] - press * R[:, 2]
-             - [0.0, 0.0, guard_descent(self.rules, self._durations, state)])
-        if context.get_discrete_state(self._flags).GetAtIndex(1):
+        descent = guard_descent(self.rules, self._durations, state)
+        p = p_WT + w * blend[2:5] - press * R[:, 2]
+        p[2] += hop - descent
+        if flags[3] == 0 and not flags[0]:
+            p = p + self._first_attempt_offset_W  # the injected miss, first attempt only
+        if flags[1]:
             p = p + self._retreat_W
         output.set_value(RigidTransform(RotationMatrix(R), p))
 

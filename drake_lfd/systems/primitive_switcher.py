@@ -19,7 +19,11 @@ class PrimitiveSwitcher(LeafSystem):
     number of ticks, the first at t = 0) the filtered wrench's features advance the belief by
     one forward step. `period` defaults to the skill's sample period (its transition matrix
     is per sample of that rate); filter_rate_hz to the wrench rate the skill's low-pass was
-    designed at. When `supervisor_mode` turns to RETRY, the belief is reset to primitive 1
+    designed at. With `prefiltered`, the input is the sensor wrench already low-passed by
+    `make_wrench_filter` (Drake's C++ LinearSystem at the sensor's rate) and every update is a
+    forward step at `period`; the tare then follows the filter (the tool's weight changes with
+    the orientation, far slower than the 50 Hz filter, so the order does not matter). When
+    `supervisor_mode` turns to RETRY, the belief is reset to primitive 1
     (the scoop backs off and must find contact again) before the next step. For the first
     `settle_s` seconds nothing is read: before its first sample a sensor driver (and the
     simulated plant, before its first step) reports zeros.
@@ -36,9 +40,11 @@ class PrimitiveSwitcher(LeafSystem):
     updates run one tick (for tests and stepping by hand).
     """
 
-    def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True, settle_s=0.02):
+    def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True, settle_s=0.02,
+                 prefiltered=False):
         super().__init__()
         self.settle_s = float(settle_s)
+        self.prefiltered = bool(prefiltered)
         self._hmm = skill.hmm
         self.period = float(skill.sample_period if period is None else period)
         rate = float(skill.preprocessing["sample_rate_hz"] if filter_rate_hz is None else filter_rate_hz)
@@ -59,7 +65,8 @@ class PrimitiveSwitcher(LeafSystem):
         self._filtered = self.DeclareDiscreteState(6)
         self._belief = self.DeclareDiscreteState(self._hmm.startprob)
         self._tick = self.DeclareDiscreteState(2)
-        self.DeclarePeriodicDiscreteUpdateEvent(self.filter_period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period if prefiltered else self.filter_period, 0.0,
+                                                self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         self.DeclareVectorOutputPort("primitive", 1, self._calc_primitive,
                                      prerequisites_of_calc={self.discrete_state_ticket(self._belief)})
@@ -73,10 +80,13 @@ class PrimitiveSwitcher(LeafSystem):
         tick = int(tick)
         R_WS = self._X_WT.Eval(context).rotation().matrix() @ self._R_TS
         wrench_T = self._core.tool_wrench(self._wrench.Eval(context), R_WS)
-        filtered, state = self._core.filter_step(wrench_T, context.get_discrete_state(self._filter).value())
-        discrete_state.set_value(self._filter, state)
+        if self.prefiltered:
+            filtered = wrench_T  # low-passed upstream (make_wrench_filter); tared at the current pose
+        else:
+            filtered, state = self._core.filter_step(wrench_T, context.get_discrete_state(self._filter).value())
+            discrete_state.set_value(self._filter, state)
         discrete_state.set_value(self._filtered, filtered)
-        if tick % self.ticks_per_step:
+        if not self.prefiltered and tick % self.ticks_per_step:
             discrete_state.set_value(self._tick, [tick + 1, last_mode])
             return
         mode = int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN
