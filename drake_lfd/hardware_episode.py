@@ -48,29 +48,34 @@ class StatusPacer:
     """Paces the run on PANDA_STATUS, as a Franka control loop is driven by the robot's state.
 
     The diagram time follows the status stamps: `next_target(now)` pumps `lcm` until a status
-    newer than the last one arrives and returns its utime, relative to the first status, in s
-    (the run advances to it, so every command is computed from the state of its own tick). For a
-    robot (or emulator) slower than real time: both ends then share the robot's clock. When no
-    status arrives for `silence_after` s of wall time, the diagram time runs on with the wall
-    clock instead, so the watchdog still sees a silent robot (and the run aborts as "stale").
+    newer than the last one arrives and returns the diagram time it stands for (the first
+    call anchors the current status at `now`; the run advances to each target, so every tick
+    is computed from the state of its own time). For a robot (or emulator) slower than real
+    time: both ends then share the robot's clock. When no status arrives for `silence_after`
+    s of wall time, the diagram time runs on with the wall clock instead, so the watchdog
+    still sees a silent robot (and the run aborts as "stale").
     """
 
     def __init__(self, lcm, channel, first_utime, silence_after, clock=time.monotonic):
         self._lcm, self._clock, self._silence_after = lcm, clock, silence_after
-        self._first = self._latest = self._consumed = first_utime
+        self._latest = self._consumed = first_utime
+        self._offset = None  # diagram time - status time, s
         lcm.Subscribe(channel, self._on_status)
 
     def _on_status(self, data):
         self._latest = lcmt_panda_status.decode(data).utime
 
     def next_target(self, now):
+        if self._offset is None:
+            self._consumed, self._offset = self._latest, now - self._latest * 1e-6
+            return now
         deadline = self._clock() + self._silence_after
         while self._latest == self._consumed and self._clock() < deadline:
             self._lcm.HandleSubscriptions(1)
         if self._latest == self._consumed:
             return now + self._silence_after
         self._consumed = self._latest
-        return (self._latest - self._first) * 1e-6
+        return self._latest * 1e-6 + self._offset
 
 
 def build_hardware_run(config, skill, X_WTc_nominal, lcm, options=ControllerOptions()):

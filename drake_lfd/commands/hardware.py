@@ -19,6 +19,10 @@ def register(subparsers):
                          help="hardware config YAML (default: models/hardware/default.yaml)")
     emulate.add_argument("--duration", type=float, default=float("inf"),
                          help="seconds to run (default: until interrupted)")
+    emulate.add_argument("--lockstep", action="store_true",
+                         help="wait for the controller: one control period per received command "
+                              "(pair it with `run --pace-on-status` when this machine cannot keep "
+                              "real time); runs on by the wall clock while no command comes")
     emulate.add_argument("--result", type=Path, metavar="FILE",
                          help="when it stops (duration or Ctrl-C/SIGINT), write FILE (JSON): time, "
                               "real-time factor, dropped commands and the ground truth of the pick "
@@ -55,22 +59,28 @@ def run_emulate_robot(args):
     from pydrake.systems.analysis import Simulator
 
     from drake_lfd.io.atomic import atomic_path
-    from drake_lfd.station.emulator import build_emulator, dropped_commands, lift_result
+    from drake_lfd.station.emulator import CommandLockstep, build_emulator, dropped_commands, lift_result
     from drake_lfd.station.hardware_config import load_hardware_config
     from drake_lfd.station.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     config = load_hardware_config(args.config)
-    emulator = build_emulator(scenario, config, DrakeLcm(config.lcm_url))
+    lcm = DrakeLcm(config.lcm_url)
+    emulator = build_emulator(scenario, config, lcm)
     simulator = Simulator(emulator)
-    simulator.set_target_realtime_rate(1.0)
+    simulator.set_target_realtime_rate(0.0 if args.lockstep else 1.0)
     simulator.Initialize()
+    lockstep = CommandLockstep(lcm, config) if args.lockstep else None
     print(f"emulating the Panda on {config.lcm_url}: commands on {config.panda_command_channel}, "
           f"status on {config.panda_status_channel}, wrench on {config.ft_channel}, gripper on "
-          f"{config.gripper_command_channel} (Ctrl-C or SIGTERM stops)", flush=True)
+          f"{config.gripper_command_channel}{' in lockstep' if args.lockstep else ''} "
+          "(Ctrl-C or SIGTERM stops)", flush=True)
     previous = signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops it like Ctrl-C
     try:
-        simulator.AdvanceTo(args.duration)
+        if lockstep is None:
+            simulator.AdvanceTo(args.duration)
+        while lockstep is not None and simulator.get_context().get_time() < args.duration:
+            lockstep.advance(simulator, args.duration)
     except KeyboardInterrupt:
         pass
     finally:

@@ -11,9 +11,14 @@ the gripper channel (lcmt_robot_state) -> gripper.command (scenario.gripper_init
 the first message). Run it in real time to stand in for the robot in another process.
 PANDA_STATUS is stamped with the simulation time (as the driver stamps its robot's clock),
 so a run paced on status (`run_on_hardware(pace_on_status=True)`) shares the emulator's
-clock even when it cannot keep real time. `lift_result` judges the pick by ground truth
-(the emulator knows it; the controller never does).
+clock even when it cannot keep real time. `CommandLockstep` makes it wait for the
+controller instead: one control period per received command, which with a paced run gives
+the in-process episode's timing (the command of tick k drives the step k -> k+1) at any
+speed. `lift_result` judges the pick by ground truth (the emulator knows it; the controller
+never does).
 """
+
+import time
 
 import numpy as np
 from drake import lcmt_force_torque, lcmt_panda_command, lcmt_panda_status, lcmt_robot_state
@@ -89,8 +94,10 @@ def build_emulator(scenario, config, lcm, meshcat=None):
     builder = DiagramBuilder()
     builder.AddNamedSystem("lcm", LcmInterfaceSystem(lcm))
     station = builder.AddNamedSystem("sim_station", build_sim_station(scenario, meshcat=meshcat))
-    _add_arm(builder, station, config, lcm)
+    # The wrench is published before the status of the same tick, so a run paced on status
+    # has both when it computes that tick.
     _add_sensor_and_gripper(builder, station, scenario, config, lcm)
+    _add_arm(builder, station, config, lcm)
     names = ["panda.state_estimated", "ft_sensor.wrench"] + (["truth.object_state"] if scenario.object else [])
     for name in names:
         builder.ExportOutput(station.GetOutputPort(name), f"station.{name}")
@@ -115,3 +122,93 @@ def lift_result(emulator, root_context, scenario):
                                        plant.GetFrameByName(TOOL_FRAME))
     object_state = emulator.GetOutputPort("station.truth.object_state").Eval(root_context)
     return judge_lift(scenario, object_state, X_WT)
+
+
+class CommandLockstep:
+    """Advances the emulator by one control period per PANDA_COMMAND received.
+
+    `advance(simulator, until)` is one tick. While a controller sends commands, it waits for
+    the next one and steps config.control_period per command received (the simulation time
+    is then the controller's command count: its own clock). Before the first command, or once
+    none came for config.command_expire_sec of wall time (the run ended or died), it runs on
+    alone one control period a tick, no faster than real time, so status keeps flowing.
+    A real driver is never paced this way: it is for a controller run with `pace_on_status`
+    on a machine too slow for real time.
+    """
+
+    def __init__(self, lcm, config, clock=time.monotonic):
+        self._lcm, self._clock = lcm, clock
+        self._period, self._silence = config.control_period, config.command_expire_sec
+        self._received = self._consumed = 0
+        self._alone_since = None  # (wall, sim time) when it started running alone
+        lcm.Subscribe(config.panda_command_channel, self._on_command)
+
+    def _on_command(self, data):
+        self._received += 1
+
+    def _wait_for_command(self, timeout):
+        deadline = self._clock() + timeout
+        while self._received == self._consumed and self._clock() < deadline:
+            self._lcm.HandleSubscriptions(1)
+        commands, self._consumed = self._received - self._consumed, self._received
+        return commands
+
+    def advance(self, simulator, until):
+        now = simulator.get_context().get_time()
+        if self._alone_since is None:
+            commands = self._wait_for_command(self._silence)
+            if commands:
+                simulator.AdvanceTo(min(now + commands * self._period, until))
+                return
+            self._alone_since = (self._clock(), now)
+        commands = self._wait_for_command(0.0)
+        if commands:
+            self._alone_since = None
+            simulator.AdvanceTo(min(now + commands * self._period, until))
+            return
+        wall, sim = self._alone_since
+        time.sleep(max(0.0, (now - sim) - (self._clock() - wall)))  # not faster than real time
+        simulator.AdvanceTo(min(now + self._period, until))
+
+
+def lift_result(emulator, root_context, scenario):
+    """Ground truth now: the object's judge_lift LiftResult (None without an object)."""
+    if not scenario.object:
+        return None
+    station = emulator.GetSubsystemByName("sim_station")
+    plant = station.GetSubsystemByName("plant")
+    X_WT = plant.CalcRelativeTransform(plant.GetMyContextFromRoot(root_context), plant.world_frame(),
+                                       plant.GetFrameByName(TOOL_FRAME))
+    object_state = emulator.GetOutputPort("station.truth.object_state").Eval(root_context)
+    return judge_lift(scenario, object_state, X_WT)
+
+
+class CommandLockstep:
+    """Advances the emulator by one control period per PANDA_COMMAND received.
+
+    `advance(simulator, until)` pumps `lcm` until commands arrive, then steps the simulation
+    config.control_period per command (its time is then the controller's command count: the
+    controller's own clock). A real driver is never paced this way; it is for a controller run
+    with `pace_on_status` on a machine too slow for real time. While no command arrives for
+    config.command_expire_sec of wall time (before the run starts, after it ends) the
+    simulation runs on by the wall time waited, so status keeps flowing.
+    """
+
+    def __init__(self, lcm, config, clock=time.monotonic):
+        self._lcm, self._clock = lcm, clock
+        self._period, self._silence = config.control_period, config.command_expire_sec
+        self._received = self._consumed = 0
+        lcm.Subscribe(config.panda_command_channel, self._on_command)
+
+    def _on_command(self, data):
+        self._received += 1
+
+    def advance(self, simulator, until):
+        """One lockstep advance (commands or a silence), never past `until`."""
+        waited = self._clock()
+        deadline = waited + self._silence
+        while self._received == self._consumed and self._clock() < deadline:
+            self._lcm.HandleSubscriptions(1)
+        commands, self._consumed = self._received - self._consumed, self._received
+        step = commands * self._period if commands else self._clock() - waited
+        simulator.AdvanceTo(min(simulator.get_context().get_time() + step, until))
