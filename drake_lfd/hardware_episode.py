@@ -30,6 +30,10 @@ LOG_PERIOD = 0.01
 # Diagram time between two checks of the stop conditions, s.
 CHECK_PERIOD = 0.05
 LIFT_HOLD = 0.5
+# Paced run: wall time without a status before the diagram time runs on by the wall clock, s.
+# Longer than a scheduler stall of a loaded machine (tens of ms), which must not make the
+# run outpace the robot; short enough that a dead robot still ends the run as "stale".
+PACED_SILENCE = 0.5
 
 
 @dc.dataclass
@@ -100,7 +104,7 @@ def run_on_hardware(config, skill, X_WTc_nominal, duration=None, realtime_rate=1
     lcm = lcm if lcm is not None else make_lcm(config)
     diagram, controller, loggers, first_status = build_hardware_run(config, skill, X_WTc_nominal, lcm, options)
     q_initial = np.array(first_status.joint_position)
-    pacer = (StatusPacer(lcm, config.panda_status_channel, first_status.utime, config.status_timeout)
+    pacer = (StatusPacer(lcm, config.panda_status_channel, first_status.utime, PACED_SILENCE)
              if pace_on_status else None)
     simulator = Simulator(diagram)
     simulator.set_target_realtime_rate(0.0 if pace_on_status else realtime_rate)

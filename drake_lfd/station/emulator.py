@@ -123,6 +123,10 @@ def lift_result(emulator, root_context, scenario):
     object_state = emulator.GetOutputPort("station.truth.object_state").Eval(root_context)
     return judge_lift(scenario, object_state, X_WT)
 
+# Lockstep: wall time without a command before the emulator runs alone, s. Longer than a
+# scheduler stall of a loaded machine, which must not let the emulator run ahead of the run.
+ALONE_AFTER = 1.0
+
 
 class CommandLockstep:
     """Advances the emulator by one control period per PANDA_COMMAND received.
@@ -130,7 +134,7 @@ class CommandLockstep:
     `advance(simulator, until)` is one tick. While a controller sends commands, it waits for
     the next one and steps config.control_period per command received (the simulation time
     is then the controller's command count: its own clock). Before the first command, or once
-    none came for config.command_expire_sec of wall time (the run ended or died), it runs on
+    none came for ALONE_AFTER s of wall time (the run ended or died), it runs on
     alone one control period a tick, no faster than real time, so status keeps flowing.
     A real driver is never paced this way: it is for a controller run with `pace_on_status`
     on a machine too slow for real time.
@@ -138,7 +142,7 @@ class CommandLockstep:
 
     def __init__(self, lcm, config, clock=time.monotonic):
         self._lcm, self._clock = lcm, clock
-        self._period, self._silence = config.control_period, config.command_expire_sec
+        self._period, self._silence = config.control_period, ALONE_AFTER
         self._received = self._consumed = 0
         self._alone_since = None  # (wall, sim time) when it started running alone
         lcm.Subscribe(config.panda_command_channel, self._on_command)
@@ -169,46 +173,3 @@ class CommandLockstep:
         wall, sim = self._alone_since
         time.sleep(max(0.0, (now - sim) - (self._clock() - wall)))  # not faster than real time
         simulator.AdvanceTo(min(now + self._period, until))
-
-
-def lift_result(emulator, root_context, scenario):
-    """Ground truth now: the object's judge_lift LiftResult (None without an object)."""
-    if not scenario.object:
-        return None
-    station = emulator.GetSubsystemByName("sim_station")
-    plant = station.GetSubsystemByName("plant")
-    X_WT = plant.CalcRelativeTransform(plant.GetMyContextFromRoot(root_context), plant.world_frame(),
-                                       plant.GetFrameByName(TOOL_FRAME))
-    object_state = emulator.GetOutputPort("station.truth.object_state").Eval(root_context)
-    return judge_lift(scenario, object_state, X_WT)
-
-
-class CommandLockstep:
-    """Advances the emulator by one control period per PANDA_COMMAND received.
-
-    `advance(simulator, until)` pumps `lcm` until commands arrive, then steps the simulation
-    config.control_period per command (its time is then the controller's command count: the
-    controller's own clock). A real driver is never paced this way; it is for a controller run
-    with `pace_on_status` on a machine too slow for real time. While no command arrives for
-    config.command_expire_sec of wall time (before the run starts, after it ends) the
-    simulation runs on by the wall time waited, so status keeps flowing.
-    """
-
-    def __init__(self, lcm, config, clock=time.monotonic):
-        self._lcm, self._clock = lcm, clock
-        self._period, self._silence = config.control_period, config.command_expire_sec
-        self._received = self._consumed = 0
-        lcm.Subscribe(config.panda_command_channel, self._on_command)
-
-    def _on_command(self, data):
-        self._received += 1
-
-    def advance(self, simulator, until):
-        """One lockstep advance (commands or a silence), never past `until`."""
-        waited = self._clock()
-        deadline = waited + self._silence
-        while self._received == self._consumed and self._clock() < deadline:
-            self._lcm.HandleSubscriptions(1)
-        commands, self._consumed = self._received - self._consumed, self._received
-        step = commands * self._period if commands else self._clock() - waited
-        simulator.AdvanceTo(min(simulator.get_context().get_time() + step, until))
