@@ -53,7 +53,8 @@ def draw_episodes(n, objects=OBJECTS, seed=0, perturbations=Perturbations(), inj
                     stack[1] + rng.uniform(-1, 1) * p.believed_stack_xy, base.stack_position[2]]
         miss = 0.0
         if inject_miss:
-            miss = rng.choice([-1.0, 1.0]) * (OBJECT_SPECS[name].width / 2 + 0.07 + 0.01)
+            # Clear of the object by 3 cm: beyond its +-1 cm / +-10 deg perturbation.
+            miss = rng.choice([-1.0, 1.0]) * (OBJECT_SPECS[name].width / 2 + 0.07 + 0.03)
         specs.append(EpisodeSpec(
             index=i, object=name, stack_position=tuple(float(v) for v in stack),
             object_edge_gap=float(max(base.object_edge_gap + rng.uniform(-1, 1) * p.object_xy, p.min_edge_gap)),

@@ -35,8 +35,9 @@ class SequencerRules:
     # A retry's motion joins the learned approach within this long, s (before contact is
     # sensed again: joining later would bring the blade down on the object's edge).
     retry_blend_s: float = 0.6
-    # ... lifting over whatever lies between (the object, pushed aside) by up to this much, m.
-    retry_hop: float = 0.05
+    # ... lifting over whatever lies between (the object, pushed aside) by up to this much, m
+    # (the wooden block stands 5 cm: 5 cm of hop from a low lift met it at 40 N).
+    retry_hop: float = 0.08
     # Past the learned approach without contact: descend at this speed, m/s ...
     guard_speed: float = 0.02
     # ... at most this far, m.

@@ -46,7 +46,7 @@ def test_the_learned_skill_picks_each_object(shipped_skill, object_name):
 @pytest.mark.slow
 @pytest.mark.parametrize("object_name", ["book", "notebook"])
 def test_a_missed_first_slide_is_recovered_by_the_retry(shipped_skill, object_name):
-    miss = OBJECT_SPECS[object_name].width / 2 + 0.08
+    miss = OBJECT_SPECS[object_name].width / 2 + 0.07 + 0.03
     options = ControllerOptions(first_attempt_offset_W=(0.0, miss, 0.0))
     episode = run_episode(load_scenario(default_scenario_path(object_name)), shipped_skill, options=options)
     assert episode.result.success, (episode.result, episode.events)
