@@ -31,8 +31,8 @@ def plot_success(path, rows):
     fig, ax = plt.subplots(figsize=(6, 3.2))
     names = [row["object"] for row in rows]
     rates = [row["success_rate"] for row in rows]
-    low = [row["success_rate"] - row["wilson_lo"] for row in rows]
-    high = [row["wilson_hi"] - row["success_rate"] for row in rows]
+    low = [max(row["success_rate"] - row["wilson_lo"], 0.0) for row in rows]  # fp: 1 - 1e-17
+    high = [max(row["wilson_hi"] - row["success_rate"], 0.0) for row in rows]
     ax.bar(names, rates, color=["tab:blue"] * (len(rows) - 1) + ["tab:gray"], yerr=[low, high], capsize=4)
     for i, row in enumerate(rows):
         ax.text(i, 0.02, f"{row['successes']}/{row['episodes']}", ha="center", color="white")

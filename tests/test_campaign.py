@@ -1,0 +1,48 @@
+"""Campaign bookkeeping: the draws stay in their ranges, Wilson intervals, the report."""
+
+import numpy as np
+import pytest
+
+from drake_lfd.campaign import Perturbations, draw_episodes, scenario_of, summarize, wilson_interval
+from drake_lfd.campaign_report import write_campaign_report
+from drake_lfd.commands.campaign import COLUMNS
+from drake_lfd.station.scenario import OBJECTS
+
+
+@pytest.mark.parametrize("k, n, expected", [
+    (0, 10, (0.0, 0.2775)),       # closed form: z^2 / (n + z^2) for k = 0
+    (5, 10, (0.2366, 0.7634)),
+    (97, 100, (0.9155, 0.9897)),
+    (10, 10, (0.7225, 1.0)),
+])
+def test_wilson_interval(k, n, expected):
+    np.testing.assert_allclose(wilson_interval(k, n), expected, atol=1e-4)
+
+
+def test_draws_are_balanced_reproducible_and_in_range():
+    p = Perturbations()
+    specs = draw_episodes(25, seed=4)
+    assert [s.object for s in specs] == list(OBJECTS) * 5
+    assert specs == draw_episodes(25, seed=4)
+    for s in specs:
+        assert abs(s.stack_position[0] - 0.5) <= p.stack_xy and abs(s.stack_position[1]) <= p.stack_xy
+        assert abs(s.stack_position[2] - 0.40) <= p.stack_height
+        assert abs(s.believed_stack_position[0] - s.stack_position[0]) <= p.believed_stack_xy
+        assert s.believed_stack_position[2] == 0.40          # the height is found by contact
+        assert abs(s.object_yaw_deg) <= p.object_yaw_deg and s.object_edge_gap >= p.min_edge_gap
+        assert s.miss_offset_y == 0.0
+        assert scenario_of(s).object == s.object
+    assert all(abs(s.miss_offset_y) > 0.14 for s in draw_episodes(5, seed=4, inject_miss=True))
+
+
+def test_summary_and_report(tmp_path):
+    results = [{"object": "book", "success": True, "reason": "lifted on the scoop", "attempts": 1},
+               {"object": "book", "success": False, "reason": "object not on the scoop", "attempts": 3},
+               {"object": "plate", "success": True, "reason": "lifted on the scoop", "attempts": 2}]
+    rows = summarize(results)
+    assert [r["object"] for r in rows] == ["book", "plate", "all"]
+    assert rows[-1]["successes"] == 2 and rows[-1]["mean_attempts"] == 2.0
+    assert rows[0]["failures"] == "object not on the scoop (1)"
+    paths = write_campaign_report(tmp_path, results, rows, COLUMNS, header={"episodes": 3})
+    assert "| book | 2 | 1 |" in paths[0].read_text()
+    assert paths[-1].read_bytes().startswith(b"\x89PNG")
