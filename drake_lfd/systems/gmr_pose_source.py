@@ -1,7 +1,5 @@
 """The desired scoop pose: the skill's merged-GMM regression at the active primitive's phase."""
 
-import dataclasses as dc
-
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.common.value import AbstractValue
@@ -195,7 +193,7 @@ class GmrPoseSource(LeafSystem):
 
     def _anchor_rotation(self, anchor):
         """R_WTc of the anchor's quaternion (memoized: the anchor changes once per episode)."""
-        key = tuple(anchor[3:])
+        key = anchor[3:].tobytes()
         if key != self._anchor_key:
             self._anchor_key = key
             self._R_WTc = RotationMatrix(Quaternion(anchor[3:] / np.linalg.norm(anchor[3:]))).matrix()
@@ -210,12 +208,12 @@ class GmrPoseSource(LeafSystem):
     def _running_state(self, context, flags=None):
         """The sequencer's state, its phase advanced to the context's time (the desired pose
         moves continuously between the updates, not in steps of `period`)."""
-        state = self._state(context)
+        primitive, elapsed, lockout, last_mode, contact_for = context.get_discrete_state(self._sequence).value()
         _, stopped, updated_at, _ = context.get_discrete_state(self._flags).value() if flags is None else flags
-        if stopped or state.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
-            return state
-        since = min(max(context.get_time() - updated_at, 0.0), self.period)
-        return dc.replace(state, elapsed=state.elapsed + since)
+        last_mode = int(last_mode)
+        if not (stopped or last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP)):
+            elapsed += min(max(context.get_time() - updated_at, 0.0), self.period)
+        return SequencerState(int(primitive), elapsed, lockout, last_mode, contact_for)
 
     def _calc_pose(self, context, output):
         # Runs every millisecond (the diff IK's step): each state group is read once.
