@@ -27,11 +27,13 @@ class SupervisorMode(enum.IntEnum):
 @dc.dataclass(frozen=True)
 class SequencerRules:
     # A retry restarts the approach this long before its learned end, s: far enough back
-    # (~5 cm above and behind the contact) for the motion to meet the learned approach again.
-    retry_backoff_s: float = 1.0
+    # (~10 cm behind and 8 cm above the contact) that the move back has joined the learned
+    # approach before it descends past the object's near edge (1.0 s came down on the book's
+    # edge at 47 N: 17/20 injected misses recovered; 1.5 s: 19/20).
+    retry_backoff_s: float = 1.5
     # After a retry, sensed contact is ignored for this long (the scoop is still backing off
-    # and blending back onto the approach), s.
-    retry_lockout_s: float = 0.8
+    # and blending back onto the approach; the learned contact is 0.3 s after it), s.
+    retry_lockout_s: float = 1.2
     # A retry's motion joins the learned approach within this long, s (before contact is
     # sensed again: joining later would bring the blade down on the object's edge).
     retry_blend_s: float = 0.6
