@@ -16,21 +16,32 @@ Output ports:
   supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
 (C++ LinearSystem) -> PrimitiveSwitcher ->
-GmrPoseSource (sequencer, anchoring, finger closure) -> DifferentialInverseKinematicsIntegrator;
-the Supervisor watches the wrench and the executed primitive. The controller reads only the
-contract's sensor ports: it never sees the simulator's ground truth.
+GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
+DifferentialInverseKinematicsIntegrator -> command interpolator; the Supervisor watches the wrench and the executed primitive. The
+controller reads only the contract's sensor ports: it never sees the simulator's ground truth.
+
+Rates: only C++ runs at the command rate (1 kHz: the wrench low-pass and the interpolator).
+The diff IK solves every `ik_period` (10 ms) for the pose one step ahead, and the interpolator
+ramps the joint command to that solution by the time it is due, so the command is as smooth
+as a 1 kHz diff IK's. The Python systems run every 10 ms, each in its own millisecond of the
+cycle (`UPDATE_OFFSETS`): no 1 ms tick carries more than one of them. The measured tool pose
+(FK, Python) is sampled once per cycle for the switcher and the pose source; the desired pose
+is sampled 2 ms before the diff IK solves (so the solve runs no Python) and looks ahead by
+the time until the solution is due.
 """
 
 import dataclasses as dc
 
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
+from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import SharedPointerSystem
+from pydrake.systems.primitives import SharedPointerSystem, ZeroOrderHold
 
 from drake_lfd.skill_execution import SequencerRules
 from drake_lfd.station.robot_model import TOOL_FRAME, make_controller_plant
+from drake_lfd.systems.command_interpolator import hold_at, make_command_interpolator
 from drake_lfd.systems.diff_ik import make_diff_ik
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
@@ -40,12 +51,19 @@ from drake_lfd.systems.wrench_filter import make_wrench_filter
 
 CONTROLLER_INPUTS = ("panda.state_estimated", "ft_sensor.wrench")
 CONTROLLER_COMMANDS = ("panda.position", "gripper.command")
+# Where in the 10 ms cycle each Python step runs, s (the diff IK solves at 0): the measured tool
+# pose is sampled, the switcher senses, the supervisor judges, the pose source sequences, and
+# its pose is sampled for the diff IK.
+UPDATE_OFFSETS = {"tool_pose_sample": 0.001, "switcher": 0.002, "supervisor": 0.004, "pose_source": 0.006,
+                  "pose_sample": 0.008}
 
 
 @dc.dataclass(frozen=True)
 class ControllerOptions:
-    # Diff IK integration step, s (the Panda's 1 kHz interface).
+    # Joint command rate, s (the Panda's 1 kHz interface).
     time_step: float = 0.001
+    # Diff IK solve period, s (a whole number of command steps).
+    ik_period: float = 0.01
     supervisor: SupervisorRules = SupervisorRules()
     sequencer: SequencerRules = SequencerRules()
     # Shift of the first attempt's approach, m in W: an injected miss that exercises the retry.
@@ -63,6 +81,12 @@ def nominal_contact_pose(skill, X_WK_believed):
     return X_WK_believed @ X_WK_demos.inverse() @ X_BTc
 
 
+def _pose_lookahead(options):
+    """From the pose sample to when the diff IK's solution is due: the sample waits for the
+    next solve, whose ramp reaches it one command step before the solve after."""
+    return (options.ik_period - UPDATE_OFFSETS["pose_sample"]) + (options.ik_period - options.time_step)
+
+
 def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions()):
     """The controller Diagram (see the module doc). Before the first step, set its diff IK
     to the robot's measured q with `initialize_controller`."""
@@ -72,20 +96,30 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
     wrench_filter = builder.AddNamedSystem("wrench_filter", make_wrench_filter(skill))
-    switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill, prefiltered=True, settle_s=0.05))
+    switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(
+        skill, prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"]))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
         skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,
-        first_attempt_offset_W=options.first_attempt_offset_W))
-    supervisor = builder.AddNamedSystem("supervisor", Supervisor(options.supervisor, period=switcher.period))
-    diff_ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, options.time_step, q_initial))
+        first_attempt_offset_W=options.first_attempt_offset_W, offset=UPDATE_OFFSETS["pose_source"],
+        lookahead_s=_pose_lookahead(options)))
+    pose_sample = builder.AddNamedSystem("pose_sample", ZeroOrderHold(
+        options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["pose_sample"]))
+    supervisor = builder.AddNamedSystem("supervisor", Supervisor(
+        options.supervisor, period=switcher.period, offset=UPDATE_OFFSETS["supervisor"]))
+    diff_ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, options.ik_period, q_initial))
+    interpolator = builder.AddNamedSystem("command_interpolator", make_command_interpolator(
+        7, options.ik_period, options.time_step))
 
+    tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
+        options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
+    builder.Connect(tool_pose.get_output_port(), tool_pose_sample.get_input_port())
     builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
     builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
     builder.ExportInput(wrench_filter.get_input_port(), "ft_sensor.wrench")
     builder.Connect(wrench_filter.get_output_port(), switcher.GetInputPort("ft_sensor.wrench"))
     builder.ConnectInput("ft_sensor.wrench", supervisor.GetInputPort("ft_sensor.wrench"))
 
-    X_WT = tool_pose.get_output_port()
+    X_WT = tool_pose_sample.get_output_port()
     builder.Connect(X_WT, switcher.GetInputPort("X_WT_measured"))
     builder.Connect(X_WT, pose_source.GetInputPort("X_WT_measured"))
     builder.Connect(switcher.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
@@ -95,9 +129,11 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     mode = supervisor.GetOutputPort("mode")
     builder.Connect(mode, switcher.GetInputPort("supervisor_mode"))
     builder.Connect(mode, pose_source.GetInputPort("supervisor_mode"))
-    builder.Connect(pose_source.GetOutputPort("X_WT_desired"), diff_ik.GetInputPort("X_AE_desired"))
+    builder.Connect(pose_source.GetOutputPort("X_WT_desired"), pose_sample.get_input_port())
+    builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
+    builder.Connect(diff_ik.GetOutputPort("joint_positions"), interpolator.get_input_port())
 
-    builder.ExportOutput(diff_ik.GetOutputPort("joint_positions"), "panda.position")
+    builder.ExportOutput(interpolator.get_output_port(), "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
     builder.ExportOutput(switcher.GetOutputPort("primitive"), "primitive_sensed")
@@ -115,6 +151,8 @@ def initialize_controller(controller, root_context, q_measured):
     diff IK integrates from them and the skill's motion starts at the tool pose they give."""
     diff_ik = controller.GetSubsystemByName("diff_ik")
     diff_ik.SetPositions(diff_ik.GetMyMutableContextFromRoot(root_context), np.asarray(q_measured))
+    interpolator = controller.GetSubsystemByName("command_interpolator")
+    hold_at(interpolator.GetMyMutableContextFromRoot(root_context), q_measured)
     robot_model = controller.GetSubsystemByName("tool_pose").robot_model
     plant_context = robot_model.CreateDefaultContext()
     robot_model.SetPositions(plant_context, np.asarray(q_measured))
@@ -122,6 +160,9 @@ def initialize_controller(controller, root_context, q_measured):
                                              robot_model.GetFrameByName(TOOL_FRAME))
     pose_source = controller.GetSubsystemByName("pose_source")
     pose_source.set_start_pose(pose_source.GetMyMutableContextFromRoot(root_context), X_WT)
+    for name in ("tool_pose_sample", "pose_sample"):  # both hold the start pose until they sample
+        sample = controller.GetSubsystemByName(name)
+        sample.GetMyMutableContextFromRoot(root_context).get_mutable_abstract_state(0).set_value(X_WT)
 
 
 def connect(builder, station, controller):

@@ -13,6 +13,7 @@ pose keeps descending slowly, at most `guard_depth`.
 
 import dataclasses as dc
 import enum
+from typing import NamedTuple
 
 from drake_lfd.profiles import minimum_jerk
 
@@ -61,8 +62,7 @@ class SequencerRules:
     press_max: float = 0.012
 
 
-@dc.dataclass(frozen=True)
-class SequencerState:
+class SequencerState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
     primitive: int = 1       # executed primitive 1, 2, 3
     elapsed: float = 0.0     # s since it started
     lockout: float = 0.0     # s left during which sensed contact is ignored
@@ -81,7 +81,7 @@ def sequence_step(rules, durations, state, sensed, mode, dt):
     """Advances the sequencer by dt. durations: the skill's learned primitive durations, s."""
     mode = SupervisorMode(int(mode))
     if mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
-        return dc.replace(state, last_mode=mode)
+        return state._replace(last_mode=mode)
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
         return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0),
                               rules.retry_lockout_s, mode)

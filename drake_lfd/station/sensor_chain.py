@@ -1,19 +1,26 @@
-"""The F/T sensor's signal chain (bias, white noise, first-order low-pass), in Drake's C++ systems."""
+"""The F/T sensor's signal chain (sampling, bias, white noise, first-order low-pass), in Drake's
+C++ systems."""
 
 import numpy as np
 from pydrake.common import RandomDistribution
-from pydrake.systems.primitives import Adder, ConstantVectorSource, Gain, LinearSystem, RandomSource
+from pydrake.systems.primitives import (Adder, ConstantVectorSource, Gain, LinearSystem, RandomSource,
+                                        ZeroOrderHold)
 
 
 def add_sensor_model(builder, wrench_port, sensor, time_step):
-    """Adds noise, bias and low-pass after a 6-vector wrench port; returns the output port.
+    """Adds sampling, noise, bias and low-pass after a 6-vector wrench port; returns the output
+    port.
 
-    sensor: a scenario SensorModel. Noise is sampled every `time_step` (the sensor's rate),
-    from `sensor.seed`. The low-pass is exact for a first-order lag at that rate.
+    sensor: a scenario SensorModel. The wrench is sampled every `time_step` (the sensor's
+    rate; one sample of latency, like a real sensor's converter), together with the plant's
+    step: reading the sensor never solves the plant's contact again. Noise is drawn at the
+    same rate, from `sensor.seed`. The low-pass is exact for a first-order lag at that rate.
     """
     std = np.array([sensor.force_noise_std] * 3 + [sensor.torque_noise_std] * 3)
     bias = np.concatenate([sensor.force_bias, sensor.torque_bias])
-    terms = [wrench_port]
+    sample = builder.AddNamedSystem("ft_sample", ZeroOrderHold(time_step, 6))
+    builder.Connect(wrench_port, sample.get_input_port())
+    terms = [sample.get_output_port()]
     if np.any(std > 0):
         noise = builder.AddNamedSystem("ft_noise", RandomSource(
             RandomDistribution.kGaussian, 6, time_step))

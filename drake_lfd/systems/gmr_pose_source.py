@@ -23,7 +23,7 @@ class GmrPoseSource(LeafSystem):
     """X_WT_desired from Skill.pose_regressor at the executed primitive's phase.
 
     The executed primitive and its elapsed time come from the sequencer
-    (drake_lfd.skill_execution.sequence_step, every `period`, first at t = 0): 1 -> 2 when the
+    (drake_lfd.skill_execution.sequence_step, every `period`, first at `offset`): 1 -> 2 when the
     switcher senses contact, 2 -> 3 when the slide has run its learned duration, back to the
     end of the approach on a supervisor RETRY. The phase is held at the primitive's last
     reference sample once it has run its duration; past the approach without contact the
@@ -36,7 +36,8 @@ class GmrPoseSource(LeafSystem):
     retry aims at the nominal contact again and re-anchors at its own contact).
     first_attempt_offset_W shifts the first attempt's approach (m, in W): an injected miss, to
     exercise the retry. supervisor_mode HOLD or STOP freezes the phase; STOP adds `retreat_W`
-    (m, in W).
+    (m, in W). The output is the pose `lookahead_s` ahead of the context's time (for a diff IK
+    that solves one step ahead, see controller.py).
 
     Input ports:
       primitive (1): the switcher's sensed primitive 1, 2, 3.
@@ -58,7 +59,7 @@ class GmrPoseSource(LeafSystem):
 
     def __init__(self, skill, X_WTc_nominal, period=None, retreat_W=(0.0, 0.0, 0.05),
                  rules=SequencerRules(), trajectory_cutoff_hz=DEFAULT_CUTOFF_HZ,
-                 first_attempt_offset_W=(0.0, 0.0, 0.0)):
+                 first_attempt_offset_W=(0.0, 0.0, 0.0), offset=0.0, lookahead_s=0.0):
         super().__init__()
         self._skill = skill
         # The GMR mean, low-passed (learning/trajectory.py); None = the exact GMR per query.
@@ -73,6 +74,7 @@ class GmrPoseSource(LeafSystem):
             self._mean = self._trajectory.mean
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
+        self.lookahead_s = float(lookahead_s)
         self._durations = np.asarray(skill.primitive_durations, dtype=float)
         # Skill.merged_time's clamp per primitive, as plain floats (it runs every millisecond).
         self._phase_span = [(float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
@@ -105,7 +107,7 @@ class GmrPoseSource(LeafSystem):
         # Press: offset along -z_T while sliding, m (tracks the demonstrated normal force).
         self._press = self.DeclareDiscreteState(1)
         self._anchor = self.DeclareDiscreteState(_pose_vector(X_WTc_nominal))
-        self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         state = {self.discrete_state_ticket(i) for i in (self._sequence, self._flags, self._anchor,
                                                          self._blend, self._press)}
@@ -206,17 +208,17 @@ class GmrPoseSource(LeafSystem):
         return denormalize(mean, self._scales), cov * np.outer(self._scales, self._scales), state
 
     def _running_state(self, context, flags=None):
-        """The sequencer's state, its phase advanced to the context's time (the desired pose
-        moves continuously between the updates, not in steps of `period`)."""
+        """The sequencer's state, its phase advanced to the context's time plus the lookahead
+        (the desired pose moves continuously between the updates, not in steps of `period`)."""
         primitive, elapsed, lockout, last_mode, contact_for = context.get_discrete_state(self._sequence).value()
         _, stopped, updated_at, _ = context.get_discrete_state(self._flags).value() if flags is None else flags
         last_mode = int(last_mode)
         if not (stopped or last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP)):
-            elapsed += min(max(context.get_time() - updated_at, 0.0), self.period)
+            elapsed += min(max(context.get_time() - updated_at, 0.0), self.period) + self.lookahead_s
         return SequencerState(int(primitive), elapsed, lockout, last_mode, contact_for)
 
     def _calc_pose(self, context, output):
-        # Runs every millisecond (the diff IK's step): each state group is read once.
+        # Runs at every diff IK step: each state group is read once.
         xd = context.get_discrete_state()
         flags = xd.get_vector(self._flags).value()
         blend = xd.get_vector(self._blend).value()

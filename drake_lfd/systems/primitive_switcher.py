@@ -14,9 +14,9 @@ class PrimitiveSwitcher(LeafSystem):
     """HMM belief over the skill's primitives from the F/T sensor (core: OnlineWrenchFeatures
     and GmmHmm.filter_step).
 
-    Every filter tick (1 / filter_rate_hz) the sensor wrench is tared at the orientation of
-    X_WT_measured (W's z up), shifted to T and low-passed causally; every `period` (an integer
-    number of ticks, the first at t = 0) the filtered wrench's features advance the belief by
+    Every filter tick (1 / filter_rate_hz, the first at `offset`) the sensor wrench is tared at
+    the orientation of X_WT_measured (W's z up), shifted to T and low-passed causally; every
+    `period` (an integer number of ticks) the filtered wrench's features advance the belief by
     one forward step. `period` defaults to the skill's sample period (its transition matrix
     is per sample of that rate); filter_rate_hz to the wrench rate the skill's low-pass was
     designed at. With `prefiltered`, the input is the sensor wrench already low-passed by
@@ -41,7 +41,7 @@ class PrimitiveSwitcher(LeafSystem):
     """
 
     def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True, settle_s=0.02,
-                 prefiltered=False):
+                 prefiltered=False, offset=0.0):
         super().__init__()
         self.settle_s = float(settle_s)
         self.prefiltered = bool(prefiltered)
@@ -65,8 +65,8 @@ class PrimitiveSwitcher(LeafSystem):
         self._filtered = self.DeclareDiscreteState(6)
         self._belief = self.DeclareDiscreteState(self._hmm.startprob)
         self._tick = self.DeclareDiscreteState(2)
-        self.DeclarePeriodicDiscreteUpdateEvent(self.period if prefiltered else self.filter_period, 0.0,
-                                                self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period if prefiltered else self.filter_period,
+                                                float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         self.DeclareVectorOutputPort("primitive", 1, self._calc_primitive,
                                      prerequisites_of_calc={self.discrete_state_ticket(self._belief)})

@@ -15,8 +15,8 @@ Rules, in priority order, at every step of `period` seconds:
    STOP after `max_retries` retries. Judged once per entry into primitive 3.
 """
 
-from dataclasses import dataclass, replace
-from typing import Optional
+from dataclasses import dataclass
+from typing import NamedTuple, Optional
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
@@ -38,8 +38,7 @@ class SupervisorRules:
     load_sign: float = -1.0
 
 
-@dataclass(frozen=True)
-class SupervisorState:
+class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
     mode: int = SupervisorMode.RUN
     retries: int = 0
     judged: bool = False
@@ -60,43 +59,43 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
         return state, []
     force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))
     if force > rules.force_limit_N:
-        return replace(state, mode=SupervisorMode.STOP), [
+        return state._replace(mode=SupervisorMode.STOP), [
             ("STOP", f"force limit: |F| = {force:.1f} N > {rules.force_limit_N} N, retreat and stop")]
     stale_for = 0.0 if wrench_changed else state.stale_for + dt
-    state = replace(state, stale_for=stale_for)
+    state = state._replace(stale_for=stale_for)
     if rules.watchdog_timeout_s is not None and stale_for > rules.watchdog_timeout_s:
         if state.mode == SupervisorMode.HOLD:
             return state, []
-        return replace(state, mode=SupervisorMode.HOLD), [
+        return state._replace(mode=SupervisorMode.HOLD), [
             ("HOLD", f"watchdog: wrench unchanged for {stale_for:.3f} s > {rules.watchdog_timeout_s} s")]
     decisions = []
     if state.mode == SupervisorMode.HOLD:
-        state = replace(state, mode=SupervisorMode.RUN)
+        state = state._replace(mode=SupervisorMode.RUN)
         decisions.append(("RUN", "watchdog: fresh wrench samples again"))
     if state.mode == SupervisorMode.RETRY and primitive == 2:
-        state = replace(state, mode=SupervisorMode.RUN)
+        state = state._replace(mode=SupervisorMode.RUN)
         decisions.append(("RUN", f"retry {state.retries}: primitive 2 re-entered"))
     if primitive != 3:
-        return replace(state, judged=False, lift_elapsed=0.0), decisions
-    state = replace(state, lift_elapsed=state.lift_elapsed + dt)
+        return state._replace(judged=False, lift_elapsed=0.0), decisions
+    state = state._replace(lift_elapsed=state.lift_elapsed + dt)
     if state.judged or state.lift_elapsed < rules.judge_delay_s or state.mode != SupervisorMode.RUN:
         return state, decisions
-    state = replace(state, judged=True)
+    state = state._replace(judged=True)
     load = rules.load_sign * float(wrench_T[rules.normal_force_index])
     if load >= rules.min_load_N:
         return state, decisions + [("RUN", f"lift carries a load: {load:.2f} N >= "
                                            f"{rules.min_load_N} N")]
     if state.retries < rules.max_retries:
-        return replace(state, mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
+        return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
             ("RETRY", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift, "
                       f"retry {state.retries + 1} of {rules.max_retries}")]
-    return replace(state, mode=SupervisorMode.STOP), decisions + [
+    return state._replace(mode=SupervisorMode.STOP), decisions + [
         ("STOP", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift after "
                  f"{state.retries} retries")]
 
 
 class Supervisor(LeafSystem):
-    """`supervise_step` every `period` seconds (first at t = 0).
+    """`supervise_step` every `period` seconds (first at `offset`).
 
     Input ports:
       ft_sensor.wrench (6): raw F_S_S, for the force limit and the watchdog.
@@ -110,7 +109,7 @@ class Supervisor(LeafSystem):
     updates run one step.
     """
 
-    def __init__(self, rules=SupervisorRules(), period=0.01):
+    def __init__(self, rules=SupervisorRules(), period=0.01, offset=0.0):
         super().__init__()
         self.rules = rules
         self.period = float(period)
@@ -120,7 +119,7 @@ class Supervisor(LeafSystem):
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._state = self.DeclareDiscreteState(SupervisorState().as_vector())
         self._last_wrench = self.DeclareDiscreteState(np.full(6, np.nan))
-        self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         state_ticket = {self.discrete_state_ticket(self._state)}
         self.DeclareVectorOutputPort("mode", 1, lambda c, o: self._output(c, o, 0),
