@@ -52,16 +52,17 @@ class StatusPacer:
     """Paces the run on PANDA_STATUS, as a Franka control loop is driven by the robot's state.
 
     The diagram time follows the status stamps: `next_target(now)` pumps `lcm` until a status
-    newer than the last one arrives and returns the diagram time it stands for (the first
-    call anchors the current status at `now`; the run advances to each target, so every tick
-    is computed from the state of its own time). For a robot (or emulator) slower than real
+    newer than the last one arrives and returns the diagram time it stands for plus half a
+    control period `tick` (the first call anchors the current status at `now`; the run
+    advances to each target, so every tick is computed from the state of its own time, and
+    exactly once: a target between two ticks does not depend on how the stamps round). For a robot (or emulator) slower than real
     time: both ends then share the robot's clock. When no status arrives for `silence_after`
     s of wall time, the diagram time runs on with the wall clock instead, so the watchdog
     still sees a silent robot (and the run aborts as "stale").
     """
 
-    def __init__(self, lcm, channel, first_utime, silence_after, clock=time.monotonic):
-        self._lcm, self._clock, self._silence_after = lcm, clock, silence_after
+    def __init__(self, lcm, channel, first_utime, silence_after, tick, clock=time.monotonic):
+        self._lcm, self._clock, self._silence_after, self._half_tick = lcm, clock, silence_after, tick / 2
         self._latest = self._consumed = first_utime
         self._offset = None  # diagram time - status time, s
         lcm.Subscribe(channel, self._on_status)
@@ -79,7 +80,7 @@ class StatusPacer:
         if self._latest == self._consumed:
             return now + self._silence_after
         self._consumed = self._latest
-        return self._latest * 1e-6 + self._offset
+        return self._latest * 1e-6 + self._offset + self._half_tick
 
 
 def build_hardware_run(config, skill, X_WTc_nominal, lcm, options=ControllerOptions()):
@@ -104,7 +105,8 @@ def run_on_hardware(config, skill, X_WTc_nominal, duration=None, realtime_rate=1
     lcm = lcm if lcm is not None else make_lcm(config)
     diagram, controller, loggers, first_status = build_hardware_run(config, skill, X_WTc_nominal, lcm, options)
     q_initial = np.array(first_status.joint_position)
-    pacer = (StatusPacer(lcm, config.panda_status_channel, first_status.utime, PACED_SILENCE)
+    pacer = (StatusPacer(lcm, config.panda_status_channel, first_status.utime, PACED_SILENCE,
+                         config.control_period)
              if pace_on_status else None)
     simulator = Simulator(diagram)
     simulator.set_target_realtime_rate(0.0 if pace_on_status else realtime_rate)

@@ -66,11 +66,13 @@ def run_emulate_robot(args):
     scenario = load_scenario(args.scenario)
     config = load_hardware_config(args.config)
     lcm = DrakeLcm(config.lcm_url)
-    emulator = build_emulator(scenario, config, lcm)
+    emulator = build_emulator(scenario, config, lcm, lockstep=args.lockstep)
     simulator = Simulator(emulator)
     simulator.set_target_realtime_rate(0.0 if args.lockstep else 1.0)
+    lockstep = CommandLockstep(lcm, config, emulator) if args.lockstep else None
+    if lockstep:
+        lockstep.hold_empty(simulator.get_mutable_context())
     simulator.Initialize()
-    lockstep = CommandLockstep(lcm, config) if args.lockstep else None
     print(f"emulating the Panda on {config.lcm_url}: commands on {config.panda_command_channel}, "
           f"status on {config.panda_status_channel}, wrench on {config.ft_channel}, gripper on "
           f"{config.gripper_command_channel}{' in lockstep' if args.lockstep else ''} "

@@ -12,12 +12,16 @@ the first message). Run it in real time to stand in for the robot in another pro
 PANDA_STATUS is stamped with the simulation time (as the driver stamps its robot's clock),
 so a run paced on status (`run_on_hardware(pace_on_status=True)`) shares the emulator's
 clock even when it cannot keep real time. `CommandLockstep` makes it wait for the
-controller instead: one control period per received command, which with a paced run gives
-the in-process episode's timing (the command of tick k drives the step k -> k+1) at any
-speed. `lift_result` judges the pick by ground truth (the emulator knows it; the controller
+controller instead: every received command, in order, drives one control period (the
+emulator is then built with `lockstep=True`: the commands enter through its input port
+panda.command, not a subscriber that would keep only the latest), which with a paced run
+gives the in-process episode's timing (the command of tick k drives the step k -> k+1) at
+any speed. `lift_result` judges the pick by ground truth (the emulator knows it; the controller
 never does).
 """
 
+import collections
+import math
 import time
 
 import numpy as np
@@ -30,20 +34,23 @@ from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
 from drake_lfd.station.ground_truth import judge_lift
 from drake_lfd.station.hardware import NUM_JOINTS
 from drake_lfd.station.hardware_command_gate import PandaCommandGate
-from drake_lfd.station.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder
+from drake_lfd.station.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder, cpp_serializer
 from drake_lfd.station.robot_model import TOOL_FRAME
 from drake_lfd.station.sim import build_sim_station
 
 
-def _add_arm(builder, station, config, lcm):
+def _add_arm(builder, station, config, lcm, lockstep):
     state = builder.AddNamedSystem("panda.state_demux", Demultiplexer([NUM_JOINTS, NUM_JOINTS]))
     builder.Connect(station.GetOutputPort("panda.state_estimated"), state.get_input_port())
-    subscriber = builder.AddNamedSystem("panda.command_subscriber", LcmSubscriberSystem.Make(
-        channel=config.panda_command_channel, lcm_type=lcmt_panda_command, lcm=lcm,
-        use_cpp_serializer=True))
     gate = builder.AddNamedSystem("panda.command_gate", PandaCommandGate(
         config.status_publish_period, config.command_expire_sec))
-    builder.Connect(subscriber.get_output_port(), gate.get_input_port())
+    if lockstep:
+        builder.ExportInput(gate.get_input_port(), "panda.command")
+    else:
+        subscriber = builder.AddNamedSystem("panda.command_subscriber", LcmSubscriberSystem.Make(
+            channel=config.panda_command_channel, lcm_type=lcmt_panda_command, lcm=lcm,
+            use_cpp_serializer=True))
+        builder.Connect(subscriber.get_output_port(), gate.get_input_port())
     receiver = builder.AddNamedSystem("panda.command_receiver",
                                       PandaCommandReceiver(NUM_JOINTS, PandaControlMode.kPosition))
     builder.Connect(gate.get_output_port(), receiver.get_message_input_port())
@@ -88,16 +95,17 @@ def _add_sensor_and_gripper(builder, station, scenario, config, lcm):
     builder.Connect(decoder.get_output_port(), station.GetInputPort("gripper.command"))
 
 
-def build_emulator(scenario, config, lcm, meshcat=None):
-    """Builds the emulator Diagram (no input ports; the sim station's state, wrench and, with
-    an object, truth.object_state are exported for tests); it pumps `lcm` itself."""
+def build_emulator(scenario, config, lcm, meshcat=None, lockstep=False):
+    """Builds the emulator Diagram (the sim station's state, wrench and, with an object,
+    truth.object_state are exported for tests); it pumps `lcm` itself. No input ports, or
+    with `lockstep` the input panda.command (C++ lcmt_panda_command) fed by CommandLockstep."""
     builder = DiagramBuilder()
     builder.AddNamedSystem("lcm", LcmInterfaceSystem(lcm))
     station = builder.AddNamedSystem("sim_station", build_sim_station(scenario, meshcat=meshcat))
     # The wrench is published before the status of the same tick, so a run paced on status
     # has both when it computes that tick.
     _add_sensor_and_gripper(builder, station, scenario, config, lcm)
-    _add_arm(builder, station, config, lcm)
+    _add_arm(builder, station, config, lcm, lockstep)
     names = ["panda.state_estimated", "ft_sensor.wrench"] + (["truth.object_state"] if scenario.object else [])
     for name in names:
         builder.ExportOutput(station.GetOutputPort(name), f"station.{name}")
@@ -129,47 +137,58 @@ ALONE_AFTER = 1.0
 
 
 class CommandLockstep:
-    """Advances the emulator by one control period per PANDA_COMMAND received.
+    """Advances an emulator built with `lockstep=True` by one control period per PANDA_COMMAND.
 
-    `advance(simulator, until)` is one tick. While a controller sends commands, it waits for
-    the next one and steps config.control_period per command received (the simulation time
-    is then the controller's command count: its own clock). Before the first command, or once
-    none came for ALONE_AFTER s of wall time (the run ended or died), it runs on
-    alone one control period a tick, no faster than real time, so status keeps flowing.
-    A real driver is never paced this way: it is for a controller run with `pace_on_status`
-    on a machine too slow for real time.
+    `advance(simulator, until)` is one tick. The commands received are queued in order; each
+    is fed to the emulator's panda.command input for one control period (the simulation time
+    is then the controller's command count: its own clock, and no command is skipped or
+    applied twice: each tick ends half a period past a step, so it runs exactly one step
+    whatever the rounding of the times). Before the first command, or once none came for ALONE_AFTER s of wall
+    time (the run ended or died), it runs on alone one control period a tick, no faster than
+    real time, with the last command held (the driver's gate then drops it as stale), so
+    status keeps flowing. A real driver is never paced this way: it is for a controller run
+    with `pace_on_status` on a machine too slow for real time.
     """
 
-    def __init__(self, lcm, config, clock=time.monotonic):
+    def __init__(self, lcm, config, emulator, clock=time.monotonic):
         self._lcm, self._clock = lcm, clock
         self._period, self._silence = config.control_period, ALONE_AFTER
-        self._received = self._consumed = 0
+        self._serializer = cpp_serializer(lcmt_panda_command)
+        self._input = emulator.GetInputPort("panda.command")
+        self._queue = collections.deque()
         self._alone_since = None  # (wall, sim time) when it started running alone
-        lcm.Subscribe(config.panda_command_channel, self._on_command)
+        lcm.Subscribe(config.panda_command_channel, self._queue.append)
 
-    def _on_command(self, data):
-        self._received += 1
+    def hold_empty(self, context):
+        """Before the first command: the empty message (the receiver holds the arm)."""
+        self._input.FixValue(context, self._serializer.CreateDefaultValue())
 
     def _wait_for_command(self, timeout):
         deadline = self._clock() + timeout
-        while self._received == self._consumed and self._clock() < deadline:
+        while not self._queue and self._clock() < deadline:
             self._lcm.HandleSubscriptions(1)
-        commands, self._consumed = self._received - self._consumed, self._received
-        return commands
+        return bool(self._queue)
+
+    def _step(self, simulator, until):
+        value = self._serializer.CreateDefaultValue()
+        self._serializer.Deserialize(self._queue.popleft(), value)
+        context = simulator.get_mutable_context()
+        self._input.FixValue(context, value)
+        simulator.AdvanceTo(min(self._next_tick(context.get_time()), until))
+
+    def _next_tick(self, now):
+        """Half a period past the next step time after `now`."""
+        return (math.floor(now / self._period + 1e-6) + 1.5) * self._period
 
     def advance(self, simulator, until):
         now = simulator.get_context().get_time()
-        if self._alone_since is None:
-            commands = self._wait_for_command(self._silence)
-            if commands:
-                simulator.AdvanceTo(min(now + commands * self._period, until))
-                return
-            self._alone_since = (self._clock(), now)
-        commands = self._wait_for_command(0.0)
-        if commands:
+        waited = self._wait_for_command(self._silence if self._alone_since is None else 0.0)
+        if waited:
             self._alone_since = None
-            simulator.AdvanceTo(min(now + commands * self._period, until))
+            self._step(simulator, until)
             return
+        if self._alone_since is None:
+            self._alone_since = (self._clock(), now)
         wall, sim = self._alone_since
         time.sleep(max(0.0, (now - sim) - (self._clock() - wall)))  # not faster than real time
-        simulator.AdvanceTo(min(now + self._period, until))
+        simulator.AdvanceTo(min(self._next_tick(now), until))

@@ -1,6 +1,7 @@
 """The hardware path end to end: the emulator's command gate, `drake-lfd run --hardware`
 without a robot, and (slow) the emulator and the run as two processes over udpm ttl=0."""
 
+import json
 import re
 import signal
 import socket
@@ -124,31 +125,39 @@ def wait_for_line(path, pattern, process, timeout):
     return False
 
 
-@pytest.mark.slow
-def test_two_processes_reach_the_lift_over_udpm(tmp_path, skill):
+def run_pick(tmp_path, skill, emulator_flags, run_flags):
+    """The emulator and `run --hardware` as two processes over udpm ttl=0 -> (run output,
+    emulator output, the emulator's --result JSON)."""
     config = loopback_config(tmp_path)
-    emulator_log, run_log = tmp_path / "emulator.txt", tmp_path / "run.txt"
+    emulator_log, run_log, result = tmp_path / "emulator.txt", tmp_path / "run.txt", tmp_path / "result.json"
     with open(emulator_log, "w") as emulator_out, open(run_log, "w") as run_out:
-        emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config)],
-                         emulator_out)
+        emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config),
+                          "--result", str(result), *emulator_flags], emulator_out)
         run = None
         try:
             assert wait_for_line(emulator_log, "emulating the Panda", emulator, timeout=60)
-            run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "40"], run_out)
-            assert run.wait(timeout=120) == 0, run_log.read_text()
-            emulator.send_signal(signal.SIGINT)  # the emulator reports its dropped commands at exit
+            run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "40", *run_flags],
+                        run_out)
+            assert run.wait(timeout=180) == 0, run_log.read_text()
+            emulator.send_signal(signal.SIGINT)  # the emulator writes its result at exit
             emulator.wait(timeout=20)
         finally:
             stop(emulator)
             if run is not None:
                 stop(run)
-    out = run_log.read_text()
-    # Contact, the slide and the lift's start over real LCM. The lift itself completes in 2 of
-    # 3 runs here (the run keeps ~0.6 of real time, the emulator 0.4-0.7, so the slide is
-    # executed faster in the emulator's time than demonstrated): not asserted.
-    assert re.search(r"(lift complete|supervisor stopped): attempts \d, furthest primitive 3", out), out
-    dropped = re.search(r"dropped commands: (.*)", emulator_log.read_text()).group(1)
-    assert "control mode" not in dropped  # every command was in position mode
+    return run_log.read_text(), emulator_log.read_text(), json.loads(result.read_text())
+
+
+@pytest.mark.slow
+def test_two_processes_pick_the_book_over_udpm_in_lockstep(tmp_path, skill):
+    # The emulator keeps ~0.75 of real time in contact on this machine's 2 cores: in lockstep
+    # (one step per command, the run paced on status) both share the emulator's clock.
+    out, emulator_out, result = run_pick(tmp_path, skill, ["--lockstep"], ["--pace-on-status"])
+    assert re.search(r"lift complete: attempts \d, furthest primitive 3", out), out
+    # Ground truth from the emulator's plant: the book rides on the scoop, >= 5 cm up.
+    assert result["lift"]["success"] and result["lift"]["on_scoop"], result
+    assert result["lift"]["lift_height"] >= 0.05, result
+    assert result["dropped_commands"] == {}, emulator_out  # every command fresh and in position mode
 
 
 @pytest.mark.slow
