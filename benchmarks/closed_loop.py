@@ -1,7 +1,9 @@
 """Closed-loop cost of the learned controller, in one process: (a) the station alone (as
 benchmarks/sim_rtf.py), (b) one closed-loop episode (book, default scenario) with its RTF
 against (a) (target ratio >= 0.8), (c) the controller's own 1 ms tick, run alone on the
-episode's recorded sensor logs (target p99 <= 250 us), with a per-system cProfile breakdown.
+episode's recorded sensor logs (target p99 <= 250 us), with the median of each millisecond of
+the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
+per-system cProfile breakdown.
 
     python benchmarks/closed_loop.py [--skill skill.npz] [--seconds 10] [--repeats 3] [--ticks N]
 """
@@ -133,6 +135,8 @@ def main():
     print(f"| (b)/(a) | {b / a:.3f} | >= 0.8 {'ok' if b / a >= 0.8 else 'MISSED'} |")
     print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
           f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
+    cycle = [np.median(ticks_us[np.arange(n_ticks) % 10 == k]) for k in range(10)]
+    print(f"\nmedian tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{x:.0f}' for x in cycle)}")
     print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
     print("| callback | us / tick | calls / tick |")
     print("|---|---|---|")

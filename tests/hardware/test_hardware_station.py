@@ -1,8 +1,10 @@
 """Hardware station and robot emulator: contract, LCM round trip, stamping, safety pieces."""
 
+import time
+
 import numpy as np
 import pytest
-from drake import lcmt_force_torque, lcmt_panda_command
+from drake import lcmt_force_torque, lcmt_panda_command, lcmt_panda_status
 from pydrake.lcm import DrakeLcm
 from pydrake.manipulation import PandaCommandSender, PandaControlMode
 from pydrake.systems.analysis import Simulator
@@ -14,13 +16,21 @@ from drake_lfd.station.command_limits import JointCommandLimiter, limit_joint_co
 from drake_lfd.station.emulator import build_emulator
 from drake_lfd.station.hardware import build_hardware_station, wait_for_first_status
 from drake_lfd.station.hardware_config import HardwareConfig, load_hardware_config
-from drake_lfd.station.lcm_codecs import (NO_MESSAGE, ForceTorqueDecoder, ForceTorqueEncoder,
-                                          GripperCommandDecoder, GripperCommandEncoder,
-                                          MessageStamp, PandaCommandWallClock, cpp_serializer)
+from drake_lfd.station.lcm_codecs import (
+    NO_MESSAGE,
+    ForceTorqueDecoder,
+    ForceTorqueEncoder,
+    GripperCommandDecoder,
+    GripperCommandEncoder,
+    MessageStamp,
+    PandaCommandWallClock,
+    cpp_serializer,
+)
 from drake_lfd.station.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import SensorModel, load_scenario
 from drake_lfd.station.sim import build_sim_station
 from drake_lfd.station.watchdog import HardwareLinkError, MessageWatchdog
+
 
 def empty_quiet_scenario():
     """The default scenario without the object, with a noise-free sensor."""
@@ -217,3 +227,35 @@ def test_round_trip_over_lcm_moves_the_emulated_arm():
         emulator.GetMyContextFromRoot(root))
     assert np.linalg.norm(wrench[:3]) > 1.0  # the tool's weight, not the receiver's zeros
     np.testing.assert_allclose(wrench, wrench_emulated, atol=0.5)
+
+
+def test_lockstep_applies_every_command_for_exactly_one_step():
+    """Commands queued faster than the emulator steps: each drives one 1 ms step, in order
+    (none skipped, none repeated), and the simulation time is the command count."""
+    from drake_lfd.station.emulator import CommandLockstep
+
+    config = HardwareConfig()
+    lcm = DrakeLcm("memq://")
+    emulator = build_emulator(empty_quiet_scenario(), config, lcm, lockstep=True)
+    simulator = Simulator(emulator)
+    lockstep = CommandLockstep(lcm, config, emulator)
+    lockstep.hold_empty(simulator.get_mutable_context())
+    simulator.Initialize()
+    receiver = emulator.GetSubsystemByName("panda.command_receiver")
+    commanded = receiver.get_commanded_position_output_port()
+    targets = [np.array(Q_SCOOP_READY) + 1e-4 * k for k in range(1, 6)]
+    for q in targets:  # all published before the emulator takes one
+        message = lcmt_panda_command()
+        message.utime = int(time.time() * 1e6)
+        message.control_mode_expected = lcmt_panda_status.CONTROL_MODE_POSITION
+        message.num_joint_position = 7
+        message.joint_position = list(q)
+        lcm.Publish(config.panda_command_channel, message.encode())
+    seen = []
+    for _ in targets:
+        lockstep.advance(simulator, until=1.0)
+        seen.append(commanded.Eval(receiver.GetMyContextFromRoot(simulator.get_context())).copy())
+    for q, applied in zip(targets, seen):
+        np.testing.assert_allclose(applied, q, atol=1e-12)
+    # Each tick ends half a period past a step: 1.5 ms for the first (steps 0 and 1), then 1 ms each.
+    assert simulator.get_context().get_time() == pytest.approx(1.5e-3 + 4e-3, abs=1e-9)
