@@ -66,7 +66,9 @@ def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
     simulator.Initialize()
     ticks = np.empty(n_ticks, dtype=np.int64)
     for i in range(n_ticks):
-        t = (i + 1) * TICK
+        # Tick i runs the events of millisecond i: it ends half a tick later, so an event whose
+        # time rounds a hair below i ms (0.002 + n * 0.01 in floating point) is still its own.
+        t = (i + 0.5) * TICK
         # Zero-order hold of each log at the tick (the state log is at 10 ms).
         state_in.FixValue(context, state[max(np.searchsorted(t_state, t, side="right") - 1, 0)])
         wrench_in.FixValue(context, wrench[max(np.searchsorted(t_wrench, t, side="right") - 1, 0)])
