@@ -13,7 +13,7 @@ def add_sensor_model(builder, wrench_port, sensor, time_step):
 
     sensor: a scenario SensorModel. The wrench is sampled every `time_step` (the sensor's
     rate; one sample of latency, like a real sensor's converter), together with the plant's
-    step: reading the sensor never solves the plant's contact again. Noise is drawn at the
+    step: however often the sensor is read, the reaction is evaluated once a step. Noise is drawn at the
     same rate, from `sensor.seed`. The low-pass is exact for a first-order lag at that rate.
     """
     std = np.array([sensor.force_noise_std] * 3 + [sensor.torque_noise_std] * 3)
