@@ -166,12 +166,15 @@ def test_run_exits_non_zero_when_the_robot_goes_silent(tmp_path, skill):
     limit = load_hardware_config(config).stale_abort_after + load_hardware_config(config).status_timeout
     emulator_log, run_log = tmp_path / "emulator.txt", tmp_path / "run.txt"
     with open(emulator_log, "w") as emulator_out, open(run_log, "w") as run_out:
-        emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config)],
-                         emulator_out)
+        # In lockstep: in real time this machine's emulator lags in bursts, and the jerks can
+        # trip the force limit before the kill (the run would then end cleanly).
+        emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config),
+                          "--lockstep"], emulator_out)
         run = None
         try:
             assert wait_for_line(emulator_log, "emulating the Panda", emulator, timeout=60)
-            run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "60"], run_out)
+            run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "60",
+                         "--pace-on-status"], run_out)
             assert wait_for_line(run_log, "running from q", run, timeout=60), run_log.read_text()
             time.sleep(1.0)  # mid-approach
             emulator.kill()
