@@ -1,7 +1,8 @@
 """Closed-loop cost of the learned controller, in one process: (a) the station alone (as
 benchmarks/sim_rtf.py), (b) one closed-loop episode (book, default scenario) with its RTF
 against (a) (target ratio >= 0.8), (c) the controller's own 1 ms tick, run alone on the
-episode's recorded sensor logs (target p99 <= 250 us), with the median of each millisecond of
+episode's recorded sensor logs (target p99 <= 250 us), both one AdvanceTo per tick from Python
+and inside one AdvanceTo as on the robot, with the median of each millisecond of
 the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
 per-system cProfile breakdown.
 
@@ -83,6 +84,40 @@ def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
     return ticks
 
 
+def controller_ticks_in_simulation(skill, scenario, logs, n_ticks):
+    """Wall time (ns) of each 1 ms tick with the controller running as it does on the robot:
+    one AdvanceTo for the whole run, the episode's logs played into its inputs by C++
+    TrajectorySources (zero-order hold), a Simulator monitor stamping the end of every step.
+    Tick k = the steps that start within half a millisecond of k ms (its events), monitor
+    call included."""
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import TrajectorySource
+    from pydrake.trajectories import PiecewisePolynomial
+
+    q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
+    builder = DiagramBuilder()
+    controller = builder.AddSystem(build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0))
+    for port, name in (("panda.state_estimated", "state"), ("ft_sensor.wrench", "wrench")):
+        t, data = logs[name]
+        source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
+            np.append(t, t[-1] + 1.0), np.vstack([data, data[-1]]).T)))
+        builder.Connect(source.get_output_port(), controller.GetInputPort(port))
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    initialize_controller(controller, simulator.get_mutable_context(), q0)
+    stamps = []
+    simulator.set_monitor(lambda context: stamps.append((context.get_time(), time.perf_counter_ns())))
+    simulator.Initialize()
+    simulator.AdvanceTo(n_ticks * TICK)
+    times, walls = (np.array(x) for x in zip(*stamps))
+    steps = np.diff(walls)  # step i runs from times[i]: the events at times[i]
+    ticks = np.zeros(n_ticks, dtype=np.int64)
+    tick_of = np.round(times[:-1] / TICK).astype(int)
+    inside = tick_of < n_ticks
+    np.add.at(ticks, tick_of[inside], steps[inside])
+    return ticks
+
+
 def _drake_call(key):
     """A pstats key of a pydrake C++ entry point that may run Python callbacks."""
     return key[0] == "~" and "pydrake" in key[2]
@@ -125,6 +160,8 @@ def main():
     n_ticks = args.ticks or int(round(episodes[-1].sim_time / TICK))
     ticks_us = controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3
     p50, p99 = np.percentile(ticks_us, [50, 99])
+    running_us = controller_ticks_in_simulation(skill, scenario, episodes[-1].logs, n_ticks)[1:] / 1e3
+    r50, r99 = np.percentile(running_us, [50, 99])
     profiled_total, rows = system_breakdown(skill, scenario, episodes[-1].logs, n_ticks)
     r = episodes[-1].result
 
@@ -137,6 +174,8 @@ def main():
     print(f"| (b)/(a) | {b / a:.3f} | >= 0.8 {'ok' if b / a >= 0.8 else 'MISSED'} |")
     print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
           f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
+    print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot) | {r50:.0f} / {r99:.0f} / "
+          f"{running_us.max():.0f} us | p99 <= 250 us {'ok' if r99 <= 250 else 'MISSED'} |")
     cycle = [np.median(ticks_us[np.arange(n_ticks) % 10 == k]) for k in range(10)]
     print(f"\nmedian tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{x:.0f}' for x in cycle)}")
     print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
