@@ -17,7 +17,7 @@ Output ports:
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
 (C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
-DifferentialInverseKinematicsIntegrator -> command interpolator; the Supervisor watches the wrench and the executed primitive. The
+DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp; the Supervisor watches the wrench and the executed primitive. The
 controller reads only the contract's sensor ports: it never sees the simulator's ground truth.
 
 Rates: only C++ runs at the command rate (1 kHz: the wrench low-pass and the interpolator).
@@ -41,9 +41,9 @@ from pydrake.systems.primitives import SharedPointerSystem, ZeroOrderHold
 
 from drake_lfd.skill_execution import SequencerRules
 from drake_lfd.station.robot_model import TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.command_interpolator import hold_at, make_command_interpolator
-from drake_lfd.systems.diff_ik import make_diff_ik
+from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
+from drake_lfd.systems.joint_command import add_joint_command
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
 from drake_lfd.systems.tool_pose import ToolPoseFromState
@@ -106,9 +106,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["pose_sample"]))
     supervisor = builder.AddNamedSystem("supervisor", Supervisor(
         options.supervisor, period=switcher.period, offset=UPDATE_OFFSETS["supervisor"]))
-    diff_ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, options.ik_period, q_initial))
-    interpolator = builder.AddNamedSystem("command_interpolator", make_command_interpolator(
-        7, options.ik_period, options.time_step))
+    diff_ik, joint_command = add_joint_command(builder, robot_model, q_initial, options.ik_period,
+                                               options.time_step)
 
     tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
@@ -131,9 +130,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(mode, pose_source.GetInputPort("supervisor_mode"))
     builder.Connect(pose_source.GetOutputPort("X_WT_desired"), pose_sample.get_input_port())
     builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
-    builder.Connect(diff_ik.GetOutputPort("joint_positions"), interpolator.get_input_port())
 
-    builder.ExportOutput(interpolator.get_output_port(), "panda.position")
+    builder.ExportOutput(joint_command, "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
     builder.ExportOutput(switcher.GetOutputPort("primitive"), "primitive_sensed")

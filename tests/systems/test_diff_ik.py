@@ -1,0 +1,47 @@
+"""The controller's joint command stage (diff IK every 10 ms, 1 kHz interpolation, clamp) stays
+within the Panda's joint position and velocity limits, even chasing a pose beyond a joint limit."""
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantValueSource, LogVectorOutput
+
+from drake_lfd.station import panda_params
+from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.systems.command_interpolator import hold_at
+from drake_lfd.systems.diff_ik import VELOCITY_FRACTION
+from drake_lfd.systems.joint_command import add_joint_command
+
+ELBOW = 3  # joint 4: upper limit -0.0698 rad (the arm cannot straighten)
+
+
+def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits():
+    robot = make_controller_plant()
+    q_start, q_beyond = np.array(Q_SCOOP_READY), np.array(Q_SCOOP_READY)
+    q_start[ELBOW], q_beyond[ELBOW] = -0.25, 0.3
+    plant_context = robot.CreateDefaultContext()
+    robot.SetPositions(plant_context, q_beyond)
+    target = robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
+
+    builder = DiagramBuilder()
+    pose = builder.AddSystem(ConstantValueSource(AbstractValue.Make(target)))
+    ik, command = add_joint_command(builder, robot, q_start, 0.01, 0.001)
+    builder.Connect(pose.get_output_port(), ik.GetInputPort("X_AE_desired"))
+    log = LogVectorOutput(command, builder, 0.001)
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    ik.SetPositions(ik.GetMyMutableContextFromRoot(context), q_start)
+    interpolator = diagram.GetSubsystemByName("command_interpolator")
+    hold_at(interpolator.GetMyMutableContextFromRoot(context), q_start)
+    simulator.AdvanceTo(2.0)
+    q = log.FindLog(context).data().T
+
+    assert np.all(q >= panda_params.Q_MIN) and np.all(q <= panda_params.Q_MAX)  # exactly
+    assert abs(q[-1, ELBOW] - panda_params.Q_MAX[ELBOW]) < 1e-6  # it ran onto the limit and stayed
+    speed = np.abs(np.diff(q, axis=0)) / 0.001
+    assert np.all(speed <= panda_params.V_MAX)  # the Panda's limit, with the 10 % margin...
+    # ...which the diff IK's QP keeps to its solver's tolerance (OSQP, ~1e-3 relative).
+    assert np.all(speed <= VELOCITY_FRACTION * panda_params.V_MAX * (1 + 2e-3))
+    assert speed[:, ELBOW].max() > 0.99 * VELOCITY_FRACTION * panda_params.V_MAX[ELBOW]  # at full speed
