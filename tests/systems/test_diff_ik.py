@@ -42,6 +42,6 @@ def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits()
     assert abs(q[-1, ELBOW] - panda_params.Q_MAX[ELBOW]) < 1e-6  # it ran onto the limit and stayed
     speed = np.abs(np.diff(q, axis=0)) / 0.001
     assert np.all(speed <= panda_params.V_MAX)  # the Panda's limit, with the 10 % margin...
-    # ...which the diff IK's QP keeps to its solver's tolerance (OSQP, ~1e-3 relative).
+    # ...which the diff IK's QP keeps to its solver's tolerance (~1e-3 relative).
     assert np.all(speed <= VELOCITY_FRACTION * panda_params.V_MAX * (1 + 2e-3))
     assert speed[:, ELBOW].max() > 0.99 * VELOCITY_FRACTION * panda_params.V_MAX[ELBOW]  # at full speed
