@@ -25,12 +25,12 @@ from pydrake.systems.analysis import Simulator
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sim_rtf import station_rtf  # noqa: E402
 
-from drake_lfd.controller import build_controller, initialize_controller, nominal_contact_pose  # noqa: E402
-from drake_lfd.episode import run_episode  # noqa: E402
+from drake_lfd.app.controller import build_controller, initialize_controller, nominal_contact_pose  # noqa: E402
+from drake_lfd.app.sim_run import run_episode  # noqa: E402
 from drake_lfd.paths import DATA_DIR  # noqa: E402
-from drake_lfd.station.robot_model import Q_SCOOP_READY  # noqa: E402
+from drake_lfd.robot.robot_model import Q_SCOOP_READY  # noqa: E402
 from drake_lfd.station.scenario import default_scenario_path, load_scenario  # noqa: E402
-from drake_lfd.station.sim import X_WK_of  # noqa: E402
+from drake_lfd.station.sim.station import X_WK_of  # noqa: E402
 
 TICK = 0.001
 SYSTEM_FILES = ("drake_lfd/systems/", "drake_lfd/skill_execution.py")
@@ -39,7 +39,7 @@ SYSTEM_FILES = ("drake_lfd/systems/", "drake_lfd/skill_execution.py")
 def train_skill(out_dir):
     """A skill from the shipped demos (15 pose components per primitive), saved and reloaded."""
     from drake_lfd.commands.train import build_skill
-    from drake_lfd.io.bags import load_demonstration
+    from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.io.skill_file import load_skill, save_skill
     from drake_lfd.learning.training import TrainingConfig
     from drake_lfd.preprocess.pipeline import preprocess_demonstrations

@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 from rosbags.highlevel import AnyReader
 
-from drake_lfd.io.bags import load_demonstration, write_demo_bag
-from drake_lfd.io.demonstration import Demonstration
+from drake_lfd.io.rosbag.demo_bags import load_demonstration, write_demo_bag
+from drake_lfd.preprocess.demonstration import Demonstration
 
 DURATION = 60.0
 REPEATS = 3

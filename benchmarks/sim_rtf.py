@@ -11,9 +11,9 @@ import time
 
 import numpy as np
 
-from drake_lfd.station.robot_model import solve_tool_pose
+from drake_lfd.robot.robot_model import solve_tool_pose
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
-from drake_lfd.station.sim import build_sim_station, holding_simulator
+from drake_lfd.station.sim.station import build_sim_station, holding_simulator
 
 
 def station_rtf(seconds):

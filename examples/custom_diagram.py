@@ -12,11 +12,11 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
-from drake_lfd.controller import nominal_contact_pose
+from drake_lfd.app.controller import nominal_contact_pose
 from drake_lfd.io.skill_file import load_skill
-from drake_lfd.station.robot_model import make_controller_plant, solve_tool_pose
+from drake_lfd.robot.robot_model import make_controller_plant, solve_tool_pose
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
-from drake_lfd.station.sim import X_WK_of, build_sim_station
+from drake_lfd.station.sim.station import X_WK_of, build_sim_station
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.systems.tool_pose import ToolPoseFromState

@@ -10,7 +10,7 @@ import argparse
 
 import numpy as np
 
-from drake_lfd.episode import run_episode
+from drake_lfd.app.sim_run import run_episode
 from drake_lfd.io.skill_file import load_skill
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.scenario import default_scenario_path, load_scenario

@@ -5,9 +5,9 @@
 
 import numpy as np
 
-from drake_lfd.station.robot_model import Q_SCOOP_READY
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
-from drake_lfd.station.sim import build_sim_station, holding_simulator
+from drake_lfd.station.sim.station import build_sim_station, holding_simulator
 
 scenario = load_scenario(default_scenario_path("book"))
 station = build_sim_station(scenario)

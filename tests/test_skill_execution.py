@@ -2,7 +2,7 @@
 
 import pytest
 
-from drake_lfd.skill_execution import (SequencerRules, SequencerState, SupervisorMode,
+from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode,
                                        finger_closure, guard_descent, sequence_step)
 
 RULES = SequencerRules(contact_confirm_s=0.0)

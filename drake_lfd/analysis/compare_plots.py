@@ -5,7 +5,7 @@ of phase bands per recording (the run's executed primitives, the demos' true pha
 from pathlib import Path
 
 from drake_lfd.io.atomic import atomic_path
-from drake_lfd.preprocess.plots import PHASE_COLORS, PHASE_NAMES, _pyplot
+from drake_lfd.analysis.preprocess_plots import PHASE_COLORS, PHASE_NAMES, _pyplot
 
 POSE_CHANNELS = ((0, "x [mm]"), (1, "y [mm]"), (2, "z [mm]"))
 

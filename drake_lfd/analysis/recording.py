@@ -99,7 +99,7 @@ def run_paths(path):
 def load_run_recording(path, config):
     """(ContactRelative of the run, run header): the bag read as a demonstration, the run
     file's executed primitives as bands (none when the bag has no run.npz beside it)."""
-    from drake_lfd.io.bags import load_demonstration
+    from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.io.run_file import load_run
 
     bag, npz = run_paths(path)
@@ -118,7 +118,7 @@ def load_demo_recordings(paths, config, progress=False) -> List[ContactRelative]
     a bar when stderr is a terminal."""
     from tqdm import tqdm
 
-    from drake_lfd.io.bags import load_demonstration
+    from drake_lfd.io.rosbag.demo_bags import load_demonstration
 
     return [contact_relative(load_demonstration(p), config, p)
             for p in tqdm(list(paths), desc="reading demos", disable=None if progress else True)]

@@ -31,8 +31,8 @@ def register(subparsers):
 def run(args):
     from tqdm import tqdm
 
-    from drake_lfd.campaign import draw_episodes, run_campaign, summarize
-    from drake_lfd.campaign_report import write_campaign_report
+    from drake_lfd.app.campaign import draw_episodes, run_campaign, summarize
+    from drake_lfd.analysis.campaign_report import write_campaign_report
     from drake_lfd.io.skill_file import load_skill
 
     objects = parse_objects(args.objects)

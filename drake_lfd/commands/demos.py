@@ -27,7 +27,7 @@ def add_topic_option(parser):
 
 
 def run_info(args):
-    from drake_lfd.io.bag_info import format_summary, inspect_bag
+    from drake_lfd.io.rosbag.info import format_summary, inspect_bag
 
     topics = parse_topics(args.topic)
     failed = 0

@@ -59,8 +59,8 @@ def run_emulate_robot(args):
     from pydrake.systems.analysis import Simulator
 
     from drake_lfd.io.atomic import atomic_path
-    from drake_lfd.station.emulator import CommandLockstep, build_emulator, dropped_commands, lift_result
-    from drake_lfd.station.hardware_config import load_hardware_config
+    from drake_lfd.station.emulator.station import CommandLockstep, build_emulator, dropped_commands, lift_result
+    from drake_lfd.station.hardware.config import load_hardware_config
     from drake_lfd.station.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
@@ -108,11 +108,11 @@ def run_emulate_robot(args):
 def run_hardware(args):
     from pydrake.math import RigidTransform, RotationMatrix
 
-    from drake_lfd.controller import nominal_contact_pose
+    from drake_lfd.app.controller import nominal_contact_pose
     from drake_lfd.io.run_file import save_run
     from drake_lfd.io.skill_file import load_skill
-    from drake_lfd.station.hardware_config import load_hardware_config
-    from drake_lfd.hardware_episode import hardware_run_header, run_on_hardware
+    from drake_lfd.station.hardware.config import load_hardware_config
+    from drake_lfd.app.hardware_run import hardware_run_header, run_on_hardware
 
     config = load_hardware_config(args.hardware)
     skill = load_skill(args.skill)

@@ -16,7 +16,7 @@ def load_config(path):
 def run(args):
     from tqdm import tqdm
 
-    from drake_lfd.io.bags import load_demonstration
+    from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.io.dataset_file import save_dataset
     from drake_lfd.preprocess.pipeline import run_pipeline
 
@@ -30,7 +30,7 @@ def run(args):
           f"{int(d.subset('train').sum())} train / {int(d.subset('test').sum())} test, "
           f"outliers: {', '.join(d.demo_names[d.outlier]) or 'none'}")
     if args.plots:
-        from drake_lfd.preprocess.plots import save_figures
+        from drake_lfd.analysis.preprocess_plots import save_figures
         for path in save_figures(result, args.plots):
             print(f"wrote {path}")
     return 0

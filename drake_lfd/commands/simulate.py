@@ -3,7 +3,7 @@
 from pathlib import Path
 
 from drake_lfd.paths import DIAGRAMS_DIR
-from drake_lfd.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
+from drake_lfd.app.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
 
 
 def register(subparsers):
@@ -21,9 +21,9 @@ def register(subparsers):
 
 
 def run(args):
-    from drake_lfd.episode import build_episode_diagram, run_episode, save_episode
+    from drake_lfd.app.sim_run import build_episode_diagram, run_episode, save_episode
     from drake_lfd.io.skill_file import load_skill
-    from drake_lfd.station.diagram_export import export_diagram_graph
+    from drake_lfd.analysis.diagram_export import export_diagram_graph
     from drake_lfd.station.scenario import load_scenario
 
     skill = load_skill(args.skill)

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from drake_lfd.paths import DIAGRAMS_DIR
-from drake_lfd.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
+from drake_lfd.app.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
 
 
 def register(subparsers):
@@ -25,9 +25,9 @@ def register(subparsers):
 
 
 def run_station(args):
-    from drake_lfd.station.robot_model import Q_SCOOP_READY
+    from drake_lfd.robot.robot_model import Q_SCOOP_READY
     from drake_lfd.station.scenario import load_scenario
-    from drake_lfd.station.sim import X_WO_initial, build_sim_station, holding_simulator
+    from drake_lfd.station.sim.station import X_WO_initial, build_sim_station, holding_simulator
 
     scenario = load_scenario(args.scenario)
     meshcat = start_meshcat(args)
@@ -63,9 +63,9 @@ def run_station(args):
 
 
 def run_diagram(args):
-    from drake_lfd.station.diagram_export import export_diagram_graph
+    from drake_lfd.analysis.diagram_export import export_diagram_graph
     from drake_lfd.station.scenario import load_scenario
-    from drake_lfd.station.sim import build_sim_station
+    from drake_lfd.station.sim.station import build_sim_station
 
     station = build_sim_station(load_scenario(args.scenario))
     for path in export_diagram_graph(station, args.out, "sim_station", args.max_depth):

@@ -11,7 +11,7 @@ import bisect
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from drake_lfd.profiles import minimum_jerk
+from drake_lfd.execution.profiles import minimum_jerk
 
 
 class KeyframeTrajectory:

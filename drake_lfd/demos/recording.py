@@ -14,9 +14,9 @@ import numpy as np
 from tqdm import tqdm
 
 from drake_lfd.demos.teacher import teach_demo
-from drake_lfd.io.bags import write_demo_bag
-from drake_lfd.io.demonstration import Demonstration
-from drake_lfd.station.robot_model import FLANGE_BODY, make_controller_plant
+from drake_lfd.io.rosbag.demo_bags import write_demo_bag
+from drake_lfd.preprocess.demonstration import Demonstration
+from drake_lfd.robot.robot_model import FLANGE_BODY, make_controller_plant
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
 
 STAMP_EPOCH = 1.7e9

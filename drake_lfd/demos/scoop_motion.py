@@ -13,7 +13,7 @@ import dataclasses as dc
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from drake_lfd.profiles import minimum_jerk
+from drake_lfd.execution.profiles import minimum_jerk
 from drake_lfd.station.objects import OBJECT_SPECS
 
 
@@ -75,7 +75,7 @@ def scoop_keyframes(scenario, X_WT_start, motion=ScoopMotion(), X_WK=None, t0=0.
 
     X_WK: where the motion believes the stack is (default: the scenario's nominal pose).
     """
-    from drake_lfd.station.sim import X_WK_of
+    from drake_lfd.station.sim.station import X_WK_of
 
     X_WK = X_WK if X_WK is not None else X_WK_of(scenario)
     spec = OBJECT_SPECS[scenario.object] if scenario.object else OBJECT_SPECS["book"]

@@ -14,9 +14,9 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from drake_lfd.demos.keyframes import KeyframeTrajectory
 from drake_lfd.demos.scoop_motion import ScoopMotion, scoop_keyframes
-from drake_lfd.station.ground_truth import judge_lift
-from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.station.sim import build_sim_station
+from drake_lfd.station.sim.ground_truth import judge_lift
+from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.station.sim.station import build_sim_station
 from drake_lfd.systems.diff_ik import make_diff_ik
 from drake_lfd.systems.pose_trajectory import PoseTrajectorySource
 

@@ -14,7 +14,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 from tqdm import tqdm
 
-from drake_lfd import rig
+from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError, DemoFormatError
 from drake_lfd.preprocess.aligned_dataset import FORMAT_VERSION, AlignedDataset
 from drake_lfd.preprocess.config import PreprocessConfig

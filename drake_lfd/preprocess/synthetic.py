@@ -11,8 +11,8 @@ sensor reports them. The sidecar holds the true phase boundaries.
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from drake_lfd import rig
-from drake_lfd.io.demonstration import Demonstration
+from drake_lfd.robot import rig
+from drake_lfd.preprocess.demonstration import Demonstration
 from drake_lfd.preprocess.frames import inverse_transform, shift_wrench, tool_weight_wrench_S, \
     wxyz_from_rotation
 

@@ -10,8 +10,8 @@ import numpy as np
 from pydrake.multibody.inverse_kinematics import (DifferentialInverseKinematicsIntegrator,
                                                   DifferentialInverseKinematicsParameters)
 
-from drake_lfd.station import panda_params
-from drake_lfd.station.robot_model import TOOL_FRAME
+from drake_lfd.robot import panda_params
+from drake_lfd.robot.robot_model import TOOL_FRAME
 
 # Velocity margin: command at most 90 % of the Panda's joint speed limits.
 VELOCITY_FRACTION = 0.9

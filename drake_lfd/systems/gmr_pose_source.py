@@ -10,7 +10,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
 from drake_lfd.preprocess.normalize import denormalize
 from drake_lfd.preprocess.orientation import rotation_matrix
-from drake_lfd.skill_execution import (SequencerRules, SequencerState, SupervisorMode, finger_closure,
+from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, finger_closure,
                                        guard_descent, press_step, sequence_step, start_blend_weight)
 
 
@@ -23,7 +23,7 @@ class GmrPoseSource(LeafSystem):
     """X_WT_desired from Skill.pose_regressor at the executed primitive's phase.
 
     The executed primitive and its elapsed time come from the sequencer
-    (drake_lfd.skill_execution.sequence_step, every `period`, first at `offset`): 1 -> 2 when the
+    (drake_lfd.execution.sequencer.sequence_step, every `period`, first at `offset`): 1 -> 2 when the
     switcher senses contact, 2 -> 3 when the slide has run its learned duration, back to the
     end of the approach on a supervisor RETRY. The phase is held at the primitive's last
     reference sample once it has run its duration; past the approach without contact the

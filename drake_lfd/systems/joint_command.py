@@ -2,7 +2,7 @@
 
 from pydrake.systems.primitives import Saturation
 
-from drake_lfd.station import panda_params
+from drake_lfd.robot import panda_params
 from drake_lfd.systems.command_interpolator import make_command_interpolator
 from drake_lfd.systems.diff_ik import make_diff_ik
 

@@ -6,7 +6,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_lfd.errors import ConfigError
-from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.execution.sequencer import SupervisorMode
 from drake_lfd.systems.wrench_features import OnlineWrenchFeatures
 
 

@@ -21,7 +21,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.execution.sequencer import SupervisorMode
 
 
 @dataclass(frozen=True)

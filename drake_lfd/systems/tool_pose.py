@@ -4,7 +4,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
-from drake_lfd.station.robot_model import TOOL_FRAME
+from drake_lfd.robot.robot_model import TOOL_FRAME
 
 
 class ToolPoseFromState(LeafSystem):

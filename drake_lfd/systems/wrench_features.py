@@ -14,7 +14,7 @@ state starts at zero, which is the tared wrench at rest in free space.
 import numpy as np
 from scipy import signal
 
-from drake_lfd import rig
+from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError
 from drake_lfd.preprocess.frames import shift_wrench
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from drake_lfd.io.bags import load_demonstration
+from drake_lfd.io.rosbag.demo_bags import load_demonstration
 from run_fixtures import BLOCK, NOTEBOOK, slowed, write_fake_run
 
 

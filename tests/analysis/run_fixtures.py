@@ -3,7 +3,7 @@
 import dataclasses
 from pathlib import Path
 
-from drake_lfd.io.bags import write_demo_bag
+from drake_lfd.io.rosbag.demo_bags import write_demo_bag
 from drake_lfd.io.run_file import save_run
 from drake_lfd.paths import DATA_DIR
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from drake_lfd.errors import ConfigError
-from drake_lfd.io.bags import load_demonstration, write_demo_bag
+from drake_lfd.io.rosbag.demo_bags import load_demonstration, write_demo_bag
 from drake_lfd.preprocess.synthetic import synthetic_demonstration
 
 

@@ -12,10 +12,10 @@ from drake_lfd.demos.recording import STAMP_EPOCH, demonstration_of
 from drake_lfd.demos.scoop_motion import ScoopMotion
 from drake_lfd.demos.scripted import run_scripted_scoop
 from drake_lfd.demos.teacher import Attempt, TaughtDemo
-from drake_lfd.io.bags import DEFAULT_FRAME_IDS, load_demonstration, write_demo_bag
-from drake_lfd.rig import TOOL_MASS
+from drake_lfd.io.rosbag.demo_bags import DEFAULT_FRAME_IDS, load_demonstration, write_demo_bag
+from drake_lfd.robot.rig import TOOL_MASS
 from drake_lfd.station.objects import OBJECT_SPECS
-from drake_lfd.station.panda_params import dh_forward_kinematics
+from drake_lfd.robot.panda_params import dh_forward_kinematics
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
 
 T0 = STAMP_EPOCH + 100.0

@@ -5,7 +5,7 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from drake_lfd.io.bags import load_demonstration
+from drake_lfd.io.rosbag.demo_bags import load_demonstration
 from drake_lfd.paths import DATA_DIR
 from drake_lfd.station.scenario import OBJECTS
 

@@ -17,12 +17,12 @@ from pydrake.lcm import DrakeLcm
 
 from drake_lfd.cli import main
 from drake_lfd.errors import ConfigError
-from drake_lfd.hardware_episode import run_on_hardware
-from drake_lfd.station.hardware_command_gate import STALE, WRONG_MODE, PandaCommandGate
-from drake_lfd.station.hardware_config import HardwareConfig, load_hardware_config
-from drake_lfd.station.lcm_codecs import cpp_serializer
-from drake_lfd.station.robot_model import Q_SCOOP_READY
-from drake_lfd.station.watchdog import HardwareLinkError
+from drake_lfd.app.hardware_run import run_on_hardware
+from drake_lfd.station.hardware.command_gate import STALE, WRONG_MODE, PandaCommandGate
+from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
+from drake_lfd.station.hardware.lcm_codecs import cpp_serializer
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
+from drake_lfd.station.hardware.watchdog import HardwareLinkError
 
 NOW = 1765584000.0
 REPO = Path(__file__).resolve().parents[2]

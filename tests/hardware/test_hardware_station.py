@@ -11,12 +11,12 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from drake_lfd.errors import ConfigError
-from drake_lfd.station import panda_params
-from drake_lfd.station.command_limits import JointCommandLimiter, limit_joint_command
-from drake_lfd.station.emulator import build_emulator
-from drake_lfd.station.hardware import build_hardware_station, wait_for_first_status
-from drake_lfd.station.hardware_config import HardwareConfig, load_hardware_config
-from drake_lfd.station.lcm_codecs import (
+from drake_lfd.robot import panda_params
+from drake_lfd.station.hardware.command_limits import JointCommandLimiter, limit_joint_command
+from drake_lfd.station.emulator.station import build_emulator
+from drake_lfd.station.hardware.station import build_hardware_station, wait_for_first_status
+from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
+from drake_lfd.station.hardware.lcm_codecs import (
     NO_MESSAGE,
     ForceTorqueDecoder,
     ForceTorqueEncoder,
@@ -26,10 +26,10 @@ from drake_lfd.station.lcm_codecs import (
     PandaCommandWallClock,
     cpp_serializer,
 )
-from drake_lfd.station.robot_model import Q_SCOOP_READY
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import SensorModel, load_scenario
-from drake_lfd.station.sim import build_sim_station
-from drake_lfd.station.watchdog import HardwareLinkError, MessageWatchdog
+from drake_lfd.station.sim.station import build_sim_station
+from drake_lfd.station.hardware.watchdog import HardwareLinkError, MessageWatchdog
 
 
 def empty_quiet_scenario():
@@ -232,7 +232,7 @@ def test_round_trip_over_lcm_moves_the_emulated_arm():
 def test_lockstep_applies_every_command_for_exactly_one_step():
     """Commands queued faster than the emulator steps: each drives one 1 ms step, in order
     (none skipped, none repeated), and the simulation time is the command count."""
-    from drake_lfd.station.emulator import CommandLockstep
+    from drake_lfd.station.emulator.station import CommandLockstep
 
     config = HardwareConfig()
     lcm = DrakeLcm("memq://")

@@ -8,7 +8,7 @@ from rosbags.rosbag1 import Writer as Ros1Writer
 from rosbags.rosbag2 import StoragePlugin, Writer as Ros2Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from drake_lfd.io.demonstration import Demonstration
+from drake_lfd.preprocess.demonstration import Demonstration
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -5,7 +5,7 @@ import pytest
 
 from bag_fixtures import make_demo, stream_records, write_raw_bag
 from drake_lfd.errors import DemoFormatError
-from drake_lfd.io.bags import load_demonstration, write_demo_bag
+from drake_lfd.io.rosbag.demo_bags import load_demonstration, write_demo_bag
 
 
 def test_nan_values_are_counted_and_located(tmp_path, messages):

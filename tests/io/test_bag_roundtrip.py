@@ -9,7 +9,7 @@ from rosbags.typesys import Stores
 
 from bag_fixtures import Messages, make_demo, write_raw_bag
 from drake_lfd.errors import ConfigError, DemoFormatError
-from drake_lfd.io.bags import DEFAULT_TOPICS, load_demonstration, sidecar_path, write_demo_bag
+from drake_lfd.io.rosbag.demo_bags import DEFAULT_TOPICS, load_demonstration, sidecar_path, write_demo_bag
 
 STORAGES = [("ros1", "demo.bag"), ("sqlite3", "demo"), ("mcap", "demo")]
 
@@ -88,7 +88,7 @@ def test_failed_write_leaves_nothing_and_keeps_the_old_bag(tmp_path, monkeypatch
     def fail(*args):
         raise OSError("disk full")
 
-    monkeypatch.setattr("drake_lfd.io.bag_writer.write_sidecar_text", fail)
+    monkeypatch.setattr("drake_lfd.io.rosbag.writer.write_sidecar_text", fail)
     with pytest.raises(OSError, match="disk full"):
         write_demo_bag(tmp_path / name, make_demo(seed=2, sidecar={"run": 2}), storage=storage)
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted([name, sidecar_path(old).name])

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from drake_lfd.errors import DemoFormatError
-from drake_lfd.io.bag_info import inspect_bag
-from drake_lfd.io.bags import load_demonstration
+from drake_lfd.io.rosbag.info import inspect_bag
+from drake_lfd.io.rosbag.demo_bags import load_demonstration
 
 INVARIANTS = "invariants_py_ros"
 FOXGLOVE = "formats/ros1_foxglove_rosbag"

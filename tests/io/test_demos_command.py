@@ -4,7 +4,7 @@ import re
 
 from bag_fixtures import make_demo
 from drake_lfd.cli import main
-from drake_lfd.io.bags import write_demo_bag
+from drake_lfd.io.rosbag.demo_bags import write_demo_bag
 
 
 def test_info_lists_topics_rates_duration_and_fields(tmp_path, capsys):

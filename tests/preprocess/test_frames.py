@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from drake_lfd import rig
+from drake_lfd.robot import rig
 from drake_lfd.preprocess.frames import inverse_transform, shift_wrench, tool_pose_from_flange, \
     tool_weight_wrench_S, wxyz_from_rotation
 

@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from drake_lfd.rig import TOOL_MASS
-from drake_lfd.station.robot_model import solve_tool_pose
-from drake_lfd.station.sim import build_sim_station, holding_simulator
+from drake_lfd.robot.rig import TOOL_MASS
+from drake_lfd.robot.robot_model import solve_tool_pose
+from drake_lfd.station.sim.station import build_sim_station, holding_simulator
 
 from .conftest import quiet_scenario
 

@@ -1,6 +1,6 @@
 """models/panda/panda_arm.sdf, parsed by Drake, against the published parameters.
 
-The independent side is drake_lfd.station.panda_params: the modified-DH product and
+The independent side is drake_lfd.robot.panda_params: the modified-DH product and
 textbook Jacobian formulas in numpy (mass matrix, gravity torques), never Drake.
 """
 
@@ -16,7 +16,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.paths import MODELS_DIR
-from drake_lfd.station import panda_params as P
+from drake_lfd.robot import panda_params as P
 
 PANDA_SDF = MODELS_DIR / "panda" / "panda_arm.sdf"
 N_RANDOM = 50

@@ -1,10 +1,10 @@
-"""drake_lfd.rig (numpy, for the pure layers) agrees with the SDF models it restates."""
+"""drake_lfd.robot.rig (numpy, for the pure layers) agrees with the SDF models it restates."""
 
 import numpy as np
 import pytest
 
-from drake_lfd import rig
-from drake_lfd.station.robot_model import SENSOR_FRAME, TOOL_FRAME, make_controller_plant
+from drake_lfd.robot import rig
+from drake_lfd.robot.robot_model import SENSOR_FRAME, TOOL_FRAME, make_controller_plant
 
 
 def test_rig_frames_and_tool_mass_match_the_models():

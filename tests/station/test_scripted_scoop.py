@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from drake_lfd.demos.scripted import run_scripted_scoop
-from drake_lfd.rig import TOOL_MASS
+from drake_lfd.robot.rig import TOOL_MASS
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.scenario import OBJECTS
 

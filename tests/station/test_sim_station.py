@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
-from drake_lfd.rig import TOOL_MASS
-from drake_lfd.station import panda_params
+from drake_lfd.robot.rig import TOOL_MASS
+from drake_lfd.robot import panda_params
 from drake_lfd.station.objects import OBJECT_SPECS
-from drake_lfd.station.robot_model import Q_SCOOP_READY
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import OBJECTS
-from drake_lfd.station.sim import X_WO_initial, build_sim_station, holding_simulator
+from drake_lfd.station.sim.station import X_WO_initial, build_sim_station, holding_simulator
 
 from .conftest import quiet_scenario
 

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from drake_lfd import rig
+from drake_lfd.robot import rig
 
 _SYNTHETIC = Path(__file__).parents[1] / "learning" / "synthetic_scoop_dataset.py"
 

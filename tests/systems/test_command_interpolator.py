@@ -8,9 +8,9 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource, ZeroOrderHold
 from pydrake.trajectories import PiecewisePolynomial
 
-from drake_lfd.controller import UPDATE_OFFSETS, build_controller
+from drake_lfd.app.controller import UPDATE_OFFSETS, build_controller
 from drake_lfd.errors import ConfigError
-from drake_lfd.station.robot_model import Q_SCOOP_READY
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.systems.command_interpolator import hold_at, make_command_interpolator
 
 

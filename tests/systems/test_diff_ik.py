@@ -7,8 +7,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantValueSource, LogVectorOutput
 
-from drake_lfd.station import panda_params
-from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.robot import panda_params
+from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.diff_ik import VELOCITY_FRACTION
 from drake_lfd.systems.joint_command import add_joint_command

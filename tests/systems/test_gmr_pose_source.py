@@ -8,7 +8,7 @@ from gmr import GMM
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
-from drake_lfd.skill_execution import SequencerRules, SupervisorMode
+from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
 
 SCALES = np.repeat([0.25, 0.8], 3)        # the synthetic skill's position, orientation scales
 X_WTc_NOMINAL = RigidTransform(RollPitchYaw(0.0, 0.15, 0.0), [0.55, 0.0, 0.20])

@@ -10,10 +10,10 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.systems.analysis import Simulator
 from scipy import signal
 
-from drake_lfd import rig
+from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
-from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.execution.sequencer import SupervisorMode
 
 SCALE = 20.0          # the synthetic skill's wrench scale
 TICKS = 4             # 200 Hz filter, 50 Hz HMM

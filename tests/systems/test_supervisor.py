@@ -4,7 +4,7 @@ stop; a successful lift runs on; the force limit stops; a stale wrench holds."""
 import numpy as np
 import pytest
 
-from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.execution.sequencer import SupervisorMode
 from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
 
 RULES = SupervisorRules(max_retries=2, force_limit_N=40.0, min_load_N=0.3, judge_delay_s=0.05,

@@ -9,11 +9,11 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantValueSource, ConstantVectorSource
 from scipy.spatial.transform import Rotation
 
-from drake_lfd import rig
+from drake_lfd.robot import rig
 from drake_lfd.preprocess.frames import tool_weight_wrench_S
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
-from drake_lfd.skill_execution import SupervisorMode
+from drake_lfd.execution.sequencer import SupervisorMode
 from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
 
 

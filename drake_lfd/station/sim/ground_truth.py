@@ -20,7 +20,7 @@ class LiftResult:
 def judge_lift(scenario, object_state, X_WT):
     """object_state: the object's 13-vector [quat wxyz, p_WO, w, v] at the end of the run."""
     from drake_lfd.station.objects import OBJECT_SPECS
-    from drake_lfd.station.sim import X_WO_initial
+    from drake_lfd.station.sim.station import X_WO_initial
 
     p_WO = np.asarray(object_state[4:7])
     rest_height = X_WO_initial(scenario).translation()[2] - 0.001

@@ -15,7 +15,7 @@ import dataclasses as dc
 import enum
 from typing import NamedTuple
 
-from drake_lfd.profiles import minimum_jerk
+from drake_lfd.execution.profiles import minimum_jerk
 
 
 class SupervisorMode(enum.IntEnum):

@@ -32,10 +32,10 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.lcm import LcmInterfaceSystem, LcmPublisherSystem, LcmSubscriberSystem
 from pydrake.systems.primitives import Multiplexer
 
-from drake_lfd.station.command_limits import JointCommandLimiter
-from drake_lfd.station.lcm_codecs import (ForceTorqueDecoder, GripperCommandEncoder,
+from drake_lfd.station.hardware.command_limits import JointCommandLimiter
+from drake_lfd.station.hardware.lcm_codecs import (ForceTorqueDecoder, GripperCommandEncoder,
                                           MessageStamp, PandaCommandWallClock)
-from drake_lfd.station.watchdog import HardwareLinkError, MessageWatchdog
+from drake_lfd.station.hardware.watchdog import HardwareLinkError, MessageWatchdog
 
 NUM_JOINTS = 7
 

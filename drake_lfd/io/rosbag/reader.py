@@ -14,7 +14,7 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
 from drake_lfd.errors import DemoFormatError, DrakeLfdError
-from drake_lfd.io.bag_messages import ROWS
+from drake_lfd.io.rosbag.messages import ROWS
 
 STORAGE_SUFFIXES = {".db3": "sqlite3", ".mcap": "mcap"}
 # Types for ROS2 storage files that carry no message definitions (old sqlite3 schemas).

@@ -21,10 +21,10 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
-from drake_lfd.controller import ControllerOptions, build_controller, connect, initialize_controller
-from drake_lfd.episode import add_loggers
-from drake_lfd.skill_execution import SupervisorMode
-from drake_lfd.station.hardware import build_hardware_station, make_lcm, wait_for_first_status
+from drake_lfd.app.controller import ControllerOptions, build_controller, connect, initialize_controller
+from drake_lfd.app.sim_run import add_loggers
+from drake_lfd.execution.sequencer import SupervisorMode
+from drake_lfd.station.hardware.station import build_hardware_station, make_lcm, wait_for_first_status
 
 LOG_PERIOD = 0.01
 # Diagram time between two checks of the stop conditions, s.

@@ -82,8 +82,8 @@ def run_spec(skill_path, spec):
     """One episode of a spec (in a worker process): a plain dict of the outcome."""
     from pydrake.math import RigidTransform, RollPitchYaw
 
-    from drake_lfd.controller import ControllerOptions
-    from drake_lfd.episode import run_episode
+    from drake_lfd.app.controller import ControllerOptions
+    from drake_lfd.app.sim_run import run_episode
     from drake_lfd.io.skill_file import load_skill
 
     if str(skill_path) not in _SKILLS:  # once per worker process

@@ -29,11 +29,11 @@ from pydrake.systems.primitives import (AffineSystem, ConstantVectorSource, Satu
                                         StateInterpolatorWithDiscreteDerivative)
 
 from drake_lfd.paths import MODELS_DIR
-from drake_lfd.station import panda_params
+from drake_lfd.robot import panda_params
 from drake_lfd.station.objects import OBJECT_SPECS
-from drake_lfd.station.robot_model import (FINGER_CLOSED, FINGER_JOINT, FINGER_OPEN, Q_SCOOP_READY,
+from drake_lfd.robot.robot_model import (FINGER_CLOSED, FINGER_JOINT, FINGER_OPEN, Q_SCOOP_READY,
                                            add_robot, make_controller_plant)
-from drake_lfd.station.sensor_chain import add_sensor_model
+from drake_lfd.station.sim.sensor_chain import add_sensor_model
 from drake_lfd.systems.ft_sensor import ReactionWrenchSensor
 
 # Joint PD of the arm, N*m/rad and N*m*s/rad: stiff like the Panda's own position loop

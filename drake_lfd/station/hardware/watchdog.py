@@ -11,7 +11,7 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 from drake_lfd.errors import DrakeLfdError
-from drake_lfd.station.lcm_codecs import NO_MESSAGE
+from drake_lfd.station.hardware.lcm_codecs import NO_MESSAGE
 
 
 class HardwareLinkError(DrakeLfdError):

@@ -31,12 +31,12 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.lcm import LcmInterfaceSystem, LcmPublisherSystem, LcmSubscriberSystem
 from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
 
-from drake_lfd.station.ground_truth import judge_lift
-from drake_lfd.station.hardware import NUM_JOINTS
-from drake_lfd.station.hardware_command_gate import PandaCommandGate
-from drake_lfd.station.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder, cpp_serializer
-from drake_lfd.station.robot_model import TOOL_FRAME
-from drake_lfd.station.sim import build_sim_station
+from drake_lfd.station.sim.ground_truth import judge_lift
+from drake_lfd.station.hardware.station import NUM_JOINTS
+from drake_lfd.station.hardware.command_gate import PandaCommandGate
+from drake_lfd.station.hardware.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder, cpp_serializer
+from drake_lfd.robot.robot_model import TOOL_FRAME
+from drake_lfd.station.sim.station import build_sim_station
 
 
 def _add_arm(builder, station, config, lcm, lockstep):

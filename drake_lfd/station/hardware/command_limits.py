@@ -8,7 +8,7 @@ and holds it while the watchdog reports stale inputs.
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from drake_lfd.station import panda_params
+from drake_lfd.robot import panda_params
 
 
 def limit_joint_command(q_last, q_desired, dt, q_min=panda_params.Q_MIN,

@@ -13,9 +13,9 @@ from rosbags.typesys import Stores, get_typestore
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.atomic import atomic_path
-from drake_lfd.io.bag_messages import NS_PER_S, ns_from_seconds, quat_to_ros
-from drake_lfd.io.bag_sidecar import sidecar_text, write_sidecar_text
-from drake_lfd.io.bag_topics import (
+from drake_lfd.io.rosbag.messages import NS_PER_S, ns_from_seconds, quat_to_ros
+from drake_lfd.io.rosbag.sidecar import sidecar_text, write_sidecar_text
+from drake_lfd.io.rosbag.topics import (
     DEFAULT_FRAME_IDS, DEFAULT_TOPICS, JOINT_NAMES, JOINT_STATE, POSE_STAMPED, WRENCH_STAMPED)
 
 STORAGES = ("ros1", "sqlite3", "mcap")

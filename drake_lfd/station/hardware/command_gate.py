@@ -19,7 +19,7 @@ from drake import lcmt_panda_command, lcmt_panda_status
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import LeafSystem
 
-from drake_lfd.station.lcm_codecs import cpp_serializer, wall_clock_utime
+from drake_lfd.station.hardware.lcm_codecs import cpp_serializer, wall_clock_utime
 
 STALE, WRONG_MODE = "stale utime", "control mode not position"
 

@@ -39,8 +39,8 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import SharedPointerSystem, ZeroOrderHold
 
-from drake_lfd.skill_execution import SequencerRules
-from drake_lfd.station.robot_model import TOOL_FRAME, make_controller_plant
+from drake_lfd.execution.sequencer import SequencerRules
+from drake_lfd.robot.robot_model import TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command

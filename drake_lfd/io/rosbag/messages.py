@@ -7,7 +7,7 @@ ROS writes quaternions (x, y, z, w) and stamps as (sec, nanosec); the package us
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from drake_lfd.io.bag_topics import (
+from drake_lfd.io.rosbag.topics import (
     FRANKA_STATE, JOINT_STATE, POSE, POSE_STAMPED, TF_MESSAGES, TRANSFORM_STAMPED, WRENCH_STAMPED)
 
 NS_PER_S = 1_000_000_000

@@ -8,10 +8,10 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
-from drake_lfd.controller import ControllerOptions, build_controller, connect, initialize_controller, nominal_contact_pose
-from drake_lfd.station.ground_truth import judge_lift
-from drake_lfd.station.robot_model import Q_SCOOP_READY, TOOL_FRAME
-from drake_lfd.station.sim import X_WK_of, build_sim_station
+from drake_lfd.app.controller import ControllerOptions, build_controller, connect, initialize_controller, nominal_contact_pose
+from drake_lfd.station.sim.ground_truth import judge_lift
+from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME
+from drake_lfd.station.sim.station import X_WK_of, build_sim_station
 
 LOG_PERIOD_WRENCH = 0.001
 LOG_PERIOD_STATE = 0.01
@@ -108,7 +108,7 @@ def _time_in_primitive(log, primitive):
 def episode_demonstration(episode, t0=0.0):
     """The run as a Demonstration (what the rig would have recorded), for bags and comparison."""
     from drake_lfd.demos.recording import flange_poses
-    from drake_lfd.io.demonstration import Demonstration
+    from drake_lfd.preprocess.demonstration import Demonstration
 
     t_state, state = episode.logs["state"]
     t_wrench, wrench = episode.logs["wrench"]
@@ -135,7 +135,7 @@ def save_episode(episode, scenario, out_dir, skill_path=None):
     """Writes run.npz and run.bag (+ run.bag.json) into out_dir; returns their paths."""
     from pathlib import Path
 
-    from drake_lfd.io.bags import write_demo_bag
+    from drake_lfd.io.rosbag.demo_bags import write_demo_bag
     from drake_lfd.io.run_file import save_run
 
     out_dir = Path(out_dir)

@@ -5,10 +5,10 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_lfd.io.bag_messages import seconds_from_ns
-from drake_lfd.io.bag_reader import open_bag
-from drake_lfd.io.bag_sidecar import sidecar_path
-from drake_lfd.io.bag_topics import FIELD_TYPES, find_topic
+from drake_lfd.io.rosbag.messages import seconds_from_ns
+from drake_lfd.io.rosbag.reader import open_bag
+from drake_lfd.io.rosbag.sidecar import sidecar_path
+from drake_lfd.io.rosbag.topics import FIELD_TYPES, find_topic
 
 
 @dataclass

@@ -10,16 +10,16 @@ from pathlib import Path
 import numpy as np
 
 from drake_lfd.errors import DemoFormatError
-from drake_lfd.io.bag_checks import (
+from drake_lfd.io.rosbag.checks import (
     require_duration, require_finite, require_unit_quaternions, stamp_order)
-from drake_lfd.io.bag_messages import pose_arrays, seconds_from_ns
-from drake_lfd.io.bag_reader import open_bag, read_streams
-from drake_lfd.io.bag_sidecar import read_sidecar, sidecar_path
-from drake_lfd.io.bag_topics import (
+from drake_lfd.io.rosbag.messages import pose_arrays, seconds_from_ns
+from drake_lfd.io.rosbag.reader import open_bag, read_streams
+from drake_lfd.io.rosbag.sidecar import read_sidecar, sidecar_path
+from drake_lfd.io.rosbag.topics import (
     DEFAULT_FRAME_IDS, DEFAULT_TOPICS, FRANKA_STATE, JOINT_NAMES, TF_MESSAGES, describe_topics,
     resolve_topics)
-from drake_lfd.io.bag_writer import write_demo_bag
-from drake_lfd.io.demonstration import Demonstration
+from drake_lfd.io.rosbag.writer import write_demo_bag
+from drake_lfd.preprocess.demonstration import Demonstration
 
 __all__ = ["DEFAULT_FRAME_IDS", "DEFAULT_TOPICS", "MIN_DURATION", "load_demonstration",
            "sidecar_path", "write_demo_bag"]

@@ -1,0 +1,1 @@
+"""Layer 1: the Panda's parameters, the rig (flange -> sensor -> tool) and the controller's robot model."""

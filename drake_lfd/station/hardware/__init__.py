@@ -1,0 +1,1 @@
+"""The hardware station: the station contract over LCM (Panda driver, F/T sensor, gripper), limits, watchdog."""
