@@ -38,7 +38,7 @@ SYSTEM_FILES = ("drake_lfd/systems/", "drake_lfd/skill_execution.py")
 
 def train_skill(out_dir):
     """A skill from the shipped demos (15 pose components per primitive), saved and reloaded."""
-    from drake_lfd.commands.train import build_skill
+    from drake_lfd.learning.skill import build_skill
     from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.io.skill_file import load_skill, save_skill
     from drake_lfd.learning.training import TrainingConfig

@@ -9,7 +9,7 @@ import glob
 
 import numpy as np
 
-from drake_lfd.commands.train import build_skill
+from drake_lfd.learning.skill import build_skill
 from drake_lfd.io.rosbag.demo_bags import load_demonstration
 from drake_lfd.io.skill_file import load_skill, save_skill
 from drake_lfd.learning.training import TrainingConfig

@@ -45,7 +45,8 @@ from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
-from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
+from drake_lfd.execution.supervision import SupervisorRules
+from drake_lfd.systems.supervisor import Supervisor
 from drake_lfd.systems.tool_pose import ToolPoseFromState
 from drake_lfd.systems.wrench_filter import make_wrench_filter
 

@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from drake_lfd.commands.demos import parse_objects
+from drake_lfd.station.scenario import parse_objects
 from drake_lfd.errors import ConfigError
 from drake_lfd.station.scenario import OBJECTS
 

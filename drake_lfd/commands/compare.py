@@ -39,10 +39,10 @@ def run(args):
     from drake_lfd.analysis.compare_plots import save_comparison_figures
     from drake_lfd.analysis.recording import load_demo_recordings, load_run_recording, recorded_object
     from drake_lfd.io.tables import markdown_table, write_csv
-    from drake_lfd.commands.preprocess import load_config
+    from drake_lfd.io.yaml_config import load_preprocess_config
     from drake_lfd.io.atomic import atomic_path
 
-    config = load_config(args.config).validate()
+    config = load_preprocess_config(args.config).validate()
     run_recording, header = load_run_recording(args.run, config)
     demos = load_demo_recordings(args.demos, config, progress=True)
     comparisons = compare_run(run_recording, demos, config)

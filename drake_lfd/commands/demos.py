@@ -54,20 +54,6 @@ def register_info(commands):
     parser.set_defaults(func=run_info)
 
 
-def parse_objects(text):
-    """"all" or "book,plate" -> a tuple of object names, checked against OBJECTS."""
-    from drake_lfd.station.scenario import OBJECTS
-
-    if text == "all":
-        return OBJECTS
-    names = tuple(name.strip() for name in text.split(",") if name.strip())
-    unknown = [name for name in names if name not in OBJECTS]
-    if unknown or not names:
-        raise ConfigError(f"--objects {text!r}: expected 'all' or a comma-separated list of "
-                          f"{', '.join(OBJECTS)}")
-    return names
-
-
 def format_record_table(rows):
     lines = [f"{'demo':<28} {'object':<13} {'attempts':<10}  {'success':<7} {'lift [cm]':>9}"]
     for row in rows:
@@ -81,6 +67,7 @@ def run_record(args):
     from pathlib import Path
 
     from drake_lfd.demos.recording import record_demos
+    from drake_lfd.station.scenario import parse_objects
 
     if args.per_object < 1:
         raise ConfigError(f"--per-object {args.per_object}: expected 1 or more")

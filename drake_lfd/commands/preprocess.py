@@ -3,24 +3,15 @@
 from drake_lfd.errors import ConfigError
 
 
-def load_config(path):
-    """PreprocessConfig from YAML with Drake's typed loader (unknown or mistyped fields fail)."""
-    from drake_lfd.io.yaml_config import load_typed_yaml
-    from drake_lfd.preprocess.config import PreprocessConfig
-
-    if path is None:
-        return PreprocessConfig()
-    return load_typed_yaml(path, PreprocessConfig, ConfigError, what="preprocess config")
-
-
 def run(args):
     from tqdm import tqdm
 
     from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.io.dataset_file import save_dataset
+    from drake_lfd.io.yaml_config import load_preprocess_config
     from drake_lfd.preprocess.pipeline import run_pipeline
 
-    config = load_config(args.config)
+    config = load_preprocess_config(args.config)
     demos = [load_demonstration(path) for path in tqdm(args.demos, desc="reading bags")]
     result = run_pipeline(demos, config, progress=True)
     save_dataset(result.dataset, args.output)

@@ -1,20 +1,10 @@
 """`drake-lfd train dataset.npz -o skill.npz`: learn the switcher HMM and the pose GMM."""
 
-import datetime
 import functools
-import platform
 
-import numpy as np
-
-import drake_lfd
 from drake_lfd.errors import ConfigError, DatasetFileError
-from drake_lfd.learning.training import (HMM_VARIANTS, TrainingConfig, train_pose, train_switcher,
-                                         training_mask)
-
-_PREPROCESSING_FIELDS = ("position_scale", "orientation_scale", "wrench_scale", "force_scale", "torque_scale",
-                         "orientation_representation",
-                         "cutoff_hz", "order", "sample_rate_hz", "normal_force_index", "pitch_torque_index",
-                         "reference_index")
+from drake_lfd.learning.skill import DEFAULT_DEMO_STACK, build_skill
+from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig
 
 
 def _components(text):
@@ -53,52 +43,6 @@ def register(subparsers):
                         help="where the stack stood during the demos: its frame K in the base frame "
                              "(default: the default scenario's 0.5 0 0.4 0)")
     parser.set_defaults(func=run)
-
-
-# Where the stack stood while the demos were recorded ([x, y, z] of its frame K in B, and its
-# yaw in degrees): the default scenario's, where the shipped demos were made.
-DEFAULT_DEMO_STACK = (0.5, 0.0, 0.40, 0.0)
-
-
-def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
-    """Trains on the dataset's training demos and returns a Skill (not yet saved)."""
-    from drake_lfd.io.skill_file import Skill
-    from drake_lfd.learning.contact_profile import mean_contact_pose, normal_force_profile
-
-    mask = training_mask(dataset, config)
-    hmm, features = train_switcher(dataset, mask, config)
-    pose = train_pose(dataset, mask, config, progress=progress)
-    curves = pose.bic_curves
-    preprocessing = {name: _plain(getattr(dataset, name)) for name in _PREPROCESSING_FIELDS
-                     if hasattr(dataset, name)}
-    preprocessing["contact_pose_B"] = mean_contact_pose(dataset.contact_pose[mask]).tolist()
-    preprocessing["demo_stack_pose"] = [float(v) for v in demo_stack]
-    preprocessing["normal_force_profile"] = normal_force_profile(
-        dataset.wrench[mask], getattr(dataset, "force_scale", dataset.wrench_scale),
-        int(dataset.normal_force_index)).tolist()
-    names = [str(n) for n in np.asarray(dataset.demo_names)]
-    provenance = {
-        "train_demos": [n for n, used in zip(names, mask) if used],
-        "demo_names": names, "config": config.as_dict(),
-        "dataset_header": getattr(dataset, "header", {}),
-        "hmm_log_likelihood_trace": hmm.fit_report.log_likelihood_trace if hmm.fit_report else [],
-        "drake_lfd_version": drake_lfd.__version__, "numpy_version": np.__version__,
-        "python_version": platform.python_version(),
-        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-    }
-    return Skill(
-        hmm=hmm, features=features, pose_gmm=pose.merged, time=np.asarray(dataset.time, dtype=float),
-        primitive_lengths=np.asarray(dataset.primitive_lengths, dtype=int),
-        primitive_components=np.array([g.n_components for g in pose.primitive_gmms]),
-        preprocessing=preprocessing, X_FT=np.asarray(dataset.X_FT, dtype=float),
-        X_ST=np.asarray(dataset.X_ST, dtype=float), provenance=provenance,
-        bic_n_components=None if curves[0] is None else curves[0].n_components,
-        bic_values=None if curves[0] is None else np.stack([c.bic for c in curves]))
-
-
-def _plain(value):
-    value = np.asarray(value)
-    return value.item() if value.ndim == 0 else value.tolist()
 
 
 def run(args):

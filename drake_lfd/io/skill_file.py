@@ -1,4 +1,4 @@
-"""The learned skill and its file: .npz arrays + a JSON header ("drake-lfd-skill", version 1).
+"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 1).
 
 A skill is data: the primitive switcher (GmmHmm over standardized force features), the
 merged pose GMM over [t, pose(6)] with its time axis, the preprocessing parameters copied
@@ -9,10 +9,7 @@ the file and field. No pickle; writes are atomic.
 """
 
 import json
-from dataclasses import dataclass, field
-from functools import cached_property
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 
@@ -21,62 +18,12 @@ from drake_lfd.io.npz_archive import read_npz_with_header
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
-from drake_lfd.learning.gmr import gmr
+from drake_lfd.learning.skill import Skill
 from drake_lfd.learning.hmm import GmmHmm
 
 FORMAT = "drake-lfd-skill"
 FORMAT_VERSION = 1
 _PROBABILITY_TOLERANCE = 1e-9
-
-
-@dataclass
-class Skill:
-    """hmm: the switcher; features: its inputs; pose_gmm: merged GMM over [t, pose(6)];
-    time (S,) the reference time axis; primitive_lengths (K,) samples of each primitive on it;
-    primitive_components (K,) how many of pose_gmm's components came from each primitive;
-    preprocessing: scales, orientation representation, filter settings, component indices;
-    X_FT, X_ST (4, 4): scoop tool frame in flange and sensor frames; provenance: demos,
-    configs, versions, date; bic_n_components (n,) and bic_values (K, n) when K was chosen by BIC."""
-
-    hmm: GmmHmm
-    features: ForceFeatures
-    pose_gmm: Gmm
-    time: np.ndarray
-    primitive_lengths: np.ndarray
-    primitive_components: np.ndarray
-    preprocessing: dict
-    X_FT: np.ndarray
-    X_ST: np.ndarray
-    provenance: dict = field(default_factory=dict)
-    bic_n_components: Optional[np.ndarray] = None
-    bic_values: Optional[np.ndarray] = None
-
-    @property
-    def sample_period(self) -> float:
-        return float(self.time[1] - self.time[0])
-
-    @cached_property
-    def primitive_offsets(self):
-        """Start time of each primitive on the merged time axis, (K,)."""
-        starts = np.concatenate([[0], np.cumsum(self.primitive_lengths)[:-1]]).astype(int)
-        return self.time[starts]
-
-    @cached_property
-    def primitive_durations(self):
-        """Duration of each primitive on the reference, s, (K,)."""
-        return np.asarray(self.primitive_lengths) * self.sample_period
-
-    @cached_property
-    def pose_regressor(self):
-        """GMR of pose(6) on t for the merged model."""
-        return gmr(self.pose_gmm, [0], list(range(1, self.pose_gmm.dim)))
-
-    def merged_time(self, primitive, elapsed):
-        """Time on the merged axis for `elapsed` seconds into `primitive` (0-based), held at
-        the primitive's last sample once it has run its reference duration."""
-        offset = self.primitive_offsets[primitive]
-        last = offset + (self.primitive_lengths[primitive] - 1) * self.sample_period
-        return float(min(max(offset + elapsed, offset), last))
 
 
 def _arrays_of(skill):

@@ -19,3 +19,14 @@ def load_typed_yaml(path, schema, error_type, what="config"):
     except RuntimeError as error:
         raise error_type(f"{path}: {error}") from None
     return loaded.validate(where=str(path))
+
+
+def load_preprocess_config(path):
+    """PreprocessConfig from YAML with Drake's typed loader (unknown or mistyped fields fail);
+    the defaults when path is None."""
+    from drake_lfd.errors import ConfigError
+    from drake_lfd.preprocess.config import PreprocessConfig
+
+    if path is None:
+        return PreprocessConfig()
+    return load_typed_yaml(path, PreprocessConfig, ConfigError, what="preprocess config")

@@ -8,7 +8,7 @@ angles in degrees where the name says so, time in seconds.
 import dataclasses as dc
 from pathlib import Path
 
-from drake_lfd.errors import ScenarioError
+from drake_lfd.errors import ConfigError, ScenarioError
 from drake_lfd.io.yaml_config import load_typed_yaml
 from drake_lfd.paths import MODELS_DIR
 
@@ -92,3 +92,15 @@ def load_scenario(path=None) -> Scenario:
     """Loads a scenario YAML (default: the book's); unknown or mistyped fields are errors."""
     path = path if path is not None else default_scenario_path()
     return load_typed_yaml(path, Scenario, ScenarioError, what=f"scenario (defaults: {DEFAULT_SCENARIOS_DIR})")
+
+
+def parse_objects(text):
+    """"all" or "book,plate" -> a tuple of object names, checked against OBJECTS."""
+    if text == "all":
+        return OBJECTS
+    names = tuple(name.strip() for name in text.split(",") if name.strip())
+    unknown = [name for name in names if name not in OBJECTS]
+    if unknown or not names:
+        raise ConfigError(f"--objects {text!r}: expected 'all' or a comma-separated list of "
+                          f"{', '.join(OBJECTS)}")
+    return names

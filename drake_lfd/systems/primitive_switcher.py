@@ -7,7 +7,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SupervisorMode
-from drake_lfd.systems.wrench_features import OnlineWrenchFeatures
+from drake_lfd.execution.wrench_features import OnlineWrenchFeatures
 
 
 class PrimitiveSwitcher(LeafSystem):

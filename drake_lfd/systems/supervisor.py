@@ -1,97 +1,9 @@
-"""Retry and safety supervision from the wrench: the thesis's retry of a failed slide, a force
-limit and a sensor watchdog. `supervise_step` is the pure rule set; `Supervisor` its LeafSystem.
-
-Rules, in priority order, at every step of `period` seconds:
-1. STOP is final.
-2. Force limit: |F| of the raw sensor force above `force_limit_N` -> STOP (the pose source
-   retreats and holds).
-3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
-   changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
-   simulation at rest can be, so pass None there to disable.)
-4. RETRY ends when the switcher reports primitive 2 again -> RUN.
-5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
-   wrench, load_sign * F_T[normal_force_index], must carry at least `min_load_N` (an
-   object's weight on the blade, pressing along -z_T; without an object the tare leaves ~0). Less -> RETRY (retries + 1), or
-   STOP after `max_retries` retries. Judged once per entry into primitive 3.
-"""
-
-from dataclasses import dataclass
-from typing import NamedTuple, Optional
+"""The supervisor's LeafSystem: `execution.supervision.supervise_step` every period."""
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_lfd.execution.sequencer import SupervisorMode
-
-
-@dataclass(frozen=True)
-class SupervisorRules:
-    max_retries: int = 2
-    force_limit_N: float = 40.0
-    min_load_N: float = 0.3
-    judge_delay_s: float = 0.5
-    watchdog_timeout_s: Optional[float] = 0.25
-    normal_force_index: int = 2
-    # An object on the blade presses on its top face: a force along -z_T on the tool. The
-    # load is load_sign * F_T[normal]; pushing into the stack (the slide failed and the
-    # blade is still under the object's edge or on the stack) reads the other sign.
-    load_sign: float = -1.0
-
-
-class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
-    mode: int = SupervisorMode.RUN
-    retries: int = 0
-    judged: bool = False
-    lift_elapsed: float = 0.0
-    stale_for: float = 0.0
-
-    def as_vector(self):
-        return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for], dtype=float)
-
-    @classmethod
-    def from_vector(cls, v):
-        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]))
-
-
-def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt):
-    """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken)."""
-    if state.mode == SupervisorMode.STOP:
-        return state, []
-    force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))
-    if force > rules.force_limit_N:
-        return state._replace(mode=SupervisorMode.STOP), [
-            ("STOP", f"force limit: |F| = {force:.1f} N > {rules.force_limit_N} N, retreat and stop")]
-    stale_for = 0.0 if wrench_changed else state.stale_for + dt
-    state = state._replace(stale_for=stale_for)
-    if rules.watchdog_timeout_s is not None and stale_for > rules.watchdog_timeout_s:
-        if state.mode == SupervisorMode.HOLD:
-            return state, []
-        return state._replace(mode=SupervisorMode.HOLD), [
-            ("HOLD", f"watchdog: wrench unchanged for {stale_for:.3f} s > {rules.watchdog_timeout_s} s")]
-    decisions = []
-    if state.mode == SupervisorMode.HOLD:
-        state = state._replace(mode=SupervisorMode.RUN)
-        decisions.append(("RUN", "watchdog: fresh wrench samples again"))
-    if state.mode == SupervisorMode.RETRY and primitive == 2:
-        state = state._replace(mode=SupervisorMode.RUN)
-        decisions.append(("RUN", f"retry {state.retries}: primitive 2 re-entered"))
-    if primitive != 3:
-        return state._replace(judged=False, lift_elapsed=0.0), decisions
-    state = state._replace(lift_elapsed=state.lift_elapsed + dt)
-    if state.judged or state.lift_elapsed < rules.judge_delay_s or state.mode != SupervisorMode.RUN:
-        return state, decisions
-    state = state._replace(judged=True)
-    load = rules.load_sign * float(wrench_T[rules.normal_force_index])
-    if load >= rules.min_load_N:
-        return state, decisions + [("RUN", f"lift carries a load: {load:.2f} N >= "
-                                           f"{rules.min_load_N} N")]
-    if state.retries < rules.max_retries:
-        return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
-            ("RETRY", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift, "
-                      f"retry {state.retries + 1} of {rules.max_retries}")]
-    return state._replace(mode=SupervisorMode.STOP), decisions + [
-        ("STOP", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift after "
-                 f"{state.retries} retries")]
+from drake_lfd.execution.supervision import SupervisorRules, SupervisorState, supervise_step
 
 
 class Supervisor(LeafSystem):

@@ -8,7 +8,7 @@ from drake_lfd.paths import DATA_DIR
 @pytest.fixture(scope="session")
 def shipped_skill(tmp_path_factory):
     """A skill learned from the shipped demos (11 train), as the quickstart makes it."""
-    from drake_lfd.commands.train import build_skill
+    from drake_lfd.learning.skill import build_skill
     from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.io.skill_file import load_skill, save_skill
     from drake_lfd.learning.training import TrainingConfig

@@ -10,7 +10,7 @@ def synthetic_dataset():
 
 @pytest.fixture(scope="session")
 def skill(synthetic_dataset):
-    from drake_lfd.commands.train import build_skill
+    from drake_lfd.learning.skill import build_skill
     from drake_lfd.learning.training import TrainingConfig
 
     return build_skill(synthetic_dataset, TrainingConfig(candidates=(3, 4, 5)))

@@ -5,7 +5,7 @@ import csv
 import pytest
 
 from drake_lfd.cli import main
-from drake_lfd.commands.train import build_skill
+from drake_lfd.learning.skill import build_skill
 from drake_lfd.io.skill_file import save_skill
 from drake_lfd.learning.training import TrainingConfig
 from synthetic_scoop_dataset import make_dataset, save_as_dataset_file

@@ -2,7 +2,7 @@ from pathlib import Path
 
 import pytest
 
-from drake_lfd.commands.preprocess import load_config
+from drake_lfd.io.yaml_config import load_preprocess_config as load_config
 from drake_lfd.errors import ConfigError
 from drake_lfd.preprocess.config import PreprocessConfig
 

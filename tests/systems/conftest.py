@@ -26,7 +26,7 @@ def synthetic_dataset():
 def skill(synthetic_dataset):
     """A small skill trained on the synthetic demos (50 Hz), with the rig's lever arm X_ST and a
     200 Hz, 5 Hz-cutoff wrench filter (the synthetic 50 Hz cutoff is above any Nyquist rate)."""
-    from drake_lfd.commands.train import build_skill
+    from drake_lfd.learning.skill import build_skill
     from drake_lfd.learning.training import TrainingConfig
 
     skill = build_skill(synthetic_dataset, TrainingConfig(components=3))

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from drake_lfd.execution.sequencer import SupervisorMode
-from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
+from drake_lfd.execution.supervision import SupervisorRules
+from drake_lfd.systems.supervisor import Supervisor
 
 RULES = SupervisorRules(max_retries=2, force_limit_N=40.0, min_load_N=0.3, judge_delay_s=0.05,
                         watchdog_timeout_s=0.025)

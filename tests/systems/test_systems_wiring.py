@@ -14,7 +14,8 @@ from drake_lfd.preprocess.frames import tool_weight_wrench_S
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.sequencer import SupervisorMode
-from drake_lfd.systems.supervisor import Supervisor, SupervisorRules
+from drake_lfd.execution.supervision import SupervisorRules
+from drake_lfd.systems.supervisor import Supervisor
 
 
 def test_wired_systems_simulate_without_loops(skill):
