@@ -1,6 +1,5 @@
 """Helpers for bag tests: synthetic demonstrations, hand-made bags, the third-party recordings."""
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -124,5 +123,5 @@ def stream_records(msgs, n, rate, topic_kinds, t0_ns=1_000 * 10**9, values=None)
 
 
 def third_party_root():
-    env = os.environ.get("DRAKE_LFD_THIRD_PARTY")
-    return Path(env) if env else REPO.parent / "shared" / "data" / "third_party"
+    """The third-party recordings committed with the tests (README.md, MANIFEST.tsv, LICENSE files)."""
+    return REPO / "tests" / "data" / "third_party"

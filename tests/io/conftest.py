@@ -18,6 +18,7 @@ def messages():
 @pytest.fixture
 def third_party():
     root = third_party_root()
+    # Committed in the repository: a missing folder is a broken checkout, never a skip.
     if not (root / "MANIFEST.tsv").is_file():
-        pytest.skip(f"third-party recordings not found at {root} (set DRAKE_LFD_THIRD_PARTY)")
+        pytest.fail(f"third-party recordings not found at {root} (tests/data/third_party is part of the repo)")
     return root

@@ -1,4 +1,4 @@
-"""Reading bags other people recorded with other tools (shared/data/third_party, see its README.md).
+"""Reading bags other people recorded with other tools (tests/data/third_party, see its README.md).
 
 Expected counts come from the files' own metadata.yaml, the README and `rosbag info`-style
 facts stated there, not from our reader.
