@@ -1,8 +1,15 @@
-"""Where the repository's data folders are (the package is installed editable from a clone)."""
+"""Where the package's data folders are, in an editable install and in a wheel alike.
 
+The repository keeps `models/` and `data/demos/` at top level; `drake_lfd/_data/models` and
+`drake_lfd/_data/demos` are symlinks to them, and the wheel carries them as package data (see
+[tool.setuptools.package-data] in pyproject.toml). Everything the library writes goes to the
+current folder or to the folder given on the command line, never into the package.
+"""
+
+from importlib.resources import files
 from pathlib import Path
 
-REPO_DIR = Path(__file__).resolve().parent.parent
-MODELS_DIR = REPO_DIR / "models"
-DIAGRAMS_DIR = REPO_DIR / "diagrams"
-DATA_DIR = REPO_DIR / "data"
+# A regular (not zipped) package: files() is a pathlib.Path, usable by Drake's parsers.
+DATA_DIR = Path(str(files("drake_lfd") / "_data"))
+MODELS_DIR = DATA_DIR / "models"
+DEMOS_DIR = DATA_DIR / "demos"  # the shipped demonstrations, also reachable as DATA_DIR / "demos"

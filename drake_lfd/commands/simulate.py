@@ -2,7 +2,6 @@
 
 from pathlib import Path
 
-from drake_lfd.paths import DIAGRAMS_DIR
 from drake_lfd.app.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
 
 
@@ -15,7 +14,7 @@ def register(subparsers):
     parser.add_argument("--skill", required=True, type=Path, help="skill file (drake-lfd train)")
     parser.add_argument("--scenario", type=Path, help="scenario YAML (default: the book's)")
     parser.add_argument("--out", type=Path, default=Path("runs/latest"), help="log folder (default runs/latest)")
-    parser.add_argument("--diagrams", type=Path, default=DIAGRAMS_DIR, help="graph folder (default diagrams/)")
+    parser.add_argument("--diagrams", type=Path, default=Path("diagrams"), help="graph folder (default ./diagrams)")
     add_viewer_arguments(parser)
     parser.set_defaults(func=run)
 

@@ -5,7 +5,6 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_lfd.paths import DIAGRAMS_DIR
 from drake_lfd.app.viewer import add_viewer_arguments, finish_meshcat, start_meshcat
 
 
@@ -19,7 +18,7 @@ def register(subparsers):
 
     diagram = subparsers.add_parser("diagram", help="write the station's graph (.dot, .svg)")
     diagram.add_argument("--scenario", type=Path, help="scenario YAML (default: the book's)")
-    diagram.add_argument("--out", type=Path, default=DIAGRAMS_DIR, help="folder (default diagrams/)")
+    diagram.add_argument("--out", type=Path, default=Path("diagrams"), help="folder (default ./diagrams)")
     diagram.add_argument("--max-depth", type=int, default=1, help="nesting levels drawn (default 1)")
     diagram.set_defaults(func=run_diagram)
 
