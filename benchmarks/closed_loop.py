@@ -26,7 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sim_rtf import station_rtf  # noqa: E402
 
 from drake_lfd.app.controller import build_controller, initialize_controller, nominal_contact_pose  # noqa: E402
-from drake_lfd.app.sim_run import run_episode  # noqa: E402
+from drake_lfd.app.sim_driver import run_episode  # noqa: E402
 from drake_lfd.paths import DATA_DIR  # noqa: E402
 from drake_lfd.robot.robot_model import Q_SCOOP_READY  # noqa: E402
 from drake_lfd.station.scenario import default_scenario_path, load_scenario  # noqa: E402
@@ -155,9 +155,9 @@ def main():
     scenario = load_scenario(default_scenario_path("book"))
     station = [station_rtf(args.seconds)[0] for _ in range(args.repeats)]
     episodes = [run_episode(scenario, skill) for _ in range(args.repeats)]
-    closed = [e.sim_time / e.wall_time for e in episodes]
+    closed = [e.time / e.wall_time for e in episodes]
     a, b = statistics.median(station), statistics.median(closed)
-    n_ticks = args.ticks or int(round(episodes[-1].sim_time / TICK))
+    n_ticks = args.ticks or int(round(episodes[-1].time / TICK))
     ticks_us = controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3
     p50, p99 = np.percentile(ticks_us, [50, 99])
     running_us = controller_ticks_in_simulation(skill, scenario, episodes[-1].logs, n_ticks)[1:] / 1e3
@@ -166,7 +166,7 @@ def main():
     r = episodes[-1].result
 
     print(f"episode: {scenario.object} {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}), "
-          f"{episodes[-1].sim_time:.2f} s simulated; {args.repeats} runs each, medians\n")
+          f"{episodes[-1].time:.2f} s simulated; {args.repeats} runs each, medians\n")
     print("| measure | value | target |")
     print("|---|---|---|")
     print(f"| (a) station alone RTF ({args.seconds:g} s) | {a:.3f} ({', '.join(f'{x:.3f}' for x in station)}) | |")

@@ -10,7 +10,7 @@ import argparse
 
 import numpy as np
 
-from drake_lfd.app.sim_run import run_episode
+from drake_lfd.app.sim_driver import run_episode
 from drake_lfd.io.skill_file import load_skill
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
@@ -28,7 +28,7 @@ r = episode.result
 print(f"{scenario.object}: {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}); lifted "
       f"{r.lift_height * 100:.1f} cm, on the scoop: {r.on_scoop}; attempts {episode.retries + 1}"
       f"{', stopped' if episode.stopped else ''}")
-print(f"{episode.sim_time:.2f} s simulated in {episode.wall_time:.1f} s of wall time")
+print(f"{episode.time:.2f} s simulated in {episode.wall_time:.1f} s of wall time")
 print("supervisor events:" if episode.events else "supervisor events: none")
 for t, decision, reason in episode.events:
     print(f"  {t:6.2f} s  {decision:5s} {reason}")

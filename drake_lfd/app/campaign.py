@@ -83,7 +83,8 @@ def run_spec(skill_path, spec):
     from pydrake.math import RigidTransform, RollPitchYaw
 
     from drake_lfd.app.controller import ControllerOptions
-    from drake_lfd.app.sim_run import run_episode
+    from drake_lfd.app.run_loop import run_summary
+    from drake_lfd.app.sim_driver import run_episode
     from drake_lfd.io.skill_file import load_skill
 
     if str(skill_path) not in _SKILLS:  # once per worker process
@@ -93,12 +94,8 @@ def run_spec(skill_path, spec):
     X_WK_believed = RigidTransform(RollPitchYaw(0, 0, math.radians(scenario.stack_yaw_deg)),
                                    list(spec.believed_stack_position))
     options = ControllerOptions(first_attempt_offset_W=(0.0, spec.miss_offset_y, 0.0))
-    episode = run_episode(scenario, skill, X_WK_believed=X_WK_believed, options=options)
-    r = episode.result
-    return {**dc.asdict(spec), "success": bool(r.success), "reason": r.reason,
-            "lift_height": float(r.lift_height), "attempts": episode.retries + 1,
-            "stopped": episode.stopped, "sim_time": episode.sim_time, "wall_time": episode.wall_time,
-            "events": [[float(t), d, why] for t, d, why in episode.events]}
+    run = run_episode(scenario, skill, X_WK_believed=X_WK_believed, options=options)
+    return {**dc.asdict(spec), **run_summary(run)}
 
 
 def run_campaign(skill_path, specs, workers=None, progress=None):

@@ -2,8 +2,6 @@
 `drake-lfd run --hardware`: a learned skill on the robot (or the emulator) over LCM."""
 
 import dataclasses as dc
-import json
-import signal
 import sys
 from pathlib import Path
 
@@ -46,62 +44,30 @@ def register(subparsers):
     run.add_argument("--pace-on-status", action="store_true",
                      help="advance on the PANDA_STATUS stamps instead of the wall clock: for an "
                           "emulator slower than real time (a real Panda needs no pacing)")
-    run.add_argument("--log", type=Path, metavar="DIR", help="write DIR/run.npz with the logged signals")
+    run.add_argument("--log", type=Path, metavar="DIR", help="write DIR/run.npz (every logged signal) and DIR/run.bag (the demos' topics)")
     run.set_defaults(func=run_hardware)
 
 
-def _interrupt(signum, frame):
-    raise KeyboardInterrupt
-
-
 def run_emulate_robot(args):
-    from pydrake.lcm import DrakeLcm
-    from pydrake.systems.analysis import Simulator
-
-    from drake_lfd.io.atomic import atomic_path
-    from drake_lfd.station.emulator.station import CommandLockstep, build_emulator, dropped_commands, lift_result
+    from drake_lfd.station.emulator.loop import run_emulator, write_emulator_result
     from drake_lfd.station.hardware.config import load_hardware_config
     from drake_lfd.station.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     config = load_hardware_config(args.config)
-    lcm = DrakeLcm(config.lcm_url)
-    emulator = build_emulator(scenario, config, lcm, lockstep=args.lockstep)
-    simulator = Simulator(emulator)
-    simulator.set_target_realtime_rate(0.0 if args.lockstep else 1.0)
-    lockstep = CommandLockstep(lcm, config, emulator) if args.lockstep else None
-    if lockstep:
-        lockstep.hold_empty(simulator.get_mutable_context())
-    simulator.Initialize()
-    print(f"emulating the Panda on {config.lcm_url}: commands on {config.panda_command_channel}, "
-          f"status on {config.panda_status_channel}, wrench on {config.ft_channel}, gripper on "
-          f"{config.gripper_command_channel}{' in lockstep' if args.lockstep else ''} "
-          "(Ctrl-C or SIGTERM stops)", flush=True)
-    previous = signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops it like Ctrl-C
-    try:
-        if lockstep is None:
-            simulator.AdvanceTo(args.duration)
-        while lockstep is not None and simulator.get_context().get_time() < args.duration:
-            lockstep.advance(simulator, args.duration)
-    except KeyboardInterrupt:
-        pass
-    finally:
-        signal.signal(signal.SIGTERM, previous)
-    context = simulator.get_context()
-    print(f"stopped at t = {context.get_time():.2f} s, real-time factor "
-          f"{simulator.get_actual_realtime_rate():.2f}")
-    dropped = dropped_commands(emulator, context)
+    result = run_emulator(scenario, config, args.duration, args.lockstep, on_ready=lambda: print(
+        f"emulating the Panda on {config.lcm_url}: commands on {config.panda_command_channel}, "
+        f"status on {config.panda_status_channel}, wrench on {config.ft_channel}, gripper on "
+        f"{config.gripper_command_channel}{' in lockstep' if args.lockstep else ''} "
+        "(Ctrl-C or SIGTERM stops)", flush=True))
+    print(f"stopped at t = {result.time:.2f} s, real-time factor {result.real_time_factor:.2f}")
+    dropped = result.dropped_commands
     print("dropped commands: " + (", ".join(f"{n} ({why})" for why, n in sorted(dropped.items()))
                                   if dropped else "none"), flush=True)
-    lift = lift_result(emulator, context, scenario)
-    if lift is not None:
-        print(f"ground truth: {lift.reason} (rise {lift.lift_height * 100:.1f} cm)", flush=True)
+    if result.lift is not None:
+        print(f"ground truth: {result.lift.reason} (rise {result.lift.lift_height * 100:.1f} cm)", flush=True)
     if args.result:
-        result = {"time": context.get_time(), "real_time_factor": simulator.get_actual_realtime_rate(),
-                  "dropped_commands": dropped, "lift": None if lift is None else dc.asdict(lift)}
-        with atomic_path(args.result) as tmp:
-            tmp.write_text(json.dumps(result, indent=1))
-        print(f"wrote {args.result}", flush=True)
+        print(f"wrote {write_emulator_result(result, args.result)}", flush=True)
     return 0
 
 
@@ -109,10 +75,10 @@ def run_hardware(args):
     from pydrake.math import RigidTransform, RotationMatrix
 
     from drake_lfd.app.controller import nominal_contact_pose
-    from drake_lfd.io.run_file import save_run
+    from drake_lfd.app.run_loop import save_run_files
     from drake_lfd.io.skill_file import load_skill
     from drake_lfd.station.hardware.config import load_hardware_config
-    from drake_lfd.app.hardware_run import hardware_run_header, run_on_hardware
+    from drake_lfd.app.hardware_driver import run_on_hardware
 
     config = load_hardware_config(args.hardware)
     skill = load_skill(args.skill)
@@ -124,7 +90,9 @@ def run_hardware(args):
                           on_start=lambda q: print(
                               f"running from q = {np.round(q, 3).tolist()}", flush=True))
     if args.log:
-        print(f"wrote {save_run(args.log / 'run.npz', run.logs, hardware_run_header(run, config, args.skill, (x, y, z, yaw_deg)))}")
+        header = {"hardware_config": dc.asdict(config), "skill": str(args.skill), "stack_pose": [x, y, z, yaw_deg]}
+        for path in save_run_files(run, args.log, header):
+            print(f"wrote {path}")
     if run.outcome == "stale":
         silent = ", ".join(f"{name} for {age:.2f} s" for name, age in run.stale.items())
         print(f"STALE: no new message on {silent} (limit {config.stale_abort_after} s): held the "

@@ -20,7 +20,10 @@ def register(subparsers):
 
 
 def run(args):
-    from drake_lfd.app.sim_run import build_episode_diagram, run_episode, save_episode
+    import dataclasses as dc
+
+    from drake_lfd.app.run_loop import save_run_files
+    from drake_lfd.app.sim_driver import build_episode_diagram, run_episode
     from drake_lfd.io.skill_file import load_skill
     from drake_lfd.analysis.diagram_export import export_diagram_graph
     from drake_lfd.station.scenario import load_scenario
@@ -32,11 +35,11 @@ def run(args):
     meshcat = start_meshcat(args)
     episode = run_episode(scenario, skill, meshcat=meshcat)
     finish_meshcat(meshcat, args)
-    paths = save_episode(episode, scenario, args.out, skill_path=args.skill)
+    paths = save_run_files(episode, args.out, {"scenario": dc.asdict(scenario), "skill": str(args.skill)})
     r = episode.result
     print(f"{scenario.object}: {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}); lifted "
-          f"{r.lift_height * 100:.1f} cm; attempts {episode.retries + 1}; "
-          f"{episode.sim_time:.2f} s simulated in {episode.wall_time:.1f} s")
+          f"{r.lift_height * 100:.1f} cm; attempts {episode.attempts}; "
+          f"{episode.time:.2f} s simulated in {episode.wall_time:.1f} s")
     for t, decision, reason in episode.events:
         print(f"  {t:6.2f} s  {decision:5s} {reason}")
     for path in paths + graphs:

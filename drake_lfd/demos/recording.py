@@ -16,26 +16,11 @@ from tqdm import tqdm
 from drake_lfd.demos.teacher import teach_demo
 from drake_lfd.io.rosbag.demo_bags import write_demo_bag
 from drake_lfd.preprocess.demonstration import Demonstration
-from drake_lfd.robot.robot_model import FLANGE_BODY, make_controller_plant
+from drake_lfd.robot.robot_model import flange_poses
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
 
 STAMP_EPOCH = 1.7e9
 STAMP_SPACING = 100.0
-
-
-def flange_poses(q):
-    """(N, 7) joint positions -> p_BF (N, 3), quat_BF (N, 4) (w, x, y, z, w >= 0) of panda_link8."""
-    plant = make_controller_plant()
-    context = plant.CreateDefaultContext()
-    base, flange = plant.GetFrameByName("panda_link0"), plant.GetFrameByName(FLANGE_BODY)
-    p, quat = np.empty((len(q), 3)), np.empty((len(q), 4))
-    for i, q_i in enumerate(q):
-        plant.SetPositions(context, q_i)
-        X_BF = plant.CalcRelativeTransform(context, base, flange)
-        p[i] = X_BF.translation()
-        quat[i] = X_BF.rotation().ToQuaternion().wxyz()
-    quat *= np.where(quat[:, :1] < 0.0, -1.0, 1.0)
-    return p, quat
 
 
 def demonstration_of(taught, t0, seed, index):

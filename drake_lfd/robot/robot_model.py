@@ -13,6 +13,7 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 
 from drake_lfd.paths import MODELS_DIR
+from drake_lfd.robot import rig
 
 PANDA_SDF = MODELS_DIR / "panda" / "panda_arm.sdf"
 SENSOR_SDF = MODELS_DIR / "ft_sensor" / "schunk_gamma.sdf"
@@ -27,8 +28,7 @@ FINGER_JOINT = "scoop_finger_joint"
 # 0.33 rad or more inside every joint limit over the whole slide (a straight mount folds
 # joint 4 onto its limit at the stack's near edge). The adapter is inboard of the sensor:
 # its mass would change the arm's gravity load only, identically in plant and controller.
-ADAPTER_ANGLE = np.radians(60.0)
-X_F_SensorBase = RigidTransform(RotationMatrix.MakeYRotation(ADAPTER_ANGLE), [0.0, 0.0, 0.02])
+X_F_SensorBase = RigidTransform(RotationMatrix.MakeYRotation(rig.ADAPTER_ANGLE), [0.0, 0.0, 0.02])
 # Finger joint angle, rad, for command 0 (open) and 1 (closed): see scoop_gripper.sdf.
 FINGER_OPEN = 0.60
 FINGER_CLOSED = -0.75
@@ -107,3 +107,18 @@ def solve_tool_pose(p_WT, pitch_deg, q_guess=Q_SCOOP_READY):
     if not result.is_success():
         raise ValueError(f"no joint configuration puts the tool at {p_WT} pitched {pitch_deg} deg")
     return result.GetSolution(ik.q())
+
+
+def flange_poses(q):
+    """(N, 7) joint positions -> p_BF (N, 3), quat_BF (N, 4) (w, x, y, z, w >= 0) of panda_link8."""
+    plant = make_controller_plant()
+    context = plant.CreateDefaultContext()
+    base, flange = plant.GetFrameByName("panda_link0"), plant.GetFrameByName(FLANGE_BODY)
+    p, quat = np.empty((len(q), 3)), np.empty((len(q), 4))
+    for i, q_i in enumerate(q):
+        plant.SetPositions(context, q_i)
+        X_BF = plant.CalcRelativeTransform(context, base, flange)
+        p[i] = X_BF.translation()
+        quat[i] = X_BF.rotation().ToQuaternion().wxyz()
+    quat *= np.where(quat[:, :1] < 0.0, -1.0, 1.0)
+    return p, quat

@@ -5,7 +5,7 @@ import re
 import pytest
 
 from drake_lfd.app.controller import CONTROLLER_COMMANDS, CONTROLLER_INPUTS, ControllerOptions
-from drake_lfd.app.sim_run import build_episode_diagram, run_episode
+from drake_lfd.app.sim_driver import build_episode_diagram, run_episode
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
 

@@ -17,7 +17,7 @@ from pydrake.lcm import DrakeLcm
 
 from drake_lfd.cli import main
 from drake_lfd.errors import ConfigError
-from drake_lfd.app.hardware_run import run_on_hardware
+from drake_lfd.app.hardware_driver import run_on_hardware
 from drake_lfd.station.hardware.command_gate import STALE, WRONG_MODE, PandaCommandGate
 from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
 from drake_lfd.station.hardware.lcm_codecs import cpp_serializer

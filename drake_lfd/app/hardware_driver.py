@@ -1,0 +1,111 @@
+"""The run loop's hardware driver: the hardware station on LCM (drake-franka-driver, or
+`drake-lfd emulate-robot`), in real time or paced on the robot's status.
+
+`run_on_hardware(config, skill, X_WTc_nominal)` builds the hardware station on the config's
+LCM URL, waits for the first PANDA_STATUS (HardwareLinkError on timeout), builds the
+controller from that status's joint positions (never from a constant), and runs it as
+`app/run_loop.py` says, at `realtime_rate` or, with `pace_on_status`, on the robot's clock
+(`StatusPacer`); "stale" when watchdog.stale holds for longer than config.stale_abort_after
+(the command limiter held the arm all the while).
+"""
+
+import time
+
+import numpy as np
+from drake import lcmt_panda_status
+from pydrake.systems.primitives import LogVectorOutput
+
+from drake_lfd.app.controller import ControllerOptions
+from drake_lfd.app.run_loop import run_skill
+from drake_lfd.station.hardware.station import build_hardware_station, make_lcm, wait_for_first_status
+
+LOG_PERIOD = 0.01
+# Diagram time between two checks of the stop conditions, s.
+CHECK_PERIOD = 0.05
+# Paced run: wall time without a status before the diagram time runs on by the wall clock, s.
+# Longer than a scheduler stall of a loaded machine (tens of ms), which must not make the
+# run outpace the robot; short enough that a dead robot still ends the run as "stale".
+PACED_SILENCE = 0.5
+
+
+class StatusPacer:
+    """Paces the run on PANDA_STATUS, as a Franka control loop is driven by the robot's state.
+
+    The diagram time follows the status stamps: `next_target(now)` pumps `lcm` until a status
+    newer than the last one arrives and returns the diagram time it stands for plus half a
+    control period `tick` (the first call anchors the current status at `now`; the run
+    advances to each target, so every tick is computed from the state of its own time, and
+    exactly once: a target between two ticks does not depend on how the stamps round). For a robot (or emulator) slower than real
+    time: both ends then share the robot's clock. When no status arrives for `silence_after`
+    s of wall time, the diagram time runs on with the wall clock instead, so the watchdog
+    still sees a silent robot (and the run aborts as "stale").
+    """
+
+    def __init__(self, lcm, channel, first_utime, silence_after, tick, clock=time.monotonic):
+        self._lcm, self._clock, self._silence_after, self._half_tick = lcm, clock, silence_after, tick / 2
+        self._latest = self._consumed = first_utime
+        self._offset = None  # diagram time - status time, s
+        lcm.Subscribe(channel, self._on_status)
+
+    def _on_status(self, data):
+        self._latest = lcmt_panda_status.decode(data).utime
+
+    def next_target(self, now):
+        if self._offset is None:
+            self._consumed, self._offset = self._latest, now - self._latest * 1e-6
+            return now
+        deadline = self._clock() + self._silence_after
+        while self._latest == self._consumed and self._clock() < deadline:
+            self._lcm.HandleSubscriptions(1)
+        if self._latest == self._consumed:
+            return now + self._silence_after
+        self._consumed = self._latest
+        return self._latest * 1e-6 + self._offset + self._half_tick
+
+
+class HardwareDriver:
+    """Drives the hardware station of `config` on `lcm`: by the wall clock at `realtime_rate`,
+    or on the status stamps (`pace_on_status`)."""
+
+    check_period = CHECK_PERIOD
+    log_periods = (LOG_PERIOD, LOG_PERIOD)
+
+    def __init__(self, config, lcm, realtime_rate=1.0, pace_on_status=False):
+        self.config, self.lcm = config, lcm
+        self.realtime_rate, self.pace_on_status = realtime_rate, pace_on_status
+        self.stale_abort_after = config.stale_abort_after
+        self._pacer = None
+
+    def build_station(self):
+        return build_hardware_station(self.config, self.lcm)
+
+    def initial_positions(self):
+        first_status = wait_for_first_status(self.lcm, self.config)
+        if self.pace_on_status:
+            self._pacer = StatusPacer(self.lcm, self.config.panda_status_channel, first_status.utime,
+                                      PACED_SILENCE, self.config.control_period)
+        return np.array(first_status.joint_position)
+
+    def add_loggers(self, builder, station):
+        return {"stale": LogVectorOutput(station.GetOutputPort("watchdog.stale"), builder, LOG_PERIOD)}
+
+    def configure(self, simulator):
+        simulator.set_target_realtime_rate(0.0 if self.pace_on_status else self.realtime_rate)
+
+    def next_target(self, now):
+        return self._pacer.next_target(now) if self._pacer else now + CHECK_PERIOD
+
+    def stale_ages(self, diagram, context):
+        watchdog = diagram.GetSubsystemByName("station").GetSubsystemByName("watchdog")
+        return watchdog.stale_ages(watchdog.GetMyContextFromRoot(context))
+
+    def judge(self, diagram, context):
+        return None  # the robot has no ground truth
+
+
+def run_on_hardware(config, skill, X_WTc_nominal, duration=None, realtime_rate=1.0, lcm=None,
+                    options=ControllerOptions(), on_start=None, pace_on_status=False):
+    """Runs the skill on the robot behind `config` (module doc) -> Run.
+    `on_start(q_initial)` is called once the first status arrived, just before moving."""
+    driver = HardwareDriver(config, lcm if lcm is not None else make_lcm(config), realtime_rate, pace_on_status)
+    return run_skill(driver, skill, X_WTc_nominal, options, duration=duration, on_start=on_start)

@@ -1,0 +1,186 @@
+"""One run loop for a learned skill against a station, with two drivers (sim and hardware).
+
+`run_skill(driver, skill, X_WTc_nominal)` builds station + controller through the contract
+(`build_run_diagram`), starts the controller from the driver's measured joints, and advances
+to the driver's targets, checking every `driver.check_period` s of diagram time until one of:
+  "lift complete": the executed primitive has been 3 for its learned duration + LIFT_HOLD;
+  "supervisor stopped": the supervisor reached STOP (retries exhausted, force limit);
+  "duration": the duration passed (the sim driver's default: the motion plus every retry);
+  "stale": the driver's watchdog reported a silent stream for longer than
+    `driver.stale_abort_after` (hardware only); `Run.stale` names the streams and their ages.
+Then the driver judges the run (the sim driver by ground truth; hardware cannot).
+
+A driver provides: check_period, stale_abort_after, log_periods (wrench, state) ->
+  build_station(), initial_positions(), add_loggers(builder, station) -> {name: sink},
+  configure(simulator), next_target(now), stale_ages(diagram, context) -> {stream: age},
+  judge(diagram, context) -> LiftResult | None.
+See `app/sim_driver.py` and `app/hardware_driver.py`.
+"""
+
+import dataclasses as dc
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import LogVectorOutput
+
+from drake_lfd.app.controller import ControllerOptions, build_controller, connect, initialize_controller
+from drake_lfd.execution.sequencer import SupervisorMode
+
+# How long the lift must have run past its learned duration before the run ends, s.
+LIFT_HOLD = 0.5
+LIFT_COMPLETE, SUPERVISOR_STOPPED, DURATION, STALE = "lift complete", "supervisor stopped", "duration", "stale"
+
+
+@dc.dataclass
+class Run:
+    outcome: str                   # see the module doc
+    retries: int
+    events: list                   # the supervisor's (time, decision, reason)
+    highest_primitive: int         # the furthest executed primitive reached
+    time: float                    # diagram time at the end, s
+    wall_time: float
+    logs: dict                     # name -> (t (N,), data (N, d))
+    stale: dict = dc.field(default_factory=dict)  # stream -> s since its last message ("stale")
+    result: Optional[object] = None  # ground-truth LiftResult (sim only)
+
+    @property
+    def attempts(self) -> int:
+        return self.retries + 1
+
+    @property
+    def stopped(self) -> bool:
+        return self.outcome == SUPERVISOR_STOPPED
+
+
+def time_in_primitive(t, primitive, which):
+    """How long the logged executed primitive (t (N,), primitive (N,)) has been `which` at
+    its last sample, s (0 if it is not `which` there)."""
+    t, primitive = np.asarray(t), np.asarray(primitive)
+    if len(t) == 0 or primitive[-1] != which:
+        return 0.0
+    other = np.flatnonzero(primitive != which)
+    start = t[other[-1] + 1] if len(other) else t[0]
+    return float(t[-1] - start)
+
+
+def add_loggers(builder, station, controller, wrench_period, period):
+    """Loggers on the contract's sensors and the controller's outputs; name -> VectorLogSink."""
+    ports = {"wrench": (station.GetOutputPort("ft_sensor.wrench"), wrench_period),
+             "state": (station.GetOutputPort("panda.state_estimated"), period)}
+    for name, port in (("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
+                       ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T")):
+        ports[name] = (controller.GetOutputPort(port), period)
+    return {name: LogVectorOutput(port, builder, publish_period) for name, (port, publish_period) in ports.items()}
+
+
+def build_run_diagram(driver, skill, X_WTc_nominal, options=ControllerOptions()):
+    """Station + controller wired through the contract only, with loggers:
+    (diagram, controller, loggers, q_initial)."""
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", driver.build_station())
+    q_initial = np.asarray(driver.initial_positions(), dtype=float)
+    controller = builder.AddNamedSystem("controller", build_controller(skill, X_WTc_nominal, q_initial, options))
+    connect(builder, station, controller)
+    loggers = add_loggers(builder, station, controller, *driver.log_periods)
+    loggers.update(driver.add_loggers(builder, station))
+    return builder.Build(), controller, loggers, q_initial
+
+
+def default_duration(skill, options):
+    """Long enough for the learned motion plus every allowed retry, s."""
+    per_try = float(np.asarray(skill.primitive_durations).sum()) + 1.0
+    return per_try * (1 + options.supervisor.max_retries)
+
+
+def run_skill(driver, skill, X_WTc_nominal, options=ControllerOptions(), duration=None, on_start=None):
+    """Runs the skill against the driver's station until an outcome (module doc) -> Run.
+    `on_start(q_initial)` is called once, just before the first step."""
+    diagram, controller, loggers, q_initial = build_run_diagram(driver, skill, X_WTc_nominal, options)
+    simulator = Simulator(diagram)
+    driver.configure(simulator)
+    context = simulator.get_mutable_context()
+    initialize_controller(controller, context, q_initial)
+    simulator.Initialize()
+    if on_start:
+        on_start(q_initial)
+    controller_context = controller.GetMyContextFromRoot(context)
+    lift_for = float(np.asarray(skill.primitive_durations)[2]) + LIFT_HOLD
+    duration = float("inf") if duration is None else duration
+    primitive_log = loggers["primitive"]
+    highest, outcome, stale, stale_since = 0, DURATION, {}, None
+    next_check = driver.check_period
+    wall = time.perf_counter()
+    while context.get_time() < duration:
+        target = driver.next_target(context.get_time())
+        if target > context.get_time():  # a late status (after a silence) does not go back
+            simulator.AdvanceTo(min(target, duration))
+        now = context.get_time()
+        if now < next_check:
+            continue
+        next_check = now + driver.check_period
+        primitive = int(controller.GetOutputPort("primitive").Eval(controller_context)[0])
+        highest = max(highest, primitive)
+        if controller.GetOutputPort("supervisor.mode").Eval(controller_context)[0] == SupervisorMode.STOP:
+            outcome = SUPERVISOR_STOPPED
+            break
+        log = primitive_log.FindLog(context)
+        if primitive == 3 and time_in_primitive(log.sample_times(), log.data()[0], 3) > lift_for:
+            outcome = LIFT_COMPLETE
+            break
+        ages = driver.stale_ages(diagram, context)
+        stale_since = (stale_since if stale_since is not None else now) if ages else None
+        if stale_since is not None and now - stale_since > driver.stale_abort_after:
+            outcome, stale = STALE, ages
+            break
+    wall = time.perf_counter() - wall
+    supervisor = controller.GetSubsystemByName("supervisor")
+    retries = int(supervisor.GetOutputPort("retries").Eval(supervisor.GetMyContextFromRoot(context))[0])
+    logs = {name: (logger.FindLog(context).sample_times().copy(), logger.FindLog(context).data().T.copy())
+            for name, logger in loggers.items()}
+    return Run(outcome, retries, list(supervisor.events), highest, context.get_time(), wall, logs, stale,
+               driver.judge(diagram, context))
+
+
+def run_summary(run):
+    """The run as plain JSON values: outcome, attempts, events, times and, when judged, the
+    ground truth (success, reason, lift_height)."""
+    r = run.result
+    return {"outcome": run.outcome, "success": None if r is None else bool(r.success),
+            "reason": None if r is None else r.reason,
+            "lift_height": None if r is None else float(r.lift_height),
+            "retries": run.retries, "attempts": run.attempts, "stopped": run.stopped,
+            "highest_primitive": run.highest_primitive, "stale": dict(run.stale),
+            "time": run.time, "wall_time": run.wall_time,
+            "events": [[float(t), decision, reason] for t, decision, reason in run.events]}
+
+
+def run_demonstration(run, t0=0.0):
+    """The run as a Demonstration (what the rig would have recorded), for bags and comparison."""
+    from drake_lfd.preprocess.demonstration import Demonstration
+    from drake_lfd.robot.robot_model import flange_poses
+
+    t_state, state = run.logs["state"]
+    t_wrench, wrench = run.logs["wrench"]
+    first = np.searchsorted(t_wrench, 1e-4)  # the plant's pre-step zero sample (see demos/scripted.py)
+    p_BF, quat_BF = flange_poses(state[:, :7])
+    return Demonstration(pose_t=t0 + t_state, p_BF=p_BF, quat_BF=quat_BF,
+                         wrench_t=t0 + t_wrench[first:], F_S=wrench[first:],
+                         joints_t=t0 + t_state, q=state[:, :7], source={"name": "run"})
+
+
+def save_run_files(run, out_dir, header):
+    """Writes run.npz (every log; header = run_summary + `header`) and run.bag (+ run.bag.json:
+    the demos' topics, readable by `demos info`, `compare`, `preprocess`) into out_dir."""
+    from drake_lfd.io.rosbag.demo_bags import write_demo_bag
+    from drake_lfd.io.run_file import save_run
+
+    out_dir = Path(out_dir)
+    full = {**header, **run_summary(run)}
+    npz = save_run(out_dir / "run.npz", run.logs, full)
+    bag = out_dir / "run.bag"
+    write_demo_bag(bag, dc.replace(run_demonstration(run), sidecar=full))
+    return [npz, bag]

@@ -1,0 +1,66 @@
+"""The emulator's run: the sim station behind the LCM protocol until a duration or a stop
+signal (Ctrl-C, SIGTERM), in real time or in lockstep with the controller's commands."""
+
+import dataclasses as dc
+import json
+import signal
+
+from pydrake.lcm import DrakeLcm
+from pydrake.systems.analysis import Simulator
+
+from drake_lfd.io.atomic import atomic_path
+from drake_lfd.station.emulator.station import CommandLockstep, build_emulator, dropped_commands, lift_result
+
+
+@dc.dataclass
+class EmulatorResult:
+    time: float                    # simulated time at the stop, s
+    real_time_factor: float
+    dropped_commands: dict         # reason -> count
+    lift: object                   # ground-truth LiftResult of the pick, None without an object
+
+    def as_json(self):
+        return {"time": self.time, "real_time_factor": self.real_time_factor,
+                "dropped_commands": self.dropped_commands,
+                "lift": None if self.lift is None else dc.asdict(self.lift)}
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_ready=None):
+    """Emulates the robot until `duration` s of simulated time or SIGINT/SIGTERM ->
+    EmulatorResult. `lockstep`: every received command drives exactly one control period
+    (`CommandLockstep`); otherwise the simulator keeps real time. `on_ready()` is called once
+    the emulator is up, just before it runs."""
+    lcm = DrakeLcm(config.lcm_url)
+    emulator = build_emulator(scenario, config, lcm, lockstep=lockstep)
+    simulator = Simulator(emulator)
+    simulator.set_target_realtime_rate(0.0 if lockstep else 1.0)
+    stepper = CommandLockstep(lcm, config, emulator) if lockstep else None
+    if stepper:
+        stepper.hold_empty(simulator.get_mutable_context())
+    simulator.Initialize()
+    if on_ready:
+        on_ready()
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops it like Ctrl-C
+    try:
+        if stepper is None:
+            simulator.AdvanceTo(duration)
+        while stepper is not None and simulator.get_context().get_time() < duration:
+            stepper.advance(simulator, duration)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    context = simulator.get_context()
+    return EmulatorResult(context.get_time(), simulator.get_actual_realtime_rate(),
+                          dropped_commands(emulator, context), lift_result(emulator, context, scenario))
+
+
+def write_emulator_result(result, path):
+    """The result as JSON (atomic write)."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(result.as_json(), indent=1))
+    return path
