@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 from drake_lfd.io.atomic import atomic_path
+from drake_lfd.analysis.figures import pyplot, save_figure
 from drake_lfd.io.tables import markdown_table, write_csv
 
 
@@ -24,11 +25,7 @@ def write_campaign_report(out_dir, results, rows, columns, header):
 
 
 def plot_success(path, rows):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 3.2))
+    fig, ax = pyplot().subplots(figsize=(6, 3.2))
     names = [row["object"] for row in rows]
     rates = [row["success_rate"] for row in rows]
     low = [max(row["success_rate"] - row["wilson_lo"], 0.0) for row in rows]  # fp: 1 - 1e-17
@@ -38,8 +35,4 @@ def plot_success(path, rows):
         ax.text(i, 0.02, f"{row['successes']}/{row['episodes']}", ha="center", color="white")
     ax.set_ylim(0, 1.05)
     ax.set_ylabel("success rate (Wilson 95 %)")
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=120)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=120)

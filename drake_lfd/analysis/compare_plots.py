@@ -4,23 +4,15 @@ of phase bands per recording (the run's executed primitives, the demos' true pha
 
 from pathlib import Path
 
-from drake_lfd.io.atomic import atomic_path
-from drake_lfd.analysis.preprocess_plots import PHASE_COLORS, PHASE_NAMES, _pyplot
+from drake_lfd.analysis.figures import pyplot, save_figure
+from drake_lfd.analysis.preprocess_plots import PHASE_COLORS, PHASE_NAMES
 
 POSE_CHANNELS = ((0, "x [mm]"), (1, "y [mm]"), (2, "z [mm]"))
 
 
-def _save_atomic(fig, path):
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110)
-    _pyplot().close(fig)
-    return path
-
-
 def _object_colors(demos):
     objects = sorted({str(d.object) for d in demos})
-    cmap = _pyplot().get_cmap("tab10")
+    cmap = pyplot().get_cmap("tab10")
     return {name: cmap(i % 10) for i, name in enumerate(objects)}
 
 
@@ -34,14 +26,14 @@ def _phase_strip(ax, run, demos):
     ax.set_yticklabels([f"{run.name} (executed)", *(d.name for d in demos)], fontsize=6)
     ax.invert_yaxis()
     ax.set_xlabel("time from contact [s]")
-    handles = [_pyplot().Rectangle((0, 0), 1, 1, color=PHASE_COLORS[p]) for p in PHASE_COLORS]
+    handles = [pyplot().Rectangle((0, 0), 1, 1, color=PHASE_COLORS[p]) for p in PHASE_COLORS]
     ax.legend(handles, [PHASE_NAMES[p] for p in PHASE_COLORS], loc="lower right", bbox_to_anchor=(1.0, 1.0),
               ncol=3, fontsize=6, frameon=False)
 
 
 def _overlay(run, demos, channels, title, path):
     """channels: (label, function of a ContactRelative -> (T,) values), one axis each."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(len(channels) + 1, 1, figsize=(10, 2.3 * len(channels) + 0.25 * len(demos) + 1.5),
                              sharex=True, gridspec_kw={"height_ratios": [3] * len(channels) + [1 + 0.12 * len(demos)]})
     colors = _object_colors(demos)
@@ -57,7 +49,7 @@ def _overlay(run, demos, channels, title, path):
     axes[0].legend(lines, [f"{run.name} ({run.object or 'run'})", *colors], fontsize=7, loc="upper left", ncol=3)
     axes[0].set_title(title)
     _phase_strip(axes[-1], run, demos)
-    return _save_atomic(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_pose(run, demos, path):

@@ -4,28 +4,16 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_lfd.analysis.figures import pyplot, save_figure
+
 WRENCH_LABELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
 PHASE_COLORS = {1: "tab:green", 2: "tab:orange", 3: "tab:blue"}
 PHASE_NAMES = {1: "approach", 2: "contact + sliding", 3: "lifting"}
 
 
-def _pyplot():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _save(fig, path):
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    _pyplot().close(fig)
-    return path
-
-
 def plot_raw_vs_filtered(demo, path):
     """Fig. 4.4: T-frame wrench at the sensor's rate, before and after the low-pass."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(6, 1, figsize=(9, 10), sharex=True)
     t = demo.wrench_t - demo.wrench_t[0]
     for k, ax in enumerate(axes):
@@ -35,24 +23,24 @@ def plot_raw_vs_filtered(demo, path):
     axes[0].legend(loc="upper right")
     axes[0].set_title(f"{demo.name}: wrench in the tool frame T")
     axes[-1].set_xlabel("time [s]")
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_feature_boxes(summaries_features, path):
     """Fig. 4.5: one box per feature, all demos pooled (each feature z-scored)."""
-    plt = _pyplot()
+    plt = pyplot()
     names = list(summaries_features)
     data = [(v - v.mean()) / (v.std() or 1.0) for v in summaries_features.values()]
     fig, ax = plt.subplots(figsize=(9, 4))
     ax.boxplot(data, tick_labels=names)
     ax.set_ylabel("standardized value")
     ax.set_title("Box plots for each feature")
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_demo_boxes(features_per_demo, names, scores, outlier, path):
     """Fig. 4.6: per demo, a box of its standardized samples, and its composite score."""
-    plt = _pyplot()
+    plt = pyplot()
     pooled = np.vstack(features_per_demo)
     mean, std = pooled.mean(0), np.where(pooled.std(0) > 0, pooled.std(0), 1.0)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
@@ -62,12 +50,12 @@ def plot_demo_boxes(features_per_demo, names, scores, outlier, path):
     bottom.bar(np.arange(1, len(names) + 1), scores, color=np.where(outlier, "tab:red", "tab:gray"))
     bottom.set_ylabel("composite outlier score")
     bottom.tick_params(axis="x", rotation=60)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_dtw(before, dataset, config, path, columns=((0, "normal force"), (2, "pitch torque"), (3, "x"))):
     """Fig. 4.9: DTW features of every demo before (own samples) and after alignment."""
-    plt = _pyplot()
+    plt = pyplot()
     from drake_lfd.preprocess.pipeline import dtw_features
     after = [dtw_features(p, w, config) for p, w in zip(dataset.pose, dataset.wrench)]
     fig, axes = plt.subplots(len(columns), 2, figsize=(11, 2.6 * len(columns)), sharex="col")
@@ -82,13 +70,13 @@ def plot_dtw(before, dataset, config, path, columns=((0, "normal force"), (2, "p
     axes[0, 1].set_title("after DTW + cubic interpolation (reference in black)")
     axes[-1, 0].set_xlabel("sample")
     axes[-1, 1].set_xlabel("time [s]")
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_segmentation(dataset, path):
     """Figs. 4.7 and 4.11: aligned normal force and pitch torque of every demo with the
     reference's primitive bands."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     t, ref = dataset.time, dataset.reference_index
     labels = dataset.labels[ref]
@@ -104,7 +92,7 @@ def plot_segmentation(dataset, path):
     axes[0].legend(loc="upper right")
     axes[0].set_title("Segmentation into primitives (reference in black)")
     axes[1].set_xlabel("time [s]")
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def save_figures(result, out_dir):

@@ -1,4 +1,4 @@
-"""Meshcat viewing for the CLI: a live view (--meshcat) or an offline HTML replay (--html FILE)."""
+"""Meshcat viewing: a live view or an offline HTML replay of a run."""
 
 from pathlib import Path
 
@@ -6,6 +6,7 @@ from drake_lfd.io.atomic import atomic_path
 
 
 def add_viewer_arguments(parser):
+    """--meshcat / --html FILE on an argparse parser (the CLI's station and simulate)."""
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--meshcat", action="store_true",
                        help="open a live Meshcat view (prints its URL; runs in real time)")
@@ -13,25 +14,25 @@ def add_viewer_arguments(parser):
                        help="record the run to a self-contained HTML replay that opens offline")
 
 
-def start_meshcat(args):
-    """A Meshcat if the arguments ask for one (recording when --html), else None."""
-    if not (args.meshcat or args.html):
+def start_meshcat(live=False, html=None):
+    """A Meshcat for a live view (prints its URL) or recording for an HTML replay; None for neither."""
+    if not (live or html):
         return None
     from pydrake.geometry import StartMeshcat
     meshcat = StartMeshcat()
-    if args.html:
+    if html:
         meshcat.StartRecording(set_visualizations_while_recording=False)
     else:
         print(f"Meshcat: {meshcat.web_url()}")
     return meshcat
 
 
-def finish_meshcat(meshcat, args):
-    """Writes the HTML replay when --html was given."""
-    if meshcat is None or not args.html:
-        return
+def finish_meshcat(meshcat, html=None):
+    """Writes the HTML replay to `html` (atomic) when one was recorded; returns its path or None."""
+    if meshcat is None or not html:
+        return None
     meshcat.StopRecording()
     meshcat.PublishRecording()
-    with atomic_path(args.html) as tmp:
+    with atomic_path(html) as tmp:
         tmp.write_text(meshcat.StaticHtml())
-    print(f"replay: {args.html}")
+    return Path(html)

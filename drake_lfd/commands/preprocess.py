@@ -1,20 +1,11 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]`."""
 
-from drake_lfd.errors import ConfigError
-
 
 def run(args):
-    from tqdm import tqdm
-
-    from drake_lfd.io.rosbag.demo_bags import load_demonstration
-    from drake_lfd.io.dataset_file import save_dataset
+    from drake_lfd.app.jobs import preprocess_bags
     from drake_lfd.io.yaml_config import load_preprocess_config
-    from drake_lfd.preprocess.pipeline import run_pipeline
 
-    config = load_preprocess_config(args.config)
-    demos = [load_demonstration(path) for path in tqdm(args.demos, desc="reading bags")]
-    result = run_pipeline(demos, config, progress=True)
-    save_dataset(result.dataset, args.output)
+    result = preprocess_bags(args.demos, load_preprocess_config(args.config), args.output)
     d = result.dataset
     print(f"wrote {args.output}: {d.pose.shape[0]} demos x {d.pose.shape[1]} samples, reference "
           f"{d.demo_names[d.reference_index]} (primitives {' / '.join(map(str, d.primitive_lengths))}), "

@@ -20,28 +20,19 @@ def register(subparsers):
 
 
 def run(args):
-    import dataclasses as dc
+    from drake_lfd.app.jobs import simulate_to_folder
 
-    from drake_lfd.app.run_loop import save_run_files
-    from drake_lfd.app.sim_driver import build_episode_diagram, run_episode
-    from drake_lfd.io.skill_file import load_skill
-    from drake_lfd.analysis.diagram_export import export_diagram_graph
-    from drake_lfd.station.scenario import load_scenario
-
-    skill = load_skill(args.skill)
-    scenario = load_scenario(args.scenario)
-    diagram = build_episode_diagram(scenario, skill)[0]
-    graphs = export_diagram_graph(diagram, args.diagrams, "closed_loop", max_depth=2)
-    meshcat = start_meshcat(args)
-    episode = run_episode(scenario, skill, meshcat=meshcat)
-    finish_meshcat(meshcat, args)
-    paths = save_run_files(episode, args.out, {"scenario": dc.asdict(scenario), "skill": str(args.skill)})
+    meshcat = start_meshcat(args.meshcat, args.html)
+    episode, scenario, paths = simulate_to_folder(args.skill, args.scenario, args.out, args.diagrams, meshcat)
+    replay = finish_meshcat(meshcat, args.html)
+    if replay:
+        print(f"replay: {replay}")
     r = episode.result
     print(f"{scenario.object}: {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}); lifted "
           f"{r.lift_height * 100:.1f} cm; attempts {episode.attempts}; "
           f"{episode.time:.2f} s simulated in {episode.wall_time:.1f} s")
     for t, decision, reason in episode.events:
         print(f"  {t:6.2f} s  {decision:5s} {reason}")
-    for path in paths + graphs:
+    for path in paths:
         print(f"wrote {path}")
     return 0 if r.success else 1

@@ -29,7 +29,7 @@ def run_station(args):
     from drake_lfd.station.sim.station import X_WO_initial, build_sim_station, holding_simulator
 
     scenario = load_scenario(args.scenario)
-    meshcat = start_meshcat(args)
+    meshcat = start_meshcat(args.meshcat, args.html)
     station = build_sim_station(scenario, meshcat=meshcat)
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
     simulator = holding_simulator(station, q0, scenario.gripper_initial)
@@ -40,7 +40,9 @@ def run_station(args):
     start = time.perf_counter()
     simulator.AdvanceTo(args.seconds)
     wall = time.perf_counter() - start
-    finish_meshcat(meshcat, args)
+    replay = finish_meshcat(meshcat, args.html)
+    if replay:
+        print(f"replay: {replay}")
 
     state = station.GetOutputPort("panda.state_estimated").Eval(context)
     wrench = station.GetOutputPort("ft_sensor.wrench").Eval(context)
@@ -62,7 +64,7 @@ def run_station(args):
 
 
 def run_diagram(args):
-    from drake_lfd.analysis.diagram_export import export_diagram_graph
+    from drake_lfd.app.diagram_export import export_diagram_graph
     from drake_lfd.station.scenario import load_scenario
     from drake_lfd.station.sim.station import build_sim_station
 

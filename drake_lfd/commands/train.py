@@ -2,21 +2,9 @@
 
 import functools
 
-from drake_lfd.errors import ConfigError, DatasetFileError
-from drake_lfd.learning.skill import DEFAULT_DEMO_STACK, build_skill
-from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig
-
-
-def _components(text):
-    if text == "auto":
-        return "auto"
-    try:
-        value = int(text)
-    except ValueError:
-        raise ConfigError(f"--components: expected 'auto' or a positive integer, got {text!r}") from None
-    if value < 1:
-        raise ConfigError(f"--components: expected a positive integer, got {value}")
-    return value
+from drake_lfd.errors import ConfigError
+from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
+from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, parse_components
 
 
 def register(subparsers):
@@ -48,25 +36,20 @@ def register(subparsers):
 def run(args):
     from tqdm import tqdm
 
-    from drake_lfd.io.dataset_file import load_dataset
-    from drake_lfd.io.skill_file import save_skill
+    from drake_lfd.app.jobs import train_skill_file
 
     if args.mixtures < 1:
         raise ConfigError(f"--mixtures: expected a positive integer, got {args.mixtures}")
     if not 1 <= args.min_components <= args.max_components:
         raise ConfigError("--min-components/--max-components: expected 1 <= min <= max")
     config = TrainingConfig(n_features=args.features, n_mixtures=args.mixtures,
-                            components=_components(args.components),
+                            components=parse_components(args.components),
                             candidates=tuple(range(args.min_components, args.max_components + 1)),
                             hmm_variant=args.hmm_variant, drop_outliers=args.drop_outliers, seed=args.seed,
                             hmm_reg_covar=args.hmm_reg_covar)
-    dataset = load_dataset(args.dataset)
-    try:
-        skill = build_skill(dataset, config, progress=functools.partial(tqdm, leave=False),
-                            demo_stack=tuple(args.demo_stack))
-    except ValueError as error:
-        raise DatasetFileError(f"{args.dataset}: cannot train on this dataset: {error}") from None
-    path = save_skill(skill, args.output)
+    skill = train_skill_file(args.dataset, config, args.output, args.demo_stack,
+                             progress=functools.partial(tqdm, leave=False))
+    path = args.output
     counts = ", ".join(str(c) for c in skill.primitive_components)
     print(f"wrote {path}: HMM {skill.hmm.n_states} states x {skill.hmm.n_mixtures} mixtures over "
           f"{', '.join(skill.features.names)}; pose GMM components per primitive {counts}")

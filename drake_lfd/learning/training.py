@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drake_lfd.errors import ConfigError
+
 from drake_lfd.learning.blas_threads import single_blas_thread
 from drake_lfd.learning.features import ForceFeatures, feature_indices
 from drake_lfd.learning.hmm import GmmHmm, fit_best_single_demo
@@ -76,3 +78,16 @@ def train_pose(dataset, mask, config, progress=None):
         return fit_pose_model(data, config.components, candidates=config.candidates, progress=progress,
                               reg_covar=config.gmm_reg_covar, tol=config.gmm_tol,
                               max_iter=config.gmm_max_iter, n_init=config.gmm_n_init, seed=config.seed)
+
+
+def parse_components(text):
+    """"auto" or a positive integer (as text) -> "auto" or the int; ConfigError otherwise."""
+    if text == "auto":
+        return "auto"
+    try:
+        value = int(text)
+    except ValueError:
+        raise ConfigError(f"--components: expected 'auto' or a positive integer, got {text!r}") from None
+    if value < 1:
+        raise ConfigError(f"--components: expected a positive integer, got {value}")
+    return value

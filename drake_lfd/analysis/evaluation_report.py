@@ -1,0 +1,159 @@
+"""The evaluation report of a skill on a dataset: the thesis's tables 5.1-5.4, the
+integrated HMM + GMR run, boundary jumps, and figures, as markdown + CSV + PNG."""
+
+import dataclasses
+import functools
+from pathlib import Path
+
+import numpy as np
+
+from drake_lfd.analysis.figures import pyplot, save_figure
+from drake_lfd.errors import DatasetFileError
+from drake_lfd.io.atomic import atomic_path
+from drake_lfd.io.tables import markdown_table, write_csv
+from drake_lfd.learning import evaluation
+from drake_lfd.learning.pose_model import (boundary_jumps, primitive_index_ranges, primitive_training_data,
+                                          split_merged)
+from drake_lfd.learning.training import TrainingConfig
+
+_SWITCHER_COLUMNS = [("force_components", "Force Components"), ("gaussians", "Gaussians"),
+                     ("accuracy", "Accuracy"), ("precision", "Precision"), ("recall", "Recall"),
+                     ("f1", "F1 Score")]
+
+
+def _pose_columns(orientation):
+    return [("position_mse", "Position MSE"), ("position_rmse", "Position RMSE"),
+            ("position_variance", "Position Variance"), ("orientation_mse", f"{orientation} MSE"),
+            ("orientation_rmse", f"{orientation} RMSE"), ("orientation_variance", f"{orientation} Variance"),
+            ("position_rmse_mm", "Position RMSE (mm)"), ("orientation_rmse_deg", f"{orientation} RMSE (deg)")]
+
+
+def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
+    """Writes report.md, the CSV tables and the figures of `skill` on `dataset` into `out`;
+    returns (report path, figure names). DatasetFileError if the dataset's time axis is not
+    the skill's."""
+    if dataset.pose.shape[1] != len(skill.time):
+        raise DatasetFileError(f"dataset field 'time': expected the skill's {len(skill.time)} "
+                               f"samples, got {dataset.pose.shape[1]}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    stored = skill.provenance.get("config", {})
+    config = TrainingConfig(**{f.name: (tuple(stored[f.name]) if f.name == "candidates" else stored[f.name])
+                               for f in dataclasses.fields(TrainingConfig) if f.name in stored})
+    bar = (lambda desc: functools.partial(progress, desc=desc)) if progress else (lambda desc: None)
+    switcher = evaluation.switcher_rows(dataset, config, progress=bar("HMM grid"))
+    components = tuple(components or evaluation.GMR_COMPONENTS)
+    regression = evaluation.gmr_rows(dataset, config, components, progress=bar("GMR"))
+    runs = evaluation.integrated_runs(skill, dataset)
+    integrated = evaluation.integrated_rows(runs, dataset)
+    naive, merged = boundary_jumps(split_merged(skill.pose_gmm, skill.primitive_components), skill.pose_gmm,
+                                   skill.time, skill.primitive_lengths)
+    for name, rows in (("switcher_metrics", switcher), ("gmr_metrics", regression),
+                       ("integrated_metrics", integrated)):
+        write_csv(out / f"{name}.csv", rows)
+    figures = _plots(out, skill, dataset, runs)
+    report = out / "report.md"
+    _write_report(report, title, skill, dataset, switcher, regression, integrated, (naive, merged), figures)
+    return report, figures
+
+
+def _write_report(path, title, skill, dataset, switcher, regression, integrated, jumps, figures):
+    orientation = "Euler" if skill.preprocessing.get("orientation_representation") == "euler" else "Rotvec"
+    pose_columns = _pose_columns(orientation)
+    parts = [f"# {title}",
+             f"Skill: HMM {skill.hmm.n_states} states x {skill.hmm.n_mixtures} mixtures over "
+             f"{', '.join(skill.features.names)}; pose GMM components per primitive "
+             f"{', '.join(map(str, skill.primitive_components))}. Demos: "
+             f"{int(np.sum(dataset.split == 'train'))} train, {int(np.sum(dataset.split == 'test'))} test. "
+             "Errors in normalized units unless marked mm/deg; orientation as "
+             f"{skill.preprocessing.get('orientation_representation')}."]
+    for number, split in (("5.1", "train"), ("5.2", "test")):
+        for decoder in ("online", "viterbi"):
+            rows = [r for r in switcher if r["split"] == split and r["decoder"] == decoder]
+            if rows:
+                parts += [f"## Table {number}: HMM primitive recognition, {split} set, "
+                          f"{'online forward filter' if decoder == 'online' else 'Viterbi'}",
+                          markdown_table(rows, _SWITCHER_COLUMNS)]
+    for number, split in (("5.3", "train"), ("5.4", "test")):
+        rows = [r for r in regression if r["split"] == split]
+        if rows:
+            parts += [f"## Table {number}: GMR of the merged model, {split} set",
+                      markdown_table(rows, [("gaussians", "Number of Gaussians")] + pose_columns)]
+    parts += ["## Integrated HMM + GMR (skill's models, online)",
+              markdown_table(integrated, [("split", "Set"), ("demo", "Demo"),
+                                          ("primitive_accuracy", "Primitive accuracy")] + pose_columns)]
+    naive, merged = jumps
+    parts += ["## Primitive boundaries",
+              "Pose jump (normalized, Euclidean over 6 dims) between the last sample of a primitive and "
+              "the first of the next: per-primitive GMRs concatenated vs GMR of the merged model.",
+              markdown_table([{"boundary": f"{k + 1}->{k + 2}", "naive": float(a), "merged": float(b)}
+                              for k, (a, b) in enumerate(zip(naive, merged))],
+                             [("boundary", "Boundary"), ("naive", "Concatenated"), ("merged", "Merged")])]
+    parts += ["## Figures"] + [f"![{name}]({name})" for name in figures]
+    with atomic_path(path) as tmp:
+        tmp.write_text("\n\n".join(parts) + "\n")
+
+
+def _plots(out, skill, dataset, runs):
+    plt = pyplot()
+    figures = []
+
+    def save(fig, name):
+        save_figure(fig, out / name)
+        figures.append(name)
+
+    if skill.bic_values is not None:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for k, curve in enumerate(skill.bic_values, start=1):
+            ax.plot(skill.bic_n_components, curve, marker=".", label=f"primitive {k}")
+        ax.set(xlabel="number of Gaussians", ylabel="BIC", title="BIC evolution")
+        ax.legend()
+        save(fig, "bic_curves.png")
+
+    names = ["x", "y", "z", "o1", "o2", "o3"]
+    train = dataset.split == "train"
+    data = np.concatenate(primitive_training_data(dataset.time, dataset.pose[train], dataset.labels[train],
+                                                  dataset.primitive_lengths))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    angles = np.linspace(0, 2 * np.pi, 60)
+    for d, ax in enumerate(axes, start=1):
+        ax.plot(data[:, 0], data[:, d], ".", ms=1, color="0.6")
+        for mean, cov in zip(skill.pose_gmm.means, skill.pose_gmm.covariances):
+            block = cov[np.ix_([0, d], [0, d])]
+            values, vectors = np.linalg.eigh(block)
+            ellipse = vectors @ (2 * np.sqrt(np.maximum(values, 0))[:, None] * [np.cos(angles), np.sin(angles)])
+            ax.plot(mean[0] + ellipse[0], mean[d] + ellipse[1], lw=1)
+        ax.set(xlabel="t [s]", ylabel=names[d - 1], title=f"GMM (2σ) over {names[d - 1]}")
+    save(fig, "gmm_ellipses.png")
+
+    mean, cov = skill.pose_regressor.predict(skill.time)
+    std = np.sqrt(np.diagonal(cov, axis1=1, axis2=2))
+    fig, axes = plt.subplots(2, 3, figsize=(14, 7), sharex=True)
+    colors = ["tab:blue", "tab:orange", "tab:green"]
+    test = np.flatnonzero(dataset.split == "test")
+    for d, ax in enumerate(axes.ravel()):
+        for k, (a, b) in enumerate(primitive_index_ranges(skill.primitive_lengths)):
+            ax.axvspan(skill.time[a], skill.time[b - 1], color=colors[k], alpha=0.08)
+        for n in np.flatnonzero(train):
+            ax.plot(dataset.time, dataset.pose[n, :, d], color="0.75", lw=0.6)
+        for n in test:
+            ax.plot(dataset.time, dataset.pose[n, :, d], color="k", lw=0.9)
+            ax.plot(dataset.time, runs[n][2][:, d], "--", color="tab:red", lw=0.9)
+        ax.plot(skill.time, mean[:, d], color="tab:blue", lw=1.5)
+        ax.fill_between(skill.time, mean[:, d] - 2 * std[:, d], mean[:, d] + 2 * std[:, d], alpha=0.2)
+        ax.set(title=names[d], xlabel="t [s]")
+    fig.suptitle("GMR mean ±2σ (blue), train demos (grey), test demos (black), integrated (red dashed)")
+    save(fig, "trajectories.png")
+
+    shown = list(test) or list(np.flatnonzero(train))[:3]
+    fig, axes = plt.subplots(len(shown), 1, figsize=(9, 2.2 * len(shown)), squeeze=False)
+    for ax, n in zip(axes[:, 0], shown):
+        features = skill.features(dataset.wrench[n])
+        ax.plot(dataset.time, dataset.labels[n], "k", lw=2, label="labels")
+        ax.plot(dataset.time, runs[n][0], "tab:red", lw=1, label="online filter")
+        ax.plot(dataset.time, skill.hmm.viterbi(features)[0] + 1, "tab:blue", lw=1, ls="--", label="Viterbi")
+        ax.set(ylabel="primitive", title=str(np.asarray(dataset.demo_names)[n]), yticks=[1, 2, 3])
+    axes[0, 0].legend(loc="lower right")
+    axes[-1, 0].set_xlabel("t [s]")
+    save(fig, "hmm_states.png")
+    return figures
