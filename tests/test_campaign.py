@@ -5,7 +5,7 @@ import pytest
 
 from drake_lfd.app.campaign import Perturbations, draw_episodes, scenario_of, summarize, wilson_interval
 from drake_lfd.analysis.campaign_report import write_campaign_report
-from drake_lfd.commands.campaign import COLUMNS
+from drake_lfd.analysis.campaign_report import COLUMNS
 from drake_lfd.station.scenario import OBJECTS
 
 

@@ -3,9 +3,30 @@
 import json
 from pathlib import Path
 
-from drake_lfd.io.atomic import atomic_path
 from drake_lfd.analysis.figures import pyplot, save_figure
+from drake_lfd.app.campaign import draw_episodes, run_campaign, summarize
+from drake_lfd.io.atomic import atomic_path
 from drake_lfd.io.tables import markdown_table, write_csv
+
+COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "successes"),
+           ("success_rate", "success rate"), ("wilson_lo", "95 % lo"), ("wilson_hi", "95 % hi"),
+           ("mean_attempts", "mean attempts"), ("failures", "failure reasons (count)")]
+
+
+def run_campaign_to_folder(skill_path, episodes, objects, seed, out_dir, workers=None, inject_miss=False,
+                           progress=None):
+    """Draws `episodes` randomized episodes of `objects` from `seed`, runs them on `workers`
+    processes and writes the report into out_dir -> (summary rows, written paths)."""
+    from drake_lfd.io.skill_file import load_skill
+
+    load_skill(skill_path)  # fail here, in one line, not in every worker
+    specs = draw_episodes(episodes, objects, seed, inject_miss=inject_miss)
+    results = run_campaign(skill_path, specs, workers=workers, progress=progress)
+    rows = summarize(results)
+    paths = write_campaign_report(out_dir, results, rows, COLUMNS, header={
+        "skill": str(skill_path), "episodes": episodes, "objects": list(objects), "seed": seed,
+        "inject_miss": inject_miss})
+    return rows, paths
 
 
 def write_campaign_report(out_dir, results, rows, columns, header):

@@ -2,13 +2,8 @@
 
 from pathlib import Path
 
-from drake_lfd.station.scenario import parse_objects
 from drake_lfd.errors import ConfigError
-from drake_lfd.station.scenario import OBJECTS
-
-COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "successes"),
-           ("success_rate", "success rate"), ("wilson_lo", "95 % lo"), ("wilson_hi", "95 % hi"),
-           ("mean_attempts", "mean attempts"), ("failures", "failure reasons (count)")]
+from drake_lfd.station.scenario import OBJECTS, parse_objects
 
 
 def register(subparsers):
@@ -31,22 +26,15 @@ def register(subparsers):
 def run(args):
     from tqdm import tqdm
 
-    from drake_lfd.app.campaign import draw_episodes, run_campaign, summarize
-    from drake_lfd.analysis.campaign_report import write_campaign_report
-    from drake_lfd.io.skill_file import load_skill
+    from drake_lfd.analysis.campaign_report import COLUMNS, run_campaign_to_folder
+    from drake_lfd.io.tables import markdown_table
 
     objects = parse_objects(args.objects)
     if args.episodes < 1:
         raise ConfigError(f"--episodes: expected a positive number, got {args.episodes}")
-    load_skill(args.skill)  # fail here, in one line, not in every worker
-    specs = draw_episodes(args.episodes, objects, args.seed, inject_miss=args.inject_miss)
-    results = run_campaign(args.skill, specs, workers=args.workers or None,
-                           progress=lambda it, total: tqdm(it, total=total, desc="episodes"))
-    rows = summarize(results)
-    paths = write_campaign_report(args.out, results, rows, COLUMNS, header={
-        "skill": str(args.skill), "episodes": args.episodes, "objects": list(objects),
-        "seed": args.seed, "inject_miss": args.inject_miss})
-    from drake_lfd.io.tables import markdown_table
+    rows, paths = run_campaign_to_folder(args.skill, args.episodes, objects, args.seed, args.out,
+                                         workers=args.workers or None, inject_miss=args.inject_miss,
+                                         progress=lambda it, total: tqdm(it, total=total, desc="episodes"))
     print(markdown_table(rows, COLUMNS))
     for path in paths:
         print(f"wrote {path}")
