@@ -101,9 +101,9 @@ def _exclude_robot_self_collisions(plant, scene_graph, robot):
         CollisionFilterDeclaration().ExcludeWithin(plant.CollectRegisteredGeometries(bodies)))
 
 
-def build_sim_station(scenario, meshcat=None):
-    """Builds the simulated station Diagram for a (validated) Scenario; see the module doc."""
-    builder = DiagramBuilder()
+def _add_plant(builder, scenario):
+    """The MultibodyPlant of the scenario (robot, environment, object), finalized:
+    (plant, robot instances, object instance or None)."""
     config = MultibodyPlantConfig(
         time_step=scenario.time_step,
         contact_model=scenario.contact.contact_model,
@@ -116,13 +116,16 @@ def build_sim_station(scenario, meshcat=None):
     _set_initial_state(plant, robot, scenario)
     plant.Finalize()
     _exclude_robot_self_collisions(plant, scene_graph, robot)
+    return plant, robot, obj
 
-    # Arm: clamp to the joint limits, derive desired velocities, joint PD in the plant.
+
+def _add_arm_control(builder, plant, robot, time_step):
+    """Clamp to the joint limits, derive desired velocities, joint PD in the plant, gravity
+    compensation from the robot's own model. Returns the position command's input port."""
     limits = builder.AddNamedSystem("panda.position_limits",
                                     Saturation(panda_params.Q_MIN, panda_params.Q_MAX))
     interpolator = builder.AddNamedSystem("panda.desired_state",
-                                          StateInterpolatorWithDiscreteDerivative(
-                                              7, scenario.time_step, True))
+                                          StateInterpolatorWithDiscreteDerivative(7, time_step, True))
     builder.Connect(limits.get_output_port(), interpolator.get_input_port())
     builder.Connect(interpolator.get_output_port(), plant.get_desired_state_input_port(robot.panda))
     robot_model = make_controller_plant()
@@ -132,8 +135,11 @@ def build_sim_station(scenario, meshcat=None):
     builder.Connect(plant.get_state_output_port(robot.panda), gravity.get_input_port_estimated_state())
     builder.Connect(gravity.get_output_port_generalized_force(),
                     plant.get_actuation_input_port(robot.panda))
+    return limits.get_input_port()
 
-    # Gripper: closure command -> desired finger angle and zero velocity.
+
+def _add_gripper_control(builder, plant, robot):
+    """Closure command -> desired finger angle and zero velocity. Returns the command's input port."""
     closure = builder.AddNamedSystem("gripper.command_limits", Saturation([0.0], [1.0]))
     to_state = builder.AddNamedSystem("gripper.desired_state", AffineSystem(
         D=np.array([[FINGER_CLOSED - FINGER_OPEN], [0.0]]), y0=np.array([FINGER_OPEN, 0.0])))
@@ -141,15 +147,28 @@ def build_sim_station(scenario, meshcat=None):
     builder.Connect(to_state.get_output_port(), plant.get_desired_state_input_port(robot.gripper))
     no_feedforward = builder.AddNamedSystem("gripper.feedforward", ConstantVectorSource([0.0]))
     builder.Connect(no_feedforward.get_output_port(), plant.get_actuation_input_port(robot.gripper))
+    return closure.get_input_port()
 
-    # F/T sensor: the reaction at the sensor-gripper weld, through the sensor's signal chain.
-    reader = builder.AddNamedSystem("ft_sensor.reaction", ReactionWrenchSensor(
-        robot.sensor_weld.index()))
+
+def _add_wrench_sensor(builder, plant, robot, scenario):
+    """The reaction at the sensor-gripper weld, through the sensor's signal chain. Returns the
+    wrench output port."""
+    reader = builder.AddNamedSystem("ft_sensor.reaction", ReactionWrenchSensor(robot.sensor_weld.index()))
     builder.Connect(plant.get_reaction_forces_output_port(), reader.get_input_port())
-    wrench = add_sensor_model(builder, reader.get_output_port(), scenario.sensor, scenario.time_step)
+    return add_sensor_model(builder, reader.get_output_port(), scenario.sensor, scenario.time_step)
 
-    builder.ExportInput(limits.get_input_port(), "panda.position")
-    builder.ExportInput(closure.get_input_port(), "gripper.command")
+
+def build_sim_station(scenario, meshcat=None):
+    """Builds the simulated station Diagram for a (validated) Scenario; see the module doc."""
+    builder = DiagramBuilder()
+    plant, robot, obj = _add_plant(builder, scenario)
+    position = _add_arm_control(builder, plant, robot, scenario.time_step)
+    closure = _add_gripper_control(builder, plant, robot)
+    wrench = _add_wrench_sensor(builder, plant, robot, scenario)
+
+    # The station contract, then the sim-only ground truth.
+    builder.ExportInput(position, "panda.position")
+    builder.ExportInput(closure, "gripper.command")
     builder.ExportOutput(plant.get_state_output_port(robot.panda), "panda.state_estimated")
     builder.ExportOutput(plant.get_generalized_contact_forces_output_port(robot.panda),
                          "panda.torque_external")
