@@ -1,6 +1,5 @@
 """`drake-lfd station` and `drake-lfd diagram`: build the simulated station, run or draw it."""
 
-import time
 from pathlib import Path
 
 import numpy as np
@@ -24,42 +23,27 @@ def register(subparsers):
 
 
 def run_station(args):
-    from drake_lfd.robot.robot_model import Q_SCOOP_READY
     from drake_lfd.station.scenario import load_scenario
-    from drake_lfd.station.sim.station import X_WO_initial, build_sim_station, holding_simulator
+    from drake_lfd.station.sim.hold import hold_ready_pose
 
     scenario = load_scenario(args.scenario)
     meshcat = start_meshcat(args.meshcat, args.html)
-    station = build_sim_station(scenario, meshcat=meshcat)
-    q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
-    simulator = holding_simulator(station, q0, scenario.gripper_initial)
-    context = simulator.get_mutable_context()
-    if args.meshcat:
-        simulator.set_target_realtime_rate(1.0)
-    simulator.Initialize()
-    start = time.perf_counter()
-    simulator.AdvanceTo(args.seconds)
-    wall = time.perf_counter() - start
+    report = hold_ready_pose(scenario, args.seconds, meshcat, realtime=args.meshcat)
     replay = finish_meshcat(meshcat, args.html)
     if replay:
         print(f"replay: {replay}")
-
-    state = station.GetOutputPort("panda.state_estimated").Eval(context)
-    wrench = station.GetOutputPort("ft_sensor.wrench").Eval(context)
-    contacts = station.GetOutputPort("truth.contact_results").Eval(context)
     print(f"scenario: object={scenario.object or '(none)'} stack at {scenario.stack_position} "
           f"time step {scenario.time_step} s, {scenario.contact.contact_model}/"
           f"{scenario.contact.discrete_contact_approximation}")
-    print(f"simulated {args.seconds:.2f} s in {wall:.2f} s (real-time factor {args.seconds / wall:.2f})")
-    print(f"arm tracking error max {np.max(np.abs(state[:7] - q0)) * 1e3:.3f} mrad")
-    print("ft_sensor.wrench [Fx Fy Fz Tx Ty Tz] = " + " ".join(f"{v:+.3f}" for v in wrench)
-          + f"  (|F| = {np.linalg.norm(wrench[:3]):.3f} N)")
-    print(f"contacts: {contacts.num_hydroelastic_contacts()} hydroelastic, "
-          f"{contacts.num_point_pair_contacts()} point")
+    print(f"simulated {report.seconds:.2f} s in {report.wall_time:.2f} s (real-time factor "
+          f"{report.real_time_factor:.2f})")
+    print(f"arm tracking error max {report.max_tracking_error * 1e3:.3f} mrad")
+    print("ft_sensor.wrench [Fx Fy Fz Tx Ty Tz] = " + " ".join(f"{v:+.3f}" for v in report.wrench)
+          + f"  (|F| = {np.linalg.norm(report.wrench[:3]):.3f} N)")
+    print(f"contacts: {report.hydroelastic_contacts} hydroelastic, {report.point_contacts} point")
     if scenario.object:
-        p_WO = station.GetOutputPort("truth.object_state").Eval(context)[4:7]
-        drift = np.linalg.norm(p_WO - X_WO_initial(scenario).translation())
-        print(f"{scenario.object}: at {np.round(p_WO, 4).tolist()} m, moved {drift * 1e3:.2f} mm")
+        print(f"{scenario.object}: at {np.round(report.p_WO, 4).tolist()} m, moved "
+              f"{report.object_drift * 1e3:.2f} mm")
     return 0
 
 
