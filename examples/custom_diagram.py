@@ -63,7 +63,7 @@ source = GmrPoseSource(skill, X_WTc)
 source_context = source.CreateDefaultContext()
 source.GetInputPort("primitive").FixValue(source_context, [1.0])
 X_WT = source.GetOutputPort("X_WT_desired").Eval(source_context)
-first = skill.pose_regressor.predict_mean(skill.time[:1])[0, :3] * skill.preprocessing["position_scale"]
+first = skill.pose_regressor.predict_mean(skill.time[:1])[0, :3] * skill.preprocessing.position_scale
 offset = X_WT.translation() - X_WTc.translation()
 print(f"GmrPoseSource at t = 0: {np.round(offset * 100, 1)} cm from the contact pose; "
       f"GMR mean there: {np.round(first * 100, 1)} cm")

@@ -1,7 +1,6 @@
 """The evaluation report of a skill on a dataset: the thesis's tables 5.1-5.4, the
 integrated HMM + GMR run, boundary jumps, and figures, as markdown + CSV + PNG."""
 
-import dataclasses
 import functools
 from pathlib import Path
 
@@ -14,7 +13,6 @@ from drake_lfd.io.tables import markdown_table, write_csv
 from drake_lfd.learning import evaluation
 from drake_lfd.learning.pose_model import (boundary_jumps, primitive_index_ranges, primitive_training_data,
                                           split_merged)
-from drake_lfd.learning.training import TrainingConfig
 
 _SWITCHER_COLUMNS = [("force_components", "Force Components"), ("gaussians", "Gaussians"),
                      ("accuracy", "Accuracy"), ("precision", "Precision"), ("recall", "Recall"),
@@ -37,9 +35,7 @@ def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
                                f"samples, got {dataset.pose.shape[1]}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    stored = skill.provenance.get("config", {})
-    config = TrainingConfig(**{f.name: (tuple(stored[f.name]) if f.name == "candidates" else stored[f.name])
-                               for f in dataclasses.fields(TrainingConfig) if f.name in stored})
+    config = skill.provenance.config
     bar = (lambda desc: functools.partial(progress, desc=desc)) if progress else (lambda desc: None)
     switcher = evaluation.switcher_rows(dataset, config, progress=bar("HMM grid"))
     components = tuple(components or evaluation.GMR_COMPONENTS)
@@ -58,7 +54,7 @@ def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
 
 
 def _write_report(path, title, skill, dataset, switcher, regression, integrated, jumps, figures):
-    orientation = "Euler" if skill.preprocessing.get("orientation_representation") == "euler" else "Rotvec"
+    orientation = "Euler" if skill.preprocessing.orientation_representation == "euler" else "Rotvec"
     pose_columns = _pose_columns(orientation)
     parts = [f"# {title}",
              f"Skill: HMM {skill.hmm.n_states} states x {skill.hmm.n_mixtures} mixtures over "
@@ -66,7 +62,7 @@ def _write_report(path, title, skill, dataset, switcher, regression, integrated,
              f"{', '.join(map(str, skill.primitive_components))}. Demos: "
              f"{int(np.sum(dataset.split == 'train'))} train, {int(np.sum(dataset.split == 'test'))} test. "
              "Errors in normalized units unless marked mm/deg; orientation as "
-             f"{skill.preprocessing.get('orientation_representation')}."]
+             f"{skill.preprocessing.orientation_representation}."]
     for number, split in (("5.1", "train"), ("5.2", "test")):
         for decoder in ("online", "viterbi"):
             rows = [r for r in switcher if r["split"] == split and r["decoder"] == decoder]

@@ -75,9 +75,9 @@ def nominal_contact_pose(skill, X_WK_believed):
     """Where the skill expects contact, for a stack believed at X_WK_believed: the demos'
     mean contact pose, relative to the stack they were recorded with, moved with the stack."""
     pre = skill.preprocessing
-    p = np.asarray(pre["contact_pose_B"], dtype=float)
+    p = pre.contact_pose_B
     X_BTc = RigidTransform(RotationMatrix(Quaternion(p[3:] / np.linalg.norm(p[3:]))), p[:3])
-    x, y, z, yaw_deg = pre["demo_stack_pose"]
+    x, y, z, yaw_deg = pre.demo_stack_pose
     X_WK_demos = RigidTransform(RotationMatrix.MakeZRotation(np.radians(yaw_deg)), [x, y, z])
     return X_WK_believed @ X_WK_demos.inverse() @ X_BTc
 

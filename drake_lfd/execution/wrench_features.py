@@ -19,32 +19,18 @@ from drake_lfd.errors import ConfigError
 from drake_lfd.preprocess.frames import shift_wrench
 
 
-def skill_wrench_scales(preprocessing):
-    """(6,) normalization scales [force]*3 + [torque]*3 of a skill's preprocessing dict
-    (force_scale/torque_scale when present, else the shared wrench_scale)."""
-    try:
-        shared = preprocessing.get("wrench_scale")
-        force = float(preprocessing.get("force_scale", shared))
-        torque = float(preprocessing.get("torque_scale", shared))
-    except (TypeError, ValueError):
-        raise ConfigError("skill preprocessing: field 'wrench_scale': expected a positive number") from None
-    if not (force > 0 and torque > 0):
-        raise ConfigError(f"skill preprocessing: field 'wrench_scale': expected positive scales, "
-                          f"got force {force}, torque {torque}")
-    return np.repeat([force, torque], 3)
-
-
 class OnlineWrenchFeatures:
     """Sensor wrench F_S_S (6) and sensor orientation R_WS -> filtered tool wrench and features.
 
-    skill: anything with X_ST, features (ForceFeatures) and preprocessing (cutoff_hz, order,
-    wrench_scale); sample_rate_hz: the rate `filter_step` is called at; tare_tool_weight: remove
-    the tool's weight (rig.TOOL_MASS at rig.p_SGcm_S) as in preprocessing, with W's z up.
+    skill: anything with X_ST, features (ForceFeatures) and preprocessing (a SkillPreprocessing:
+    cutoff_hz, order, force_scale, torque_scale); sample_rate_hz: the rate `filter_step` is
+    called at; tare_tool_weight: remove the tool's weight (rig.TOOL_MASS at rig.p_SGcm_S) as in
+    preprocessing, with W's z up.
     """
 
     def __init__(self, skill, sample_rate_hz, tare_tool_weight=True, gravity=9.81):
         pre = skill.preprocessing
-        cutoff, order = float(pre["cutoff_hz"]), int(pre["order"])
+        cutoff, order = pre.cutoff_hz, pre.order
         nyquist = 0.5 * sample_rate_hz
         if not 0.0 < cutoff < nyquist:
             raise ConfigError(f"skill preprocessing: field 'cutoff_hz' = {cutoff}: expected a frequency "
@@ -55,7 +41,7 @@ class OnlineWrenchFeatures:
         # weight moment arm: precomputed, so a sample costs a few small products.
         self._shift = shift_wrench(np.eye(6), self.X_ST).T
         self._p_SGcm_S = np.asarray(rig.p_SGcm_S, dtype=float)
-        self.scales = skill_wrench_scales(pre)
+        self.scales = pre.wrench_scale_vector
         self.features = skill.features
         self.tare_tool_weight = tare_tool_weight
         self.gravity = gravity

@@ -1,11 +1,16 @@
-"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 1).
+"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 2).
 
 A skill is data: the primitive switcher (GmmHmm over standardized force features), the
-merged pose GMM over [t, pose(6)] with its time axis, the preprocessing parameters copied
-from the dataset, and provenance. `load_skill` validates the format version, every array's
-presence, shape and finiteness, probabilities (sum to one, left-to-right zeros) and
-covariances (symmetric, positive definite); any defect raises one SkillFileError naming
-the file and field. No pickle; writes are atomic.
+merged pose GMM over [t, pose(6)] with its time axis, and a JSON header holding the format,
+the feature names, `preprocessing` (SkillPreprocessing) and `provenance` (SkillProvenance),
+every field by name. `load_skill` checks the format version, every array's presence, shape
+and finiteness, probabilities (sum to one, left-to-right zeros), covariances (symmetric,
+positive definite), X_FT and X_ST (rigid transforms), and every header field (the checks of
+learning/skill.py); `save_skill` runs the same checks before it writes. Any defect raises
+one SkillFileError naming the file and the field. No pickle; writes are atomic.
+
+Version 2 made the header typed (version 1 held free-form dicts): a version-1 file is
+refused with a request to retrain.
 """
 
 import json
@@ -18,12 +23,15 @@ from drake_lfd.io.npz_archive import read_npz_with_header
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
-from drake_lfd.learning.skill import Skill
+from drake_lfd.learning.skill import Skill, SkillHeaderError, SkillPreprocessing, SkillProvenance
 from drake_lfd.learning.hmm import GmmHmm
 
 FORMAT = "drake-lfd-skill"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+_HEADER_FIELDS = ("format", "format_version", "feature_names", "preprocessing", "provenance")
 _PROBABILITY_TOLERANCE = 1e-9
+# Of X_FT's and X_ST's rotation: |R^T R - I| and |det R - 1| at most this.
+_ROTATION_TOLERANCE = 1e-6
 
 
 def _arrays_of(skill):
@@ -45,50 +53,88 @@ def _arrays_of(skill):
 
 
 def save_skill(skill, path):
-    """Validates `skill` and writes it to `path` (.npz) atomically; returns the Path."""
+    """Validates `skill` (arrays and header) and writes it to `path` (.npz) atomically;
+    returns the Path. An invalid skill raises SkillFileError and writes nothing."""
+    path = Path(path)
+    where = f"{path}: not written"
     arrays = _arrays_of(skill)
+    _validate(where, arrays)
+    try:
+        skill.check_header()
+    except SkillHeaderError as error:
+        raise SkillFileError(f"{where}: {error}") from None
     header = {"format": FORMAT, "format_version": FORMAT_VERSION,
-              "feature_names": skill.features.names, "preprocessing": skill.preprocessing,
-              "provenance": skill.provenance}
-    _validate(path, arrays, header)
-    arrays["header"] = np.array(json.dumps(header, default=str))
+              "feature_names": list(skill.features.names),
+              "preprocessing": skill.preprocessing.to_header(), "provenance": skill.provenance.to_header()}
+    arrays["header"] = np.array(json.dumps(header, allow_nan=False))
     with atomic_path(path) as tmp:
         np.savez(tmp, **arrays)
-    return Path(path)
+    return path
 
 
 def load_skill(path):
     """Reads and validates a skill file; SkillFileError on any defect."""
     path = Path(path)
     arrays, header = read_npz_with_header(path, SkillFileError, "skill")
-    _validate(path, arrays, header)
+    _check_format(path, header)
+    _validate(path, arrays)
     hmm = GmmHmm(arrays["hmm_startprob"], arrays["hmm_transmat"], arrays["hmm_weights"],
                  arrays["hmm_means"], arrays["hmm_covariances"])
-    return Skill(
-        hmm=hmm,
-        features=ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"]),
-        pose_gmm=Gmm(arrays["gmm_weights"], arrays["gmm_means"], arrays["gmm_covariances"]),
-        time=arrays["time"], primitive_lengths=arrays["primitive_lengths"],
-        primitive_components=arrays["primitive_components"],
-        preprocessing=header["preprocessing"], X_FT=arrays["X_FT"], X_ST=arrays["X_ST"],
-        provenance=header.get("provenance", {}),
-        bic_n_components=arrays.get("bic_n_components"), bic_values=arrays.get("bic_values"))
+    features = ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"])
+    try:
+        for name in header:
+            if name not in _HEADER_FIELDS:
+                raise SkillHeaderError(name, "unexpected field")
+        for name in _HEADER_FIELDS:
+            if name not in header:
+                raise SkillHeaderError(name, "missing")
+        if header["feature_names"] != features.names:
+            raise SkillHeaderError("feature_names", f"expected {features.names} (of feature_indices), "
+                                                    f"got {header['feature_names']!r:.80}")
+        preprocessing = _part(header, "preprocessing", SkillPreprocessing.from_header)
+        provenance = _part(header, "provenance", SkillProvenance.from_header)
+        skill = Skill(
+            hmm=hmm, features=features,
+            pose_gmm=Gmm(arrays["gmm_weights"], arrays["gmm_means"], arrays["gmm_covariances"]),
+            time=arrays["time"], primitive_lengths=arrays["primitive_lengths"],
+            primitive_components=arrays["primitive_components"],
+            preprocessing=preprocessing, X_FT=arrays["X_FT"], X_ST=arrays["X_ST"], provenance=provenance,
+            bic_n_components=arrays.get("bic_n_components"), bic_values=arrays.get("bic_values"))
+        skill.check_header()
+    except SkillHeaderError as error:
+        raise SkillFileError(f"{path}: {error}") from None
+    return skill
 
 
-def _validate(path, arrays, header):
+def _part(header, name, from_header):
+    try:
+        return from_header(header[name])
+    except SkillHeaderError as error:
+        raise error.within(name) from None
+
+
+def _check_format(path, header):
+    """The header's format and version, first: a file of another version fails on that alone."""
+    for name in ("format", "format_version"):
+        if name not in header:
+            raise SkillFileError(f"{path}: field '{name}': missing")
+    if header["format"] != FORMAT:
+        raise SkillFileError(f"{path}: field 'format': expected '{FORMAT}', got {header['format']!r:.60}")
+    version = header["format_version"]
+    if version != FORMAT_VERSION:
+        raise SkillFileError(f"{path}: skill file format version {version!r:.20}, expected {FORMAT_VERSION}: "
+                             f"retrain with `drake-lfd train`")
+
+
+def _validate(where, arrays):
+    """The arrays' presence, shapes, values and consistency; SkillFileError on the first
+    defect, its message starting with `where` (the file)."""
     def fail(name, expected):
-        raise SkillFileError(f"{path}: field '{name}': expected {expected}")
-
-    if not isinstance(header, dict) or header.get("format") != FORMAT:
-        fail("header.format", f"'{FORMAT}'")
-    if header.get("format_version") != FORMAT_VERSION:
-        fail("header.format_version", f"{FORMAT_VERSION}, got {header.get('format_version')!r}")
-    if not isinstance(header.get("preprocessing"), dict):
-        fail("header.preprocessing", "a JSON object")
+        raise SkillFileError(f"{where}: field '{name}': expected {expected}")
 
     def get(name, ndim, kind="f"):
         if name not in arrays:
-            fail(name, "present")
+            raise SkillFileError(f"{where}: field '{name}': missing")
         a = arrays[name]
         if a.ndim != ndim or a.dtype.kind not in (kind + ("i" if kind == "f" else "")):
             fail(name, f"a {ndim}-D {'float' if kind == 'f' else 'integer'} array, got {a.dtype} {a.shape}")
@@ -157,8 +203,14 @@ def _validate(path, arrays, header):
     shape("primitive_components", components, (n_states,))
     if np.any(components < 1) or components.sum() != n_components:
         fail("primitive_components", f"positive counts summing to {n_components}")
-    shape("X_FT", get("X_FT", 2), (4, 4))
-    shape("X_ST", get("X_ST", 2), (4, 4))
+    for name in ("X_FT", "X_ST"):
+        X = get(name, 2)
+        shape(name, X, (4, 4))
+        R = X[:3, :3]
+        if not np.array_equal(X[3], [0.0, 0.0, 0.0, 1.0]) or \
+                np.max(np.abs(R.T @ R - np.eye(3))) > _ROTATION_TOLERANCE or \
+                abs(np.linalg.det(R) - 1.0) > _ROTATION_TOLERANCE:
+            fail(name, "a rigid transform: an orthonormal rotation (det +1) and last row 0 0 0 1")
     if ("bic_values" in arrays) != ("bic_n_components" in arrays):
         fail("bic_values", "present together with bic_n_components")
     if "bic_values" in arrays:

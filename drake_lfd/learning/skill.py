@@ -2,14 +2,25 @@
 
 A skill is data: the primitive switcher (GmmHmm over standardized force features), the
 merged pose GMM over [t, pose(6)] with its time axis, the preprocessing parameters copied
-from the dataset, and provenance.
+from the dataset (`SkillPreprocessing`), and where it came from (`SkillProvenance`).
+
+The two header values are frozen dataclasses that check themselves when made: every field
+present, of its one type, finite, of its shape and in its range (positive scales, a unit
+contact quaternion, a known orientation representation, a cutoff below the Nyquist rate).
+A defect raises `SkillHeaderError` naming the field; `Skill.check_header` adds the checks
+that need the arrays too. `from_header` / `to_header` convert from and to the plain values
+of the file's JSON header, field by field.
 """
 
+import dataclasses
 import datetime
+import json
+import math
+import numbers
 import platform
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
-from typing import Optional
+from typing import Literal, Optional, get_args
 
 import numpy as np
 
@@ -19,12 +30,346 @@ from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
 from drake_lfd.learning.hmm import GmmHmm
-from drake_lfd.learning.training import train_pose, train_switcher, training_mask
+from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, train_pose, train_switcher, training_mask
 
-_PREPROCESSING_FIELDS = ("position_scale", "orientation_scale", "wrench_scale", "force_scale", "torque_scale",
-                         "orientation_representation",
-                         "cutoff_hz", "order", "sample_rate_hz", "normal_force_index", "pitch_torque_index",
-                         "reference_index")
+# The pose's orientation coordinates: preprocess.config.ORIENTATION_REPRESENTATIONS.
+OrientationRepresentation = Literal["euler", "rotvec"]
+# How far |q| of the contact quaternion may be from 1 (JSON keeps floats exactly).
+UNIT_QUATERNION_TOLERANCE = 1e-6
+
+
+class SkillHeaderError(ValueError):
+    """A field of a skill's header is missing or wrong. `field`: its dotted name in the header
+    ("preprocessing.contact_pose_B"); `problem`: "missing", "expected ..., got ..."."""
+
+    def __init__(self, field, problem):
+        super().__init__(f"field '{field}': {problem}")
+        self.field, self.problem = field, problem
+
+    def within(self, prefix):
+        """The same error with its field named inside `prefix`."""
+        return SkillHeaderError(f"{prefix}.{self.field}" if self.field else prefix, self.problem)
+
+
+# Field checks: each returns the value in its one type or raises SkillHeaderError.
+
+def _number(name, value, positive=False, minimum=None):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise SkillHeaderError(name, f"expected a number, got {value!r:.60}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise SkillHeaderError(name, f"expected a finite number, got {value!r}")
+    if positive and not value > 0:
+        raise SkillHeaderError(name, f"expected a positive number, got {value!r}")
+    if minimum is not None and value < minimum:
+        raise SkillHeaderError(name, f"expected a number >= {minimum}, got {value!r}")
+    return value
+
+
+def _integer(name, value, low=None, high=None):
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise SkillHeaderError(name, f"expected an integer, got {value!r:.60}")
+    value = int(value)
+    if (low is not None and value < low) or (high is not None and value > high):
+        span = f"in {low}..{high}" if high is not None else f">= {low}"
+        raise SkillHeaderError(name, f"expected an integer {span}, got {value}")
+    return value
+
+
+def _boolean(name, value):
+    if not isinstance(value, bool):
+        raise SkillHeaderError(name, f"expected true or false, got {value!r:.60}")
+    return value
+
+
+def _choice(name, value, choices):
+    if not isinstance(value, str) or value not in choices:
+        raise SkillHeaderError(name, f"expected one of {', '.join(map(repr, choices))}, got {value!r:.60}")
+    return value
+
+
+def _text(name, value):
+    if not isinstance(value, str) or not value:
+        raise SkillHeaderError(name, f"expected a non-empty string, got {value!r:.60}")
+    return value
+
+
+def _vector(name, value, length=None, min_length=1):
+    """A read-only float (n,) array of finite values: n == length, or n >= min_length."""
+    try:
+        a = np.array(value)
+    except (TypeError, ValueError):  # ragged nesting
+        a = np.array(None)
+    if a.ndim != 1 or (a.dtype.kind not in "iuf" and a.size):
+        raise SkillHeaderError(name, f"expected a list of numbers, got {value!r:.60}")
+    if length is not None and a.shape != (length,):
+        raise SkillHeaderError(name, f"expected {length} numbers, got {len(a)}")
+    if len(a) < min_length:
+        raise SkillHeaderError(name, f"expected at least {min_length} numbers, got {len(a)}")
+    a = a.astype(float)
+    if not np.all(np.isfinite(a)):
+        raise SkillHeaderError(name, "expected finite numbers")
+    a.setflags(write=False)
+    return a
+
+
+def _names(name, value):
+    if not isinstance(value, (list, tuple)) or not value or \
+            not all(isinstance(v, str) and v for v in value):
+        raise SkillHeaderError(name, f"expected a non-empty list of names, got {value!r:.60}")
+    return tuple(value)
+
+
+def _json_object(name, value):
+    """A JSON-able dict (a copy through JSON, so it round-trips exactly)."""
+    if not isinstance(value, dict):
+        raise SkillHeaderError(name, f"expected a JSON object, got {value!r:.60}")
+    try:
+        return json.loads(json.dumps(value, default=str, allow_nan=False))
+    except (TypeError, ValueError) as error:
+        raise SkillHeaderError(name, f"expected JSON values ({error})") from None
+
+
+def _iso_date(name, value):
+    try:
+        stamp = datetime.datetime.fromisoformat(_text(name, value))
+    except ValueError:
+        stamp = None
+    if stamp is None or stamp.tzinfo is None:
+        raise SkillHeaderError(name, f"expected an ISO 8601 date with time zone, got {value!r:.60}")
+    return value
+
+
+def _same(a, b):
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.array_equal(a, b)
+    return a == b
+
+
+def _plain(value):
+    """A field's JSON value: lists for arrays and tuples, a dict for a TrainingConfig."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, tuple):
+        return list(value)
+    if isinstance(value, TrainingConfig):
+        return value.as_dict()
+    return value
+
+
+class _HeaderValue:
+    """Shared by the header dataclasses: on construction `_checked()` ({field: value in its
+    type}, or SkillHeaderError) replaces every field; arrays compare by value; from/to the
+    header's JSON values by field name."""
+
+    def __post_init__(self):
+        for name, value in self._checked().items():
+            object.__setattr__(self, name, value)
+
+    def validate(self):
+        """Runs the checks again (a value changed behind the frozen dataclass's back fails)."""
+        self._checked()
+
+    def __eq__(self, other):
+        if type(other) is not type(self):
+            return NotImplemented
+        return all(_same(getattr(self, f.name), getattr(other, f.name)) for f in dataclasses.fields(self))
+
+    __hash__ = None  # holds arrays
+
+    def to_header(self):
+        """{field: JSON value} of every field."""
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    @classmethod
+    def _header_fields(cls, values):
+        """{field: value} of a header object: every field by name, nothing else."""
+        return _read_fields(values, [f.name for f in dataclasses.fields(cls)])
+
+
+def _read_fields(values, names):
+    if not isinstance(values, dict):
+        raise SkillHeaderError("", f"expected a JSON object, got {values!r:.60}")
+    for name in names:
+        if name not in values:
+            raise SkillHeaderError(name, "missing")
+    for name in values:
+        if name not in names:
+            raise SkillHeaderError(name, "unexpected field")
+    return {name: values[name] for name in names}
+
+
+@dataclass(frozen=True, eq=False)
+class SkillPreprocessing(_HeaderValue):
+    """How the demos were conditioned, to condition the live signals the same way.
+
+    position_scale (m), orientation_scale (rad): pose = normalized * [position]*3 +
+    [orientation]*3; force_scale (N), torque_scale (N*m): wrench = normalized * [force]*3 +
+    [torque]*3 (equal unless the dataset separated them); orientation_representation: the
+    pose's orientation coordinates; cutoff_hz, order: the Butterworth low-pass of the wrench,
+    run at sample_rate_hz (Hz) the wrench stream's rate; normal_force_index,
+    pitch_torque_index: components of [Fx Fy Fz Tx Ty Tz] in T; reference_index: the demo
+    whose time base the skill uses (into provenance.demo_names); contact_pose_B (7,):
+    [p_BT (3) m, quat_BT (4) unit, wxyz] the demos' mean contact pose; demo_stack_pose (4,):
+    [x, y, z (m), yaw (deg)] of the stack frame K in B while recording; normal_force_profile
+    (S,): the demonstrated normal force, N, on the skill's time axis.
+    """
+
+    position_scale: float
+    orientation_scale: float
+    force_scale: float
+    torque_scale: float
+    orientation_representation: OrientationRepresentation
+    cutoff_hz: float
+    order: int
+    sample_rate_hz: float
+    normal_force_index: int
+    pitch_torque_index: int
+    reference_index: int
+    contact_pose_B: np.ndarray
+    demo_stack_pose: np.ndarray
+    normal_force_profile: np.ndarray
+
+    @property
+    def pose_scale_vector(self):
+        """(6,) [position]*3 + [orientation]*3."""
+        return np.repeat([self.position_scale, self.orientation_scale], 3)
+
+    @property
+    def wrench_scale_vector(self):
+        """(6,) [force]*3 + [torque]*3."""
+        return np.repeat([self.force_scale, self.torque_scale], 3)
+
+    @classmethod
+    def from_header(cls, values):
+        """From the header's JSON object; SkillHeaderError names the field."""
+        return cls(**cls._header_fields(values))
+
+    def _checked(self):
+        v = {name: _number(name, getattr(self, name), positive=True)
+             for name in ("position_scale", "orientation_scale", "force_scale", "torque_scale",
+                          "cutoff_hz", "sample_rate_hz")}
+        v["orientation_representation"] = _choice("orientation_representation", self.orientation_representation,
+                                                  get_args(OrientationRepresentation))
+        if not v["cutoff_hz"] < 0.5 * v["sample_rate_hz"]:
+            raise SkillHeaderError("cutoff_hz", f"expected a frequency below the Nyquist rate "
+                                                f"{0.5 * v['sample_rate_hz']:g} Hz of sample_rate_hz, "
+                                                f"got {v['cutoff_hz']:g}")
+        v["order"] = _integer("order", self.order, low=1)
+        for name in ("normal_force_index", "pitch_torque_index"):
+            v[name] = _integer(name, getattr(self, name), low=0, high=5)
+        v["reference_index"] = _integer("reference_index", self.reference_index, low=0)
+        v["contact_pose_B"] = _vector("contact_pose_B", self.contact_pose_B, length=7)
+        norm = float(np.linalg.norm(v["contact_pose_B"][3:]))
+        if abs(norm - 1.0) > UNIT_QUATERNION_TOLERANCE:
+            raise SkillHeaderError("contact_pose_B", f"expected a unit quaternion in elements 3..6, "
+                                                     f"got norm {norm:.9g}")
+        v["demo_stack_pose"] = _vector("demo_stack_pose", self.demo_stack_pose, length=4)
+        v["normal_force_profile"] = _vector("normal_force_profile", self.normal_force_profile)
+        return v
+
+
+def _integer_in(name, value, choices):
+    value = _integer(name, value)
+    if value not in choices:
+        raise SkillHeaderError(name, f"expected one of {', '.join(map(str, choices))}, got {value}")
+    return value
+
+
+def _components(name, value):
+    if isinstance(value, str) and value == "auto":
+        return value
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
+        raise SkillHeaderError(name, f"expected 'auto' or an integer >= 1, got {value!r:.60}")
+    return int(value)
+
+
+def _candidates(name, value):
+    if not isinstance(value, (list, tuple)) or not value:
+        raise SkillHeaderError(name, f"expected a non-empty list of component counts, got {value!r:.60}")
+    return tuple(_integer(name, v, low=1) for v in value)
+
+
+# TrainingConfig in the header: one check per field (a test asserts every field has one).
+_CONFIG_CHECKS = {
+    "n_features": lambda n, v: _integer_in(n, v, (2, 3, 6)),
+    "n_mixtures": lambda n, v: _integer(n, v, low=1),
+    "components": _components,
+    "candidates": _candidates,
+    "hmm_variant": lambda n, v: _choice(n, v, HMM_VARIANTS),
+    "drop_outliers": _boolean,
+    "gmm_reg_covar": lambda n, v: _number(n, v, minimum=0.0),
+    "gmm_tol": lambda n, v: _number(n, v, positive=True),
+    "gmm_max_iter": lambda n, v: _integer(n, v, low=1),
+    "gmm_n_init": lambda n, v: _integer(n, v, low=1),
+    "hmm_reg_covar": lambda n, v: _number(n, v, minimum=0.0),
+    "hmm_tol": lambda n, v: _number(n, v, positive=True),
+    "hmm_max_iter": lambda n, v: _integer(n, v, low=1),
+    "seed": lambda n, v: _integer(n, v, low=0),
+}
+
+
+def _training_config(name, value):
+    """A checked TrainingConfig, from one or from its header object (every field by name)."""
+    names = [f.name for f in dataclasses.fields(TrainingConfig)]
+    try:
+        values = vars(value) if isinstance(value, TrainingConfig) else _read_fields(value, names)
+        return TrainingConfig(**{n: _CONFIG_CHECKS[n](n, values[n]) for n in names})
+    except SkillHeaderError as error:
+        raise error.within(name) from None
+
+
+@dataclass(frozen=True, eq=False)
+class SkillProvenance(_HeaderValue):
+    """Where a skill came from (recorded; only `config` is read back, by `drake-lfd evaluate`).
+
+    train_demos: the demos it was trained on, a subset of demo_names (all of the dataset's
+    demos, in order); config: the TrainingConfig; dataset_header: the dataset's own JSON
+    header (its preprocess config and sources); hmm_log_likelihood_trace (n,): Baum-Welch's
+    log-likelihood per iteration (empty when not fitted by EM); drake_lfd_version,
+    numpy_version, python_version; date: ISO 8601 with time zone.
+    """
+
+    train_demos: tuple
+    demo_names: tuple
+    config: TrainingConfig
+    dataset_header: dict
+    hmm_log_likelihood_trace: np.ndarray
+    drake_lfd_version: str
+    numpy_version: str
+    python_version: str
+    date: str
+
+    @classmethod
+    def from_header(cls, values):
+        """From the header's JSON object; SkillHeaderError names the field."""
+        return cls(**cls._header_fields(values))
+
+    @classmethod
+    def of_training(cls, train_demos, demo_names, config, dataset_header, hmm_log_likelihood_trace):
+        """This run's provenance: the versions installed and the date now (UTC)."""
+        return cls(train_demos=tuple(train_demos), demo_names=tuple(demo_names), config=config,
+                   dataset_header=dataset_header, hmm_log_likelihood_trace=hmm_log_likelihood_trace,
+                   drake_lfd_version=drake_lfd.__version__, numpy_version=np.__version__,
+                   python_version=platform.python_version(),
+                   date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"))
+
+    def _checked(self):
+        v = {"demo_names": _names("demo_names", self.demo_names),
+             "train_demos": _names("train_demos", self.train_demos)}
+        if len(set(v["demo_names"])) != len(v["demo_names"]):
+            raise SkillHeaderError("demo_names", "expected distinct names")
+        unknown = [n for n in v["train_demos"] if n not in v["demo_names"]]
+        if unknown:
+            raise SkillHeaderError("train_demos", f"expected names from demo_names, got {unknown[0]!r}")
+        v["config"] = _training_config("config", self.config)
+        v["dataset_header"] = _json_object("dataset_header", self.dataset_header)
+        v["hmm_log_likelihood_trace"] = _vector("hmm_log_likelihood_trace", self.hmm_log_likelihood_trace,
+                                                min_length=0)
+        for name in ("drake_lfd_version", "numpy_version", "python_version"):
+            v[name] = _text(name, getattr(self, name))
+        v["date"] = _iso_date("date", self.date)
+        return v
 
 
 @dataclass
@@ -32,9 +377,10 @@ class Skill:
     """hmm: the switcher; features: its inputs; pose_gmm: merged GMM over [t, pose(6)];
     time (S,) the reference time axis; primitive_lengths (K,) samples of each primitive on it;
     primitive_components (K,) how many of pose_gmm's components came from each primitive;
-    preprocessing: scales, orientation representation, filter settings, component indices;
-    X_FT, X_ST (4, 4): scoop tool frame in flange and sensor frames; provenance: demos,
-    configs, versions, date; bic_n_components (n,) and bic_values (K, n) when K was chosen by BIC."""
+    preprocessing: scales, orientation representation, filter settings, component indices,
+    contact pose and force profile; X_FT, X_ST (4, 4): scoop tool frame in flange and sensor
+    frames; provenance: demos, config, versions, date; bic_n_components (n,) and bic_values
+    (K, n) when K was chosen by BIC."""
 
     hmm: GmmHmm
     features: ForceFeatures
@@ -42,10 +388,10 @@ class Skill:
     time: np.ndarray
     primitive_lengths: np.ndarray
     primitive_components: np.ndarray
-    preprocessing: dict
+    preprocessing: SkillPreprocessing
     X_FT: np.ndarray
     X_ST: np.ndarray
-    provenance: dict = field(default_factory=dict)
+    provenance: SkillProvenance
     bic_n_components: Optional[np.ndarray] = None
     bic_values: Optional[np.ndarray] = None
 
@@ -76,6 +422,28 @@ class Skill:
         last = offset + (self.primitive_lengths[primitive] - 1) * self.sample_period
         return float(min(max(offset + elapsed, offset), last))
 
+    def check_header(self):
+        """SkillHeaderError (field dotted from the header: 'preprocessing.cutoff_hz') unless
+        preprocessing and provenance are valid header values that agree with the arrays."""
+        for name, kind in (("preprocessing", SkillPreprocessing), ("provenance", SkillProvenance)):
+            value = getattr(self, name)
+            if not isinstance(value, kind):
+                raise SkillHeaderError(name, f"expected a {kind.__name__}, got {type(value).__name__}")
+            try:
+                value.validate()
+            except SkillHeaderError as error:
+                raise error.within(name) from None
+        samples = len(np.asarray(self.time))
+        profile = self.preprocessing.normal_force_profile
+        if profile.shape != (samples,):
+            raise SkillHeaderError("preprocessing.normal_force_profile",
+                                   f"expected one force per sample of 'time' ({samples}), got {len(profile)}")
+        demos = len(self.provenance.demo_names)
+        if self.preprocessing.reference_index >= demos:
+            raise SkillHeaderError("preprocessing.reference_index",
+                                   f"expected an index into provenance.demo_names ({demos} demos), "
+                                   f"got {self.preprocessing.reference_index}")
+
 
 # Where the stack stood while the demos were recorded ([x, y, z] of its frame K in B, and its
 # yaw in degrees): the default scenario's, where the shipped demos were made.
@@ -83,29 +451,32 @@ DEFAULT_DEMO_STACK = (0.5, 0.0, 0.40, 0.0)
 
 
 def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
-    """Trains on the dataset's training demos and returns a Skill (not yet saved)."""
+    """Trains on the dataset's training demos and returns a Skill (not yet saved).
+
+    dataset: an AlignedDataset (or anything with its fields; `header` optional). A dataset
+    value the skill cannot hold (a NaN scale, a cutoff above the Nyquist rate) raises
+    SkillHeaderError, a ValueError naming the field."""
     mask = training_mask(dataset, config)
     hmm, features = train_switcher(dataset, mask, config)
     pose = train_pose(dataset, mask, config, progress=progress)
     curves = pose.bic_curves
-    preprocessing = {name: _plain(getattr(dataset, name)) for name in _PREPROCESSING_FIELDS
-                     if hasattr(dataset, name)}
-    preprocessing["contact_pose_B"] = mean_contact_pose(dataset.contact_pose[mask]).tolist()
-    preprocessing["demo_stack_pose"] = [float(v) for v in demo_stack]
-    preprocessing["normal_force_profile"] = normal_force_profile(
-        dataset.wrench[mask], getattr(dataset, "force_scale", dataset.wrench_scale),
-        int(dataset.normal_force_index)).tolist()
+    preprocessing = SkillPreprocessing(
+        position_scale=_scalar(dataset.position_scale), orientation_scale=_scalar(dataset.orientation_scale),
+        force_scale=_scalar(dataset.force_scale), torque_scale=_scalar(dataset.torque_scale),
+        orientation_representation=str(dataset.orientation_representation),
+        cutoff_hz=_scalar(dataset.cutoff_hz), order=_scalar(dataset.order),
+        sample_rate_hz=_scalar(dataset.sample_rate_hz), normal_force_index=_scalar(dataset.normal_force_index),
+        pitch_torque_index=_scalar(dataset.pitch_torque_index), reference_index=_scalar(dataset.reference_index),
+        contact_pose_B=mean_contact_pose(dataset.contact_pose[mask]),
+        demo_stack_pose=np.asarray(demo_stack, dtype=float),
+        normal_force_profile=normal_force_profile(dataset.wrench[mask], float(dataset.force_scale),
+                                                  int(dataset.normal_force_index)))
     names = [str(n) for n in np.asarray(dataset.demo_names)]
-    provenance = {
-        "train_demos": [n for n, used in zip(names, mask) if used],
-        "demo_names": names, "config": config.as_dict(),
-        "dataset_header": getattr(dataset, "header", {}),
-        "hmm_log_likelihood_trace": hmm.fit_report.log_likelihood_trace if hmm.fit_report else [],
-        "drake_lfd_version": drake_lfd.__version__, "numpy_version": np.__version__,
-        "python_version": platform.python_version(),
-        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-    }
-    return Skill(
+    provenance = SkillProvenance.of_training(
+        train_demos=[n for n, used in zip(names, mask) if used], demo_names=names, config=config,
+        dataset_header=getattr(dataset, "header", {}),
+        hmm_log_likelihood_trace=hmm.fit_report.log_likelihood_trace if hmm.fit_report else [])
+    skill = Skill(
         hmm=hmm, features=features, pose_gmm=pose.merged, time=np.asarray(dataset.time, dtype=float),
         primitive_lengths=np.asarray(dataset.primitive_lengths, dtype=int),
         primitive_components=np.array([g.n_components for g in pose.primitive_gmms]),
@@ -113,8 +484,10 @@ def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
         X_ST=np.asarray(dataset.X_ST, dtype=float), provenance=provenance,
         bic_n_components=None if curves[0] is None else curves[0].n_components,
         bic_values=None if curves[0] is None else np.stack([c.bic for c in curves]))
+    skill.check_header()
+    return skill
 
 
-def _plain(value):
-    value = np.asarray(value)
-    return value.item() if value.ndim == 0 else value.tolist()
+def _scalar(value):
+    """A dataset's 0-d value (a numpy scalar or 0-d array after loading) as a Python one."""
+    return np.asarray(value).item()

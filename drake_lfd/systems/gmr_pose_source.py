@@ -80,17 +80,17 @@ class GmrPoseSource(LeafSystem):
         self._phase_span = [(float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
                             for k in range(len(self._durations))]
         pre = skill.preprocessing
-        self._scales = np.repeat([float(pre["position_scale"]), float(pre["orientation_scale"])], 3)
-        self._representation = pre["orientation_representation"]
+        self._scales = np.repeat([pre.position_scale, pre.orientation_scale], 3)
+        self._representation = pre.orientation_representation
         self._retreat_W = np.asarray(retreat_W, dtype=float)
         self._anchor_key, self._R_WTc = None, None
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
         self._wrench_T = self.DeclareVectorInputPort("wrench_T", 6)
-        profile = pre.get("normal_force_profile")
+        profile = pre.normal_force_profile
         self._force_profile = None if profile is None else np.asarray(profile, dtype=float)
-        self._normal = int(pre.get("normal_force_index", 2))
+        self._normal = pre.normal_force_index
         if self._force_profile is None:
             self._contact_force = 0.0
         else:

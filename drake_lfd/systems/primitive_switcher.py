@@ -47,7 +47,7 @@ class PrimitiveSwitcher(LeafSystem):
         self.prefiltered = bool(prefiltered)
         self._hmm = skill.hmm
         self.period = float(skill.sample_period if period is None else period)
-        rate = float(skill.preprocessing["sample_rate_hz"] if filter_rate_hz is None else filter_rate_hz)
+        rate = float(skill.preprocessing.sample_rate_hz if filter_rate_hz is None else filter_rate_hz)
         ticks = round(self.period * rate)
         # Recorded stamps (epoch seconds) carry ~0.2 us of jitter: 1 % of a tick is "whole".
         if ticks < 1 or abs(ticks - self.period * rate) > 0.01:

@@ -15,8 +15,8 @@ def make_wrench_filter(skill, rate_hz=None):
     Input port (6): the sensor wrench. Output port (6): the filtered wrench.
     """
     pre = skill.preprocessing
-    rate = float(pre["sample_rate_hz"] if rate_hz is None else rate_hz)
-    cutoff, order = float(pre["cutoff_hz"]), int(pre["order"])
+    rate = float(pre.sample_rate_hz if rate_hz is None else rate_hz)
+    cutoff, order = pre.cutoff_hz, pre.order
     if not 0.0 < cutoff < 0.5 * rate:
         raise ConfigError(f"skill preprocessing: field 'cutoff_hz' = {cutoff}: expected a frequency below "
                           f"the filter's Nyquist rate {0.5 * rate:.1f} Hz")

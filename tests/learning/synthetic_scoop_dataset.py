@@ -19,6 +19,8 @@ class SyntheticDataset:
     position_scale: float
     orientation_scale: float
     wrench_scale: float
+    force_scale: float
+    torque_scale: float
     contact_pose: np.ndarray
     reference_index: int
     primitive_lengths: np.ndarray
@@ -76,11 +78,11 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
     return SyntheticDataset(
         time=time, pose=pose, wrench=wrench, labels=labels, split=split,
         outlier_score=np.zeros(n_demos), outlier=np.zeros(n_demos, dtype=bool),
-        position_scale=0.25, orientation_scale=0.8, wrench_scale=20.0,
+        position_scale=0.25, orientation_scale=0.8, wrench_scale=20.0, force_scale=20.0, torque_scale=20.0,
         contact_pose=np.tile([1.0, 0, 0, 0, 0.5, 0.0, 0.4], (n_demos, 1)),
         reference_index=0, primitive_lengths=np.array(lengths),
         orientation_representation="euler", demo_names=[f"synthetic_{n:02d}" for n in range(n_demos)],
-        cutoff_hz=50.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
+        cutoff_hz=10.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
         X_FT=np.eye(4), X_ST=np.eye(4))
 
 
@@ -92,6 +94,5 @@ def save_as_dataset_file(dataset, path):
     n = len(dataset.pose)
     values = {name: getattr(dataset, name) for name in SyntheticDataset.__dataclass_fields__}
     values["demo_names"] = np.array(dataset.demo_names)
-    values.update(force_scale=dataset.wrench_scale, torque_scale=dataset.wrench_scale,
-                  event_times=np.zeros((n, 2)), true_event_times=np.full((n, 2), np.nan))
+    values.update(event_times=np.zeros((n, 2)), true_event_times=np.full((n, 2), np.nan))
     return save_dataset(AlignedDataset(**values), path)

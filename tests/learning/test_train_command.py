@@ -22,7 +22,7 @@ def test_train_writes_a_loadable_skill(dataset_path, tmp_path, capsys):
     assert skill.hmm.n_mixtures == 1
     assert set(skill.primitive_components) <= {3, 4}
     np.testing.assert_array_equal(skill.bic_n_components, [3, 4])
-    assert skill.provenance["train_demos"] == [f"synthetic_{n:02d}" for n in range(6)]
+    assert skill.provenance.train_demos == tuple(f"synthetic_{n:02d}" for n in range(6))
     assert "wrote" in capsys.readouterr().out
 
 

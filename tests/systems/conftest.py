@@ -25,12 +25,12 @@ def synthetic_dataset():
 @pytest.fixture(scope="session")
 def skill(synthetic_dataset):
     """A small skill trained on the synthetic demos (50 Hz), with the rig's lever arm X_ST and a
-    200 Hz, 5 Hz-cutoff wrench filter (the synthetic 50 Hz cutoff is above any Nyquist rate)."""
+    200 Hz, 5 Hz-cutoff wrench filter (the rate and cutoff these tests' sensor streams assume)."""
     from drake_lfd.learning.skill import build_skill
     from drake_lfd.learning.training import TrainingConfig
 
     skill = build_skill(synthetic_dataset, TrainingConfig(components=3))
-    preprocessing = dict(skill.preprocessing, cutoff_hz=5.0, sample_rate_hz=200.0)
+    preprocessing = dataclasses.replace(skill.preprocessing, cutoff_hz=5.0, sample_rate_hz=200.0)
     return dataclasses.replace(skill, preprocessing=preprocessing, X_ST=np.array(rig.X_ST))
 
 

@@ -12,6 +12,7 @@ from scipy import signal
 
 from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError
+from drake_lfd.learning.skill import SkillHeaderError
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.sequencer import SupervisorMode
 
@@ -117,11 +118,11 @@ def test_bad_rates_raise_config_error(skill):
 
 
 def test_separate_force_and_torque_scales_are_used(skill):
-    separate = dataclasses.replace(skill, preprocessing=dict(skill.preprocessing, force_scale=20.0, torque_scale=4.0))
+    preprocessing = dataclasses.replace(skill.preprocessing, force_scale=20.0, torque_scale=4.0)
+    separate = dataclasses.replace(skill, preprocessing=preprocessing)
     np.testing.assert_allclose(PrimitiveSwitcher(separate)._core.scales, [20, 20, 20, 4, 4, 4])
-    broken = dataclasses.replace(skill, preprocessing=dict(skill.preprocessing, wrench_scale=0.0))
-    with pytest.raises(ConfigError, match="wrench_scale"):
-        PrimitiveSwitcher(broken)
+    with pytest.raises(SkillHeaderError, match="field 'torque_scale': expected a positive number"):
+        dataclasses.replace(skill.preprocessing, torque_scale=0.0)
 
 
 def test_nothing_is_read_while_the_sensor_settles(skill, forced_step):

@@ -21,7 +21,7 @@ def test_the_drake_filter_is_scipys_sosfilt(skill):
         system.get_input_port().FixValue(context, uk)
         y.append(system.get_output_port().Eval(context).copy())
         context.SetDiscreteState(system.EvalUniquePeriodicDiscreteUpdate(context).value())
-    sos = signal.butter(int(skill.preprocessing["order"]), float(skill.preprocessing["cutoff_hz"]), fs=rate,
+    sos = signal.butter(skill.preprocessing.order, skill.preprocessing.cutoff_hz, fs=rate,
                         output="sos")
     np.testing.assert_allclose(y, signal.sosfilt(sos, u, axis=0), atol=1e-9)
 
