@@ -144,6 +144,6 @@ def test_smoothed_trajectory_stays_close_to_the_gmr(skill):
     smooth = GmrPoseSource(skill, X_WTc_NOMINAL)
     exact = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None)
     for t in np.linspace(skill.time[0], skill.time[-1], 25):
-        a = smooth._trajectory(t)[0] * SCALES
-        b = np.atleast_2d(exact._trajectory(t)[0])[0] * SCALES
+        a = smooth.tables.trajectory(t)[0] * SCALES
+        b = np.atleast_2d(exact.tables.trajectory(t)[0])[0] * SCALES
         np.testing.assert_allclose(a[:3], b[:3], atol=0.01)       # within 1 cm of the GMR mean

@@ -1,0 +1,334 @@
+"""The pose command: where the scoop should be, from the skill's trajectory, the primitive
+sequencer, the measured contact and the sensed normal force. Pure numpy (scipy for one rotation
+vector), no Drake; `systems.gmr_pose_source.GmrPoseSource` is its LeafSystem.
+
+The skill's poses are relative to the contact tool frame Tc: position offsets along W's axes
+(W = the base frame B the demos were recorded in), orientation R_TcT. The anchor X_WTc is
+the nominal contact pose until contact, then the measured tool pose at contact.
+
+Every `period` seconds, `pose_command_step`:
+1. Sensed contact (primitive >= 2) counts only while the blade feels at least
+   `contact_force_fraction` of the demonstrated sliding normal force (the median of the
+   skill's profile); STOP is final, whatever the mode says afterwards.
+2. The sequencer steps (execution.sequencer.sequence_step).
+3. Anchor: a retry (back to primitive 1 from a later one) aims at the nominal contact again
+   and starts a new attempt; the step that enters primitive 2 anchors at the measured tool
+   pose, once per attempt.
+4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
+   each retry, the offset between the measured pose and the skill's there is kept; it fades
+   out (minimum jerk) by the approach's learned end, or within `retry_blend_s` for a retry.
+5. Press: while sliding, an offset along -z_T integrates the normal-force error against the
+   demonstrated profile (execution.sequencer.press_step); held on HOLD and STOP.
+
+Between the steps, `desired_pose` at time t: the sequencer's phase advanced by
+min(max(t - updated_at, 0), period) + lookahead_s (frozen on HOLD, STOP), and
+
+    R = Rot(w rotvec) R_skill                       w: the start blend's weight, 1 -> 0
+    p = p_skill + w dp - press z_T + (hop - descent) z_W [+ first-attempt offset] [+ retreat]
+    hop = 4 w (1 - w) retry_hop (a retry's blend only), descent = guard_descent (approach
+    run out without contact); the first-attempt offset (an injected miss) until the first
+    anchoring; the retreat once stopped.
+
+Poses are `Pose(p (3,), R (3, 3))` in W. The anchor is kept as [p_WTc (3), quat_WTc (4) wxyz];
+`quaternion_from_rotation` and `rotation_from_quaternion` do Drake's RotationMatrix
+conversions operation for operation (same bits as pydrake's ToQuaternion and
+RotationMatrix(Quaternion)).
+"""
+
+import math
+from typing import Callable, NamedTuple, Optional
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, guard_descent,
+                                           press_step, sequence_step, start_blend_weight)
+from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
+from drake_lfd.preprocess.orientation import rotation_matrix
+
+
+def _frozen(values):
+    array = np.array(values, dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+_ZERO3 = _frozen([0.0, 0.0, 0.0])
+_IDENTITY_QUATERNION = _frozen([1.0, 0.0, 0.0, 0.0])
+
+
+class Pose(NamedTuple):
+    """A pose in W: p (3,) m, R (3, 3) rotation matrix."""
+    p: np.ndarray
+    R: np.ndarray
+
+
+class PoseCommandRules(NamedTuple):
+    """The rules of one run: the sequencer's, the step period (s), the lookahead (s) the output
+    leads the context's time by, the retreat on STOP (3,) m in W, and the first attempt's
+    offset (3,) m in W (an injected miss)."""
+    sequencer: SequencerRules
+    period: float
+    lookahead_s: float = 0.0
+    retreat_W: np.ndarray = _frozen([0.0, 0.0, 0.05])
+    first_attempt_offset_W: np.ndarray = _ZERO3
+
+
+class PoseCommandTables(NamedTuple):
+    """What the rules read from the skill (`pose_command_tables` makes them).
+
+    mean(t) -> (6,), trajectory(t) -> ((6,), (6, 6)): the normalized pose's mean and
+    covariance at merged time t; scales (6,): de-normalization [position]*3 (m) +
+    [orientation]*3 (rad); representation: the orientation coordinates'; durations (K,) s:
+    each primitive's learned duration; phase_span: K (first, last) merged times of each
+    primitive's reference samples (floats); merged_time(k, elapsed) -> t: Skill.merged_time
+    (k 0-based); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
+    force; normal_index: the wrench component of the normal force; contact_force (N): the
+    least that counts as contact; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
+    nominal contact pose.
+    """
+    mean: Callable
+    trajectory: Callable
+    scales: np.ndarray
+    representation: str
+    durations: np.ndarray
+    phase_span: tuple
+    merged_time: Callable
+    time: np.ndarray
+    force_profile: Optional[np.ndarray]
+    normal_index: int
+    contact_force: float
+    p_WTc_nominal: np.ndarray
+    quat_WTc_nominal: np.ndarray
+
+
+class StartBlend(NamedTuple):
+    """The offset the approach starts from: started (set at all), elapsed_at_start (s, the
+    approach's elapsed time at the (re)start), dp_W (3,) m the measured position minus the
+    skill's, rotvec_W (3,) rad the rotation vector of R_measured R_skill^T, span (s; 0 = until
+    the approach's learned end, > 0 a retry's, which also hops)."""
+    started: bool = False
+    elapsed_at_start: float = 0.0
+    dp_W: np.ndarray = _ZERO3
+    rotvec_W: np.ndarray = _ZERO3
+    span: float = 0.0
+
+
+STATE_SIZE = 26
+
+
+class PoseCommandState(NamedTuple):
+    """sequence: the sequencer's; anchored: at a measured contact, in this attempt; stopped:
+    STOP came (final); updated_at (s): the last step's time; attempt: 0 = the first; blend:
+    the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor.
+
+    As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
+    started, elapsed_at_start, dp_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4)].
+    """
+    sequence: SequencerState = SequencerState()
+    anchored: bool = False
+    stopped: bool = False
+    updated_at: float = 0.0
+    attempt: int = 0
+    blend: StartBlend = StartBlend()
+    press: float = 0.0
+    p_WTc: np.ndarray = _ZERO3
+    quat_WTc: np.ndarray = _IDENTITY_QUATERNION
+
+    def as_vector(self):
+        b = self.blend
+        return np.concatenate([self.sequence.as_vector(),
+                               [float(self.anchored), float(self.stopped), self.updated_at, float(self.attempt),
+                                float(b.started), b.elapsed_at_start], b.dp_W, b.rotvec_W, [b.span, self.press],
+                               self.p_WTc, self.quat_WTc])
+
+    @classmethod
+    def from_vector(cls, v):
+        v = np.array(v, dtype=float)  # a copy: the arrays below are views of it
+        return cls(SequencerState.from_vector(v[0:5]), bool(v[5]), bool(v[6]), float(v[7]), int(round(v[8])),
+                   StartBlend(bool(v[9]), float(v[10]), v[11:14], v[14:17], float(v[17])), float(v[18]),
+                   v[19:22], v[22:26])
+
+
+class PoseCommandInputs(NamedTuple):
+    """One step's inputs: time (s); sensed: the switcher's primitive 1, 2, 3; mode:
+    SupervisorMode; wrench_T (6,) the filtered tool wrench, N and N*m (None: not sensed, the
+    pose alone); X_WT_measured: the measured tool Pose (None: keep the nominal anchor)."""
+    time: float
+    sensed: int
+    mode: int = SupervisorMode.RUN
+    wrench_T: Optional[np.ndarray] = None
+    X_WT_measured: Optional[Pose] = None
+
+
+def quaternion_from_rotation(R):
+    """(4,) unit quaternion wxyz, w >= 0, of the rotation matrix R (3, 3): Drake's
+    RotationMatrix::ToQuaternion (Shepperd's method), in the same floating-point order."""
+    m = [[float(R[i][j]) for j in range(3)] for i in range(3)]
+    trace = m[0][0] + (m[1][1] + m[2][2])
+    if trace >= m[0][0] and trace >= m[1][1] and trace >= m[2][2]:
+        w, x, y, z = 1.0 + trace, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]
+    elif m[0][0] >= m[1][1] and m[0][0] >= m[2][2]:
+        w, x, y, z = m[2][1] - m[1][2], 1.0 - (trace - 2 * m[0][0]), m[0][1] + m[1][0], m[0][2] + m[2][0]
+    elif m[1][1] >= m[2][2]:
+        w, x, y, z = m[0][2] - m[2][0], m[0][1] + m[1][0], 1.0 - (trace - 2 * m[1][1]), m[1][2] + m[2][1]
+    else:
+        w, x, y, z = m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], 1.0 - (trace - 2 * m[2][2])
+    scale = (-1.0 if w < 0 else 1.0) / math.sqrt((x * x + z * z) + (y * y + w * w))
+    return np.array([w * scale, x * scale, y * scale, z * scale])
+
+
+def rotation_from_quaternion(q):
+    """(3, 3) rotation matrix of the quaternion q (4,) wxyz (normalized on the way): Drake's
+    RotationMatrix(Quaternion), in the same floating-point order."""
+    w, x, y, z = (float(c) for c in q)
+    s = 2.0 / ((x * x + z * z) + (y * y + w * w))
+    sx, sy, sz = s * x, s * y, s * z
+    swx, swy, swz = sx * w, sy * w, sz * w
+    sxx, sxy, sxz = sx * x, sy * x, sz * x
+    syy, syz, szz = sy * y, sz * y, sz * z
+    return np.array([[1.0 - syy - szz, sxy - swz, sxz + swy],
+                     [sxy + swz, 1.0 - sxx - szz, syz - swx],
+                     [sxz - swy, syz + swx, 1.0 - sxx - syy]])
+
+
+def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
+                        contact_force_fraction, cutoff_hz=DEFAULT_CUTOFF_HZ):
+    """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
+
+    scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
+    preprocessing. cutoff_hz: the pose trajectory's low-pass (learning/trajectory.py; the slide
+    through the lift only advances, so the lift never pulls the blade back out); None = the
+    exact GMR at every query. contact_force = contact_force_fraction x the profile's median
+    while sliding (0 without a profile)."""
+    if cutoff_hz is None:
+        trajectory, mean = skill.pose_regressor.predict, skill.pose_regressor.predict_mean
+    else:
+        slide = (skill.primitive_offsets[1], skill.primitive_offsets[2], skill.time[-1])
+        trajectory = smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1], cutoff_hz,
+                                         monotone_segments=[slide])
+        mean = trajectory.mean
+    durations = np.asarray(skill.primitive_durations, dtype=float)
+    # Skill.merged_time's clamp per primitive, as plain floats (the pose runs every IK step).
+    phase_span = tuple((float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
+                       for k in range(len(durations)))
+    profile = None if force_profile is None else np.asarray(force_profile, dtype=float)
+    if profile is None:
+        contact_force = 0.0
+    else:
+        sliding = (skill.time >= skill.primitive_offsets[1]) & (skill.time < skill.primitive_offsets[2])
+        contact_force = contact_force_fraction * float(np.median(profile[sliding]))
+    return PoseCommandTables(mean, trajectory, np.asarray(scales, dtype=float), representation, durations,
+                             phase_span, skill.merged_time, skill.time, profile, int(normal_index), contact_force,
+                             np.array(X_WTc_nominal.p, dtype=float), quaternion_from_rotation(X_WTc_nominal.R))
+
+
+def initial_state(tables):
+    """The state before the first step: the approach's start, anchored at the nominal contact."""
+    return PoseCommandState(p_WTc=tables.p_WTc_nominal, quat_WTc=tables.quat_WTc_nominal)
+
+
+def skill_pose(tables, sequence, p_WTc, quat_WTc):
+    """The skill's Pose at the sequencer's phase (clamped to the primitive's samples), anchored
+    at [p_WTc (3,), quat_WTc (4,)]: p = p_WTc + dp (W axes), R = R_WTc R_TcT."""
+    first, last = tables.phase_span[sequence.primitive - 1]
+    pose = np.ravel(tables.mean(min(max(first + sequence.elapsed, first), last))) * tables.scales
+    R_WTc = rotation_from_quaternion(quat_WTc / np.linalg.norm(quat_WTc))
+    return Pose(p_WTc + pose[:3], R_WTc @ rotation_matrix(pose[3:], tables.representation))
+
+
+def _attempt_offset(rules, state):
+    """first_attempt_offset_W during the first attempt until anchored, else 0."""
+    return rules.first_attempt_offset_W if state.attempt == 0 and not state.anchored else 0.0
+
+
+def _start_blend(rules, tables, state, sequence, p_WTc, quat_WTc, X_WT, span):
+    """The StartBlend from the measured Pose X_WT to the skill's at `sequence`'s phase."""
+    p_skill, R_skill = skill_pose(tables, sequence, p_WTc, quat_WTc)
+    p_skill = p_skill + _attempt_offset(rules, state)
+    rotvec = Rotation.from_matrix(X_WT.R @ R_skill.T).as_rotvec()
+    return StartBlend(True, sequence.elapsed, X_WT.p - p_skill, rotvec, span)
+
+
+def start_pose(rules, tables, state, X_WT):
+    """The state with the approach starting from the robot's Pose X_WT (before the first step):
+    the motion begins where the robot is."""
+    return state._replace(blend=_start_blend(rules, tables, state, state.sequence, state.p_WTc, state.quat_WTc,
+                                             X_WT, 0.0))
+
+
+def _feels_contact(tables, wrench_T):
+    return wrench_T is None or float(wrench_T[tables.normal_index]) >= tables.contact_force
+
+
+def _next_press(rules, tables, press, sequence, wrench_T):
+    if tables.force_profile is None or wrench_T is None or \
+            sequence.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
+        return press
+    t = tables.merged_time(sequence.primitive - 1, sequence.elapsed)
+    desired = float(np.interp(t, tables.time, tables.force_profile))
+    measured = float(wrench_T[tables.normal_index])
+    return press_step(rules.sequencer, press, sequence.primitive, desired, measured, rules.period)
+
+
+def pose_command_step(rules, tables, state, inputs):
+    """One step of `rules.period` at inputs.time: the next PoseCommandState (module doc, 1-5)."""
+    before = state.sequence
+    sensed, mode = inputs.sensed, inputs.mode
+    if sensed >= 2 and not _feels_contact(tables, inputs.wrench_T):
+        sensed = 1  # the HMM says contact, but the blade is not pushed up: not yet
+    if state.stopped:
+        mode = SupervisorMode.STOP
+    after = sequence_step(rules.sequencer, tables.durations, before, sensed, mode, rules.period)
+    anchored, attempt, p_WTc, quat_WTc = state.anchored, state.attempt, state.p_WTc, state.quat_WTc
+    measured = inputs.X_WT_measured
+    retrying = after.primitive == 1 and before.primitive != 1
+    if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
+        p_WTc, quat_WTc, anchored, attempt = tables.p_WTc_nominal, tables.quat_WTc_nominal, False, attempt + 1
+    if after.primitive == 2 and before.primitive == 1 and not anchored and measured is not None:
+        p_WTc, quat_WTc, anchored = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R), True
+    blend = state.blend
+    if measured is not None and (not blend.started or retrying):
+        span = rules.sequencer.retry_blend_s if retrying else 0.0
+        blend = _start_blend(rules, tables, state, after, p_WTc, quat_WTc, measured, span)
+    return PoseCommandState(after, anchored, state.stopped or mode == SupervisorMode.STOP, float(inputs.time),
+                            attempt, blend, _next_press(rules, tables, state.press, after, inputs.wrench_T),
+                            p_WTc, quat_WTc)
+
+
+def running_sequence(rules, state, time):
+    """The sequencer's state with its phase advanced to `time` plus the lookahead (the pose
+    moves continuously between the steps, not in steps of `period`); frozen once stopped or
+    on HOLD and STOP."""
+    sequence = state.sequence
+    if state.stopped or sequence.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
+        return sequence
+    return sequence._replace(elapsed=sequence.elapsed + (min(max(time - state.updated_at, 0.0), rules.period)
+                                                          + rules.lookahead_s))
+
+
+def desired_pose(rules, tables, state, time):
+    """The desired tool Pose in W at `time` (module doc)."""
+    sequencer, blend = rules.sequencer, state.blend
+    sequence = running_sequence(rules, state, time)
+    p_WT, R_WT = skill_pose(tables, sequence, state.p_WTc, state.quat_WTc)
+    w = start_blend_weight(sequence, blend.elapsed_at_start, tables.durations, blend.span or None) \
+        if blend.started else 0.0
+    R = rotation_matrix(w * blend.rotvec_W, "rotvec") @ R_WT if w else R_WT
+    hop = 4.0 * w * (1.0 - w) * sequencer.retry_hop if blend.span else 0.0  # retries hop over
+    descent = guard_descent(sequencer, tables.durations, sequence)
+    p = p_WT + w * blend.dp_W - state.press * R[:, 2]
+    p[2] += hop - descent
+    if state.attempt == 0 and not state.anchored:
+        p = p + rules.first_attempt_offset_W  # the injected miss, first attempt only
+    if state.stopped:
+        p = p + rules.retreat_W
+    return Pose(p, R)
+
+
+def pose_covariance(tables, state):
+    """(6, 6) GMR covariance at the state's phase, de-normalized: [position (m), orientation
+    coordinates of R_TcT in the skill's representation (rad)]."""
+    sequence = state.sequence
+    _, covariance = tables.trajectory(tables.merged_time(sequence.primitive - 1, sequence.elapsed))
+    return covariance * np.outer(tables.scales, tables.scales)

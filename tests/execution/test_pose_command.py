@@ -1,0 +1,244 @@
+"""execution.pose_command alone, on a hand-made skill whose pose is linear in time: anchoring at
+the measured contact, the blend from the start pose, the retry's hop, the press law, the
+descent guard and the STOP retreat, each against its closed form.
+
+Tolerances: 1e-12 where the expected value takes a different but exact route through O(1)
+numbers (a few roundings of ~1e-16 each, e.g. a quaternion round trip or scipy's rotation
+vector against our Rodrigues formula); 0 where the same operations are repeated.
+"""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from drake_lfd.execution.pose_command import (Pose, PoseCommandInputs, PoseCommandRules, PoseCommandState,
+                                              StartBlend, desired_pose, initial_state, pose_command_step,
+                                              pose_command_tables, pose_covariance, quaternion_from_rotation,
+                                              rotation_from_quaternion, start_pose)
+from drake_lfd.execution.profiles import minimum_jerk
+from drake_lfd.execution.sequencer import SequencerRules, SequencerState, SupervisorMode
+
+DT = 0.02
+LENGTHS = np.array([50, 40, 30])                 # samples: approach 1.0 s, slide 0.8 s, lift 0.6 s
+TIME = np.arange(LENGTHS.sum()) * DT
+OFFSETS = TIME[[0, 50, 90]]
+SCALES = np.repeat([0.25, 0.8], 3)
+SLIDE_FORCE = 6.0                                # N, the demonstrated normal force while sliding
+PROFILE = np.where((TIME >= OFFSETS[1]) & (TIME < OFFSETS[2]), SLIDE_FORCE, 0.5)
+NORMAL = 2
+X_NOMINAL = Pose(np.array([0.55, 0.0, 0.20]), Rotation.from_euler("y", 0.15).as_matrix())
+X_MEASURED = Pose(np.array([0.56, 0.01, 0.19]), Rotation.from_euler("xyz", [0.02, 0.12, -0.03]).as_matrix())
+
+
+def mean(t):
+    """The normalized pose at merged time t: moves along +x and -z, pitches about y."""
+    t = float(np.ravel(t)[0])
+    return np.array([0.4 * t, 0.02, -0.2 * t, 0.0, 0.1 * t, 0.05])
+
+
+def covariance(t):
+    return np.diag([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]) * (1.0 + float(np.ravel(t)[0]))
+
+
+def merged_time(k, elapsed):
+    first, last = OFFSETS[k], OFFSETS[k] + (LENGTHS[k] - 1) * DT
+    return float(min(max(first + elapsed, first), last))
+
+
+SKILL = SimpleNamespace(time=TIME, primitive_offsets=OFFSETS, primitive_durations=LENGTHS * DT,
+                        merged_time=merged_time,
+                        pose_regressor=SimpleNamespace(predict=lambda t: (mean(t), covariance(t)), predict_mean=mean))
+TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, contact_force_fraction=0.25,
+                             cutoff_hz=None)
+# Contact counts at the first sensed step; a retry backs 0.4 s off the approach's end and
+# blends within 0.3 s (both shorter than the hand-made approach).
+SEQUENCER = SequencerRules(contact_confirm_s=0.0, retry_backoff_s=0.4, retry_blend_s=0.3)
+RULES = PoseCommandRules(SEQUENCER, DT)
+
+
+def expected(t, anchor):
+    """Anchor ∘ the skill's relative pose at merged time t: p = p_WTc + dp, R = R_WTc R_TcT."""
+    pose = mean(t) * SCALES
+    return Pose(anchor.p + pose[:3], anchor.R @ Rotation.from_rotvec(pose[3:]).as_matrix())
+
+
+def wrench(normal_force):
+    w = np.zeros(6)
+    w[NORMAL] = normal_force
+    return w
+
+
+def step(state, sensed, mode=SupervisorMode.RUN, force=SLIDE_FORCE, X=None, rules=RULES):
+    return pose_command_step(rules, TABLES, state, PoseCommandInputs(state.updated_at + DT, sensed, mode,
+                                                                     wrench(force), X))
+
+
+def at(state, primitive, elapsed, **fields):
+    """The state moved to `elapsed` s into `primitive`, at its last step's time."""
+    return state._replace(sequence=state.sequence._replace(primitive=primitive, elapsed=elapsed), **fields)
+
+
+def assert_pose(X, Y, atol=1e-12):
+    np.testing.assert_allclose(X.p, Y.p, rtol=0, atol=atol)
+    np.testing.assert_allclose(X.R, Y.R, rtol=0, atol=atol)
+
+
+def test_tables_from_the_skill():
+    # The contact threshold is the fraction of the demonstrated sliding force (the median).
+    assert TABLES.contact_force == pytest.approx(0.25 * SLIDE_FORCE, abs=0)
+    assert TABLES.phase_span[1] == (OFFSETS[1], OFFSETS[1] + 39 * DT)
+    np.testing.assert_array_equal(TABLES.durations, [1.0, 0.8, 0.6])
+    np.testing.assert_allclose(rotation_from_quaternion(TABLES.quat_WTc_nominal), X_NOMINAL.R, atol=1e-15)
+
+
+def test_quaternions_round_trip_with_w_nonnegative():
+    for R in Rotation.random(200, random_state=0).as_matrix():
+        q = quaternion_from_rotation(R)
+        assert q[0] >= 0 and np.linalg.norm(q) == pytest.approx(1.0, abs=1e-15)
+        np.testing.assert_allclose(rotation_from_quaternion(q), R, atol=1e-15)
+        np.testing.assert_allclose(np.abs(q), np.abs(np.roll(Rotation.from_matrix(R).as_quat(), 1)), atol=1e-15)
+    # A half turn about z: q = [cos(pi/2), 0, 0, sin(pi/2)].
+    np.testing.assert_allclose(quaternion_from_rotation(np.diag([-1.0, -1.0, 1.0])), [0, 0, 0, 1], atol=1e-16)
+
+
+def test_state_vector_round_trip():
+    state = PoseCommandState(SequencerState(2, 0.3, 0.1, SupervisorMode.RETRY, 0.04), True, False, 1.25, 2,
+                             StartBlend(True, 0.4, np.array([0.1, -0.2, 0.3]), np.array([0.01, 0.02, -0.03]), 0.6),
+                             0.004, np.array([0.5, 0.1, 0.2]), np.array([0.9, 0.1, -0.3, 0.2]))
+    back = PoseCommandState.from_vector(state.as_vector())
+    np.testing.assert_array_equal(back.as_vector(), state.as_vector())
+    assert back.sequence == state.sequence and back.attempt == 2 and back.anchored and not back.stopped
+    assert back.blend.started and back.blend.span == 0.6
+
+
+def test_the_approach_follows_the_skill_at_the_nominal_contact():
+    state = initial_state(TABLES)
+    for _ in range(10):
+        state = step(state, 1, force=0.0)
+    assert state.sequence.primitive == 1 and state.sequence.elapsed == pytest.approx(10 * DT, abs=1e-15)
+    assert_pose(desired_pose(RULES, TABLES, state, state.updated_at), expected(state.sequence.elapsed, X_NOMINAL))
+    # Between the steps the phase runs on with the time, at most one period ahead.
+    assert_pose(desired_pose(RULES, TABLES, state, state.updated_at + 0.4 * DT),
+                expected(state.sequence.elapsed + 0.4 * DT, X_NOMINAL))
+    assert_pose(desired_pose(RULES, TABLES, state, state.updated_at + 5 * DT),
+                expected(state.sequence.elapsed + DT, X_NOMINAL))
+    np.testing.assert_allclose(pose_covariance(TABLES, state), covariance(10 * DT) * np.outer(SCALES, SCALES),
+                               rtol=1e-15)
+
+
+def test_contact_anchors_at_the_measured_pose_once():
+    state = step(initial_state(TABLES), 2, force=0.2 * SLIDE_FORCE, X=X_MEASURED)  # the blade feels nothing
+    assert state.sequence.primitive == 1 and not state.anchored
+    state = step(state, 2, X=X_MEASURED)
+    assert state.sequence.primitive == 2 and state.anchored and state.attempt == 0
+    np.testing.assert_array_equal(state.p_WTc, X_MEASURED.p)
+    np.testing.assert_allclose(rotation_from_quaternion(state.quat_WTc), X_MEASURED.R, atol=1e-15)
+    # The slide starts at its first sample, anchored at the contact (the force matches: no press).
+    assert state.press == 0.0
+    assert_pose(desired_pose(RULES, TABLES, state, state.updated_at), expected(OFFSETS[1], X_MEASURED))
+    # A later measured pose does not move the anchor.
+    moved = step(state, 2, X=Pose(np.array([9.0, 9.0, 9.0]), np.eye(3)))
+    np.testing.assert_array_equal(moved.p_WTc, state.p_WTc)
+    np.testing.assert_array_equal(moved.quat_WTc, state.quat_WTc)
+
+
+def test_the_approach_starts_where_the_robot_is_and_blends_into_the_skill():
+    X_start = Pose(np.array([0.40, 0.05, 0.45]), Rotation.from_euler("xyz", [0.0, 0.3, 0.1]).as_matrix())
+    state = start_pose(RULES, TABLES, initial_state(TABLES), X_start)
+    assert_pose(desired_pose(RULES, TABLES, state, 0.0), X_start)
+    X0 = expected(0.0, X_NOMINAL)
+    dp, rotvec = X_start.p - X0.p, Rotation.from_matrix(X_start.R @ X0.R.T).as_rotvec()
+    # Halfway through the approach the minimum-jerk weight is exactly 1/2 (s(1/2) = 1/2).
+    half = at(state, 1, 0.5)
+    X = expected(0.5, X_NOMINAL)
+    assert_pose(desired_pose(RULES, TABLES, half, half.updated_at),
+                Pose(X.p + 0.5 * dp, Rotation.from_rotvec(0.5 * rotvec).as_matrix() @ X.R))
+    # ... and at the approach's learned end the offset is gone.
+    end = at(state, 1, 1.0)
+    assert_pose(desired_pose(RULES, TABLES, end, end.updated_at), expected(OFFSETS[0] + 49 * DT, X_NOMINAL))
+
+
+def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
+    state = step(initial_state(TABLES), 2, X=X_MEASURED)            # anchored at the measured contact
+    state = at(state, 3, 0.2)                                       # lifting
+    X_back = Pose(np.array([0.60, 0.02, 0.30]), X_MEASURED.R)
+    state = step(state, 3, SupervisorMode.RETRY, X=X_back)
+    start = 1.0 - SEQUENCER.retry_backoff_s                         # 0.6 s into the approach
+    assert state.sequence.primitive == 1 and state.sequence.elapsed == start
+    assert state.attempt == 1 and not state.anchored
+    np.testing.assert_array_equal(state.p_WTc, X_NOMINAL.p)
+    assert state.blend.span == SEQUENCER.retry_blend_s and state.blend.elapsed_at_start == start
+    assert_pose(desired_pose(RULES, TABLES, state, state.updated_at), X_back)   # it starts where it is
+    # Halfway through the retry's blend: w = 1/2, so the hop 4 w (1 - w) is at its full height.
+    mid = at(state, 1, start + 0.5 * SEQUENCER.retry_blend_s)
+    t = mid.sequence.elapsed
+    X = expected(t, X_NOMINAL)
+    dp = X_back.p - expected(start, X_NOMINAL).p
+    np.testing.assert_allclose(desired_pose(RULES, TABLES, mid, mid.updated_at).p,
+                               X.p + 0.5 * dp + [0.0, 0.0, SEQUENCER.retry_hop], rtol=0, atol=1e-12)
+    # At a quarter: w = 1 - s(1/4), hop = 4 w (1 - w) retry_hop.
+    quarter = at(state, 1, start + 0.25 * SEQUENCER.retry_blend_s)
+    w = 1.0 - minimum_jerk(0.25)
+    X = expected(quarter.sequence.elapsed, X_NOMINAL)
+    np.testing.assert_allclose(desired_pose(RULES, TABLES, quarter, quarter.updated_at).p,
+                               X.p + w * dp + [0.0, 0.0, 4.0 * w * (1.0 - w) * SEQUENCER.retry_hop],
+                               rtol=0, atol=1e-12)
+    # The next contact anchors again, at its own measured pose.
+    state = state._replace(sequence=SequencerState(1, 0.95, 0.0, SupervisorMode.RUN))
+    state = step(state, 2, X=X_MEASURED)
+    assert state.anchored and state.attempt == 1
+    np.testing.assert_array_equal(state.p_WTc, X_MEASURED.p)
+
+
+def test_the_press_integrates_the_normal_force_error():
+    state = step(initial_state(TABLES), 2, X=X_MEASURED)
+    assert state.sequence.primitive == 2 and state.press == 0.0
+    gain = SEQUENCER.press_gain
+    # Pushed too little (2 N of the demonstrated 6 N): one step presses gain (f_d - f) dt deeper.
+    pressed = step(state, 2, force=2.0)
+    assert pressed.press == pytest.approx(gain * (SLIDE_FORCE - 2.0) * DT, rel=1e-15)
+    X = expected(OFFSETS[1] + pressed.sequence.elapsed, X_MEASURED)
+    assert_pose(desired_pose(RULES, TABLES, pressed, pressed.updated_at),
+                Pose(X.p - pressed.press * X.R[:, 2], X.R))
+    # Pushed too hard: it backs off, never above the surface it touched (the offset stays >= 0).
+    assert step(pressed, 2, force=SLIDE_FORCE + 100.0).press == 0.0
+    # Held on HOLD, capped at press_max, and zero on the approach.
+    assert step(pressed, 2, SupervisorMode.HOLD, force=0.0).press == pressed.press
+    deep = state._replace(press=SEQUENCER.press_max - 1e-6)
+    assert step(deep, 2, force=-1000.0).press == SEQUENCER.press_max
+    assert step(pressed._replace(sequence=pressed.sequence._replace(primitive=1)), 1).press == 0.0
+
+
+def test_without_contact_the_approach_keeps_descending_slowly():
+    state = at(initial_state(TABLES), 1, 1.0 + 0.5)             # 0.5 s past the learned approach
+    end = expected(OFFSETS[0] + 49 * DT, X_NOMINAL)            # held at the approach's last sample
+    X = desired_pose(RULES, TABLES, state, state.updated_at)
+    np.testing.assert_allclose(X.p, end.p - [0.0, 0.0, 0.5 * SEQUENCER.guard_speed], rtol=0, atol=1e-12)
+    far = at(state, 1, 1.0 + 100.0)
+    np.testing.assert_allclose(desired_pose(RULES, TABLES, far, far.updated_at).p,
+                               end.p - [0.0, 0.0, SEQUENCER.guard_depth], rtol=0, atol=1e-12)
+
+
+def test_stop_retreats_and_is_final():
+    state = initial_state(TABLES)
+    for _ in range(8):
+        state = step(state, 1, force=0.0)
+    held = desired_pose(RULES, TABLES, state, state.updated_at)
+    stopped = step(state, 1, SupervisorMode.STOP)
+    assert stopped.stopped and stopped.sequence.elapsed == state.sequence.elapsed
+    for later in (stopped, step(stopped, 2, SupervisorMode.RUN)):  # STOP is final
+        assert later.stopped and later.sequence == stopped.sequence
+        X = desired_pose(RULES, TABLES, later, later.updated_at + 0.5 * DT)   # the phase stays frozen
+        np.testing.assert_allclose(X.p, held.p + RULES.retreat_W, rtol=0, atol=1e-15)
+        np.testing.assert_array_equal(X.R, held.R)
+
+
+def test_the_injected_miss_shifts_the_first_attempt_until_contact():
+    rules = RULES._replace(first_attempt_offset_W=np.array([0.0, 0.07, 0.0]))
+    state = initial_state(TABLES)
+    X = desired_pose(rules, TABLES, state, 0.0)
+    np.testing.assert_allclose(X.p, expected(0.0, X_NOMINAL).p + [0.0, 0.07, 0.0], rtol=0, atol=1e-15)
+    state = step(state, 2, X=X_MEASURED, rules=rules)
+    assert_pose(desired_pose(rules, TABLES, state, state.updated_at), expected(OFFSETS[1], X_MEASURED))
