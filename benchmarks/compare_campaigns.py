@@ -1,0 +1,23 @@
+"""Per-episode comparison of two campaigns' episodes.json (same spec): outcome, attempts, lift
+height, end time and the supervisor's events, episode by episode.
+
+    python benchmarks/compare_campaigns.py BEFORE/episodes.json AFTER/episodes.json
+"""
+import json
+import sys
+
+a = json.load(open(sys.argv[1]))["episodes"]; b = json.load(open(sys.argv[2]))["episodes"]
+assert len(a) == len(b)
+same = 0
+for x, y in zip(a, b):
+    tx, ty = x.get("sim_time", x.get("time")), y.get("time", y.get("sim_time"))
+    keys = ("success", "reason", "attempts", "stopped")
+    diff = {k: (x[k], y[k]) for k in keys if x[k] != y[k]}
+    dl = abs(x["lift_height"] - y["lift_height"])
+    ev = [e[1:] for e in x["events"]] == [e[1:] for e in y["events"]]
+    evt = max((abs(e[0] - f[0]) for e, f in zip(x["events"], y["events"])), default=0.0)
+    print(f"{x['index']:2d} {x['object']:12s} success {x['success']}->{y['success']} attempts {x['attempts']}->{y['attempts']} "
+          f"lift {x['lift_height']*100:.3f}->{y['lift_height']*100:.3f} cm (d {dl*1e3:.4f} mm) time {tx:.3f}->{ty:.3f} "
+          f"events same={ev} dt_max={evt:.4f} {diff or ''}")
+    same += (not diff) and ev
+print(f"{same}/{len(a)} episodes with identical outcome, attempts and event sequence")
