@@ -11,7 +11,7 @@ from drake_lfd.app.controller import ControllerOptions, nominal_contact_pose
 from drake_lfd.app.run_loop import build_run_diagram, default_duration, run_skill
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME
 from drake_lfd.station.sim.ground_truth import judge_lift
-from drake_lfd.station.sim.station import X_WK_of, build_sim_station
+from drake_lfd.station.sim.station import X_WK_of, build_sim_station, seed_sensor_noise
 
 LOG_PERIOD_WRENCH = 0.001
 LOG_PERIOD_STATE = 0.01
@@ -39,7 +39,9 @@ class SimDriver:
         return {"object": LogVectorOutput(station.GetOutputPort("truth.object_state"), builder, LOG_PERIOD_STATE)}
 
     def configure(self, simulator):
-        pass
+        station = simulator.get_system().GetSubsystemByName("station")
+        seed_sensor_noise(station, station.GetMyMutableContextFromRoot(simulator.get_mutable_context()),
+                          self.scenario.sensor.seed)
 
     def next_target(self, now):
         return now + self.check_period

@@ -16,7 +16,7 @@ from drake_lfd.demos.keyframes import KeyframeTrajectory
 from drake_lfd.demos.scoop_motion import ScoopMotion, scoop_keyframes
 from drake_lfd.station.sim.ground_truth import judge_lift
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.station.sim.station import build_sim_station
+from drake_lfd.station.sim.station import build_sim_station, seed_sensor_noise
 from drake_lfd.systems.diff_ik import make_diff_ik
 from drake_lfd.systems.pose_trajectory import PoseTrajectorySource
 
@@ -74,6 +74,8 @@ def run_scripted_scoop(scenario, motion=ScoopMotion(), X_WK_believed=None):
     diagram, ik, loggers = build_scripted_diagram(scenario, plan, q0, motion)
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
+    station = diagram.GetSubsystemByName("station")
+    seed_sensor_noise(station, station.GetMyMutableContextFromRoot(context), scenario.sensor.seed)
     ik.SetPositions(ik.GetMyMutableContextFromRoot(context), q0)
     simulator.Initialize()
     simulator.AdvanceTo(plan.phases["end"])

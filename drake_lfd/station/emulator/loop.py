@@ -10,6 +10,7 @@ from pydrake.systems.analysis import Simulator
 
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.station.emulator.station import CommandLockstep, build_emulator, dropped_commands, lift_result
+from drake_lfd.station.sim.station import seed_sensor_noise
 
 
 @dc.dataclass
@@ -38,6 +39,9 @@ def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_rea
     emulator = build_emulator(scenario, config, lcm, lockstep=lockstep)
     simulator = Simulator(emulator)
     simulator.set_target_realtime_rate(0.0 if lockstep else 1.0)
+    station = emulator.GetSubsystemByName("sim_station")
+    seed_sensor_noise(station, station.GetMyMutableContextFromRoot(simulator.get_mutable_context()),
+                      scenario.sensor.seed)
     stepper = CommandLockstep(lcm, config, emulator) if lockstep else None
     if stepper:
         stepper.hold_empty(simulator.get_mutable_context())

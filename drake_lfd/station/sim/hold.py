@@ -30,7 +30,7 @@ def hold_ready_pose(scenario, seconds, meshcat=None, realtime=False):
     `seconds` -> HoldReport. `realtime`: pace to the wall clock (for a live view)."""
     station = build_sim_station(scenario, meshcat=meshcat)
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
-    simulator = holding_simulator(station, q0, scenario.gripper_initial)
+    simulator = holding_simulator(station, q0, scenario.gripper_initial, scenario.sensor.seed)
     context = simulator.get_mutable_context()
     if realtime:
         simulator.set_target_realtime_rate(1.0)

@@ -185,12 +185,25 @@ def build_sim_station(scenario, meshcat=None):
     return diagram
 
 
-def holding_simulator(station, q, closure=0.0):
-    """A Simulator of the station with its inputs fixed: hold joint positions q, fingers at `closure`."""
+def seed_sensor_noise(station, station_context, seed):
+    """Draws the F/T sensor's noise from `seed` (the scenario's sensor.seed): the same seed gives
+    the same noise, whatever ran before in the process. Drake's RandomSource has no seed of its
+    own (each new one takes the next value of a per-process counter), so the station's random
+    state is drawn here from RandomGenerator(seed). Call it on a fresh context before setting any
+    other state of the station: it resets the station's state to its defaults."""
+    from pydrake.common import RandomGenerator
+
+    station.SetRandomContext(station_context, RandomGenerator(int(seed)))
+
+
+def holding_simulator(station, q, closure=0.0, noise_seed=0):
+    """A Simulator of the station with its inputs fixed: hold joint positions q, fingers at
+    `closure`; the sensor noise drawn from `noise_seed`."""
     from pydrake.systems.analysis import Simulator
 
     simulator = Simulator(station)
     context = simulator.get_mutable_context()
+    seed_sensor_noise(station, context, noise_seed)
     station.GetInputPort("panda.position").FixValue(context, q)
     station.GetInputPort("gripper.command").FixValue(context, [closure])
     return simulator
