@@ -4,6 +4,13 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem
 
 
+def sensor_wrench(reaction_coeffs):
+    """The wrench a sensor reports, [Fx Fy Fz Tx Ty Tz] (6,), from the weld's reaction F_Jc
+    as SpatialForce.get_coeffs() [Tx Ty Tz Fx Fy Fz] (the load the tool puts on the sensor is
+    -F_Jc; force first, the sensor's order)."""
+    return -np.concatenate([reaction_coeffs[3:], reaction_coeffs[:3]])
+
+
 class ReactionWrenchSensor(LeafSystem):
     """F/T sensor between two welded bodies, reading the weld's reaction force.
 
@@ -31,6 +38,4 @@ class ReactionWrenchSensor(LeafSystem):
         return AbstractValue.Make([SpatialForce()])
 
     def _calc_wrench(self, context, output):
-        F_Jc_Jc = self._reaction.Eval(context)[self._joint]
-        torque_force = F_Jc_Jc.get_coeffs()
-        output.SetFromVector(-np.concatenate([torque_force[3:], torque_force[:3]]))
+        output.SetFromVector(sensor_wrench(self._reaction.Eval(context)[self._joint].get_coeffs()))

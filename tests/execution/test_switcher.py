@@ -1,0 +1,185 @@
+"""execution.switcher alone, on a hand-made skill (a left-to-right 3-state GmmHmm over the
+standardized [Fz, Ty] of the tool wrench): the settle gate, the tick count and the HMM step
+every ticks_per_step ticks, the RETRY reset to primitive 1, the forward step and the tool
+wrench against the pieces they are made of.
+
+Tolerances: 0 (assert_array_equal) where switcher_step must run the very operations of its
+pieces (OnlineWrenchFeatures, GmmHmm.filter_step) on the same inputs: the LeafSystem's
+bit-for-bit contract rests on it. 1e-12 (N, N*m) where the tared wrench is compared with an
+independent closed form of the same physics (a few dozen roundings of O(10) numbers, each
+~1e-15), and where the causal filter is compared with scipy's sosfilt (the same recurrence in
+C, whose rounding order may differ: ~1e-15 per sample on O(10) values over 40 samples).
+"""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from scipy import signal
+from scipy.spatial.transform import Rotation
+
+from drake_lfd.errors import ConfigError
+from drake_lfd.execution.sequencer import SupervisorMode
+from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, active_primitive,
+                                          filter_ticks, initial_state, switcher_model, switcher_outputs,
+                                          switcher_step)
+from drake_lfd.learning.features import ForceFeatures
+from drake_lfd.learning.hmm import GmmHmm
+from drake_lfd.robot import rig
+
+RATE = 200.0                                   # filter ticks per second
+SCALES = np.repeat([20.0, 4.0], 3)             # force, torque scales
+# Approach ~ no load; slide: pushed up along z_T, pitch torque < 0; lift: a load on the blade.
+MEANS = np.array([[[0.0, 0.0]], [[1.5, -1.0]], [[-1.0, 1.0]]])
+HMM = GmmHmm(startprob=[1.0, 0.0, 0.0],
+             transmat=[[0.9, 0.1, 0.0], [0.0, 0.9, 0.1], [0.0, 0.0, 1.0]],
+             weights=np.ones((3, 1)), means=MEANS, covariances=np.tile(0.2 * np.eye(2), (3, 1, 1, 1)))
+SKILL = SimpleNamespace(
+    hmm=HMM, X_ST=rig.X_ST, features=ForceFeatures(np.array([2, 4]), np.array([0.1, 0.0]), np.array([0.5, 0.1])),
+    preprocessing=SimpleNamespace(cutoff_hz=5.0, order=4, wrench_scale_vector=SCALES))
+MODEL = switcher_model(SKILL, RATE)
+R_WT = Rotation.from_euler("xyz", [0.1, -0.3, 0.2]).as_matrix()
+SLIDE_T = np.array([0.5, 0.1, 12.0, 0.05, -0.9, 0.0])     # a contact wrench about T in T
+
+
+def sensor_reading(wrench_T, R_WT, weight=True):
+    """F_S_S for a contact wrench about T in T plus (weight) the tool's weight, closed form:
+    f_S = R_ST f_T, tau_S = R_ST tau_T + p_ST x f_S; weight m g (-z_W) at p_SGcm_S."""
+    R_ST, p_ST = rig.X_ST[:3, :3], rig.X_ST[:3, 3]
+    f_S = R_ST @ wrench_T[:3]
+    tau_S = R_ST @ wrench_T[3:] + np.cross(p_ST, f_S)
+    if weight:
+        R_WS = R_WT @ R_ST.T
+        f_weight = R_WS.T @ np.array([0.0, 0.0, -rig.TOOL_MASS * 9.81])
+        f_S, tau_S = f_S + f_weight, tau_S + np.cross(rig.p_SGcm_S, f_weight)
+    return np.concatenate([f_S, tau_S])
+
+
+def step(rules, state, time, wrench_T=SLIDE_T, R=R_WT, mode=SupervisorMode.RUN):
+    return switcher_step(rules, MODEL, state, SwitcherInputs(time, sensor_reading(wrench_T, R), R, mode))
+
+
+def features(filtered):
+    return MODEL.wrench(filtered)
+
+
+def test_nothing_is_read_while_the_sensor_settles():
+    rules = SwitcherRules(ticks_per_step=4, settle_s=0.05)
+    state = initial_state(MODEL)
+    for k in range(10):                                     # t = 0 ... 0.045 s
+        after, outputs = step(rules, state, k / RATE, wrench_T=np.zeros(6))
+        assert after is state                               # the very same state: nothing read
+        assert outputs.primitive == 1 and outputs.belief is state.belief and outputs.wrench_T is state.wrench_T
+    after, _ = step(rules, state, 0.05)                     # the settle time itself: read
+    assert after.tick == 1
+    filtered, _ = MODEL.wrench.filter_step(MODEL.wrench.tool_wrench(sensor_reading(SLIDE_T, R_WT), R_WT @ MODEL.R_TS),
+                                           state.filter_state)
+    np.testing.assert_array_equal(after.wrench_T, filtered)
+    np.testing.assert_array_equal(after.belief, HMM.filter_step(None, features(filtered)))   # tick 0: a step
+
+
+def test_the_belief_steps_every_ticks_per_step_ticks():
+    rules = SwitcherRules(ticks_per_step=4)
+    rng = np.random.default_rng(3)
+    wrenches = SLIDE_T + rng.normal(scale=[1.0, 1.0, 3.0, 0.2, 0.2, 0.2], size=(40, 6))
+    state, belief, filtered = initial_state(MODEL), None, []
+    for k, w in enumerate(wrenches):
+        before = state
+        state, outputs = step(rules, state, k / RATE, wrench_T=w)
+        assert state.tick == k + 1
+        filtered.append(state.wrench_T)
+        if k % 4:
+            assert state.belief is before.belief            # between the steps: held
+        else:
+            belief = HMM.filter_step(belief, features(state.wrench_T))
+            np.testing.assert_array_equal(state.belief, belief)
+        assert outputs == switcher_outputs(state)
+    # The filter ran on every tick: sosfilt of the tared, shifted wrench (= the contact wrench).
+    sos = signal.butter(4, 5.0, fs=RATE, output="sos")
+    np.testing.assert_allclose(filtered, signal.sosfilt(sos, wrenches, axis=0), rtol=0, atol=1e-12)
+    assert state.filter_state.shape == (MODEL.wrench.filter_state_size,)
+    assert active_primitive(state.belief) == 2               # the slide, pushed up along z_T
+
+
+def test_the_mode_is_read_at_the_steps_only():
+    rules = SwitcherRules(ticks_per_step=4)
+    state = initial_state(MODEL)._replace(belief=np.eye(3)[1], tick=1)     # sliding, after a step
+    for k in (1, 2, 3):                                                    # not steps: RETRY unseen
+        state, _ = step(rules, state, k / RATE, mode=SupervisorMode.RETRY)
+        assert state.last_mode == SupervisorMode.RUN
+        np.testing.assert_array_equal(state.belief, np.eye(3)[1])
+    state, _ = step(rules, state, 4 / RATE, mode=SupervisorMode.RETRY)     # tick 4: a step
+    assert state.last_mode == SupervisorMode.RETRY and state.tick == 5
+    x = features(state.wrench_T)
+    np.testing.assert_array_equal(state.belief, HMM.filter_step(np.eye(3)[0], x))
+    assert not np.allclose(state.belief, HMM.filter_step(np.eye(3)[1], x))
+
+
+def test_retry_resets_the_belief_to_primitive_one_once():
+    rules = SwitcherRules(prefiltered=True)
+    lift = np.array([-0.1, 0.0, -8.0, -0.02, 1.2, 0.0])
+    state = initial_state(MODEL)._replace(belief=np.eye(3)[2], tick=5)     # past the first step, in the lift
+    state, outputs = step(rules, state, 0.1, wrench_T=lift)
+    assert outputs.primitive == 3
+    state, outputs = step(rules, state, 0.12, wrench_T=lift, mode=SupervisorMode.RETRY)
+    reset = HMM.filter_step(np.eye(3)[0], features(state.wrench_T))
+    np.testing.assert_array_equal(outputs.belief, reset)                    # primitive 1's, then one step
+    assert outputs.primitive == 1 and state.last_mode == SupervisorMode.RETRY
+    state, outputs = step(rules, state, 0.14, wrench_T=lift, mode=SupervisorMode.RETRY)  # still RETRY
+    np.testing.assert_array_equal(outputs.belief, HMM.filter_step(reset, features(state.wrench_T)))
+    state, _ = step(rules, state, 0.16, wrench_T=lift)                       # RUN, then RETRY again
+    before = state.belief
+    state, outputs = step(rules, state, 0.18, wrench_T=lift, mode=SupervisorMode.RETRY)
+    np.testing.assert_array_equal(outputs.belief, HMM.filter_step(np.eye(3)[0], features(state.wrench_T)))
+    assert not np.array_equal(outputs.belief, HMM.filter_step(before, features(state.wrench_T)))
+
+
+@pytest.mark.parametrize("euler", [[0.0, 0.0, 0.0], [0.1, -0.3, 0.2], [np.pi, 0.0, 0.5], [2.5, 1.4, -3.0]])
+def test_the_tool_wrench_is_tared_at_R_WS_and_shifted_to_T(euler):
+    R = Rotation.from_euler("xyz", euler).as_matrix()
+    rules = SwitcherRules(prefiltered=True)                   # the step's wrench_T is the tared one
+    F_S_S = sensor_reading(SLIDE_T, R)
+    state, outputs = switcher_step(rules, MODEL, initial_state(MODEL), SwitcherInputs(0.0, F_S_S, R))
+    np.testing.assert_array_equal(outputs.wrench_T, MODEL.wrench.tool_wrench(F_S_S, R @ MODEL.R_TS))
+    np.testing.assert_allclose(outputs.wrench_T, SLIDE_T, rtol=0, atol=1e-12)   # the weight is gone
+    np.testing.assert_array_equal(state.filter_state, initial_state(MODEL).filter_state)   # not filtered here
+    untared = switcher_model(SKILL, RATE, tare_tool_weight=False)
+    _, outputs = switcher_step(rules, untared, initial_state(untared), SwitcherInputs(0.0, F_S_S, R))
+    weight_T = untared.wrench.tool_wrench(sensor_reading(np.zeros(6), R), np.eye(3))   # the weight alone, in T
+    np.testing.assert_allclose(outputs.wrench_T, SLIDE_T + weight_T, rtol=0, atol=1e-12)
+    assert abs(np.linalg.norm(weight_T[:3]) - rig.TOOL_MASS * 9.81) < 1e-12
+
+
+def test_prefiltered_steps_every_tick_and_keeps_the_filter_state():
+    rules = SwitcherRules(ticks_per_step=4, prefiltered=True)   # ticks_per_step does not apply
+    state, belief = initial_state(MODEL), None
+    wrench_T = MODEL.wrench.tool_wrench(sensor_reading(SLIDE_T, R_WT), R_WT @ MODEL.R_TS)
+    for k in range(3):
+        state, _ = step(rules, state, k * 0.02)
+        np.testing.assert_array_equal(state.wrench_T, wrench_T)
+        belief = HMM.filter_step(belief, features(wrench_T))
+        np.testing.assert_array_equal(state.belief, belief)
+    assert state.tick == 3 and not state.filter_state.any()
+
+
+def test_state_groups_round_trip():
+    state = SwitcherState(np.arange(48.0), np.arange(6.0), np.array([0.2, 0.5, 0.3]), 17, SupervisorMode.RETRY)
+    groups = state.as_groups()
+    assert [len(g) for g in groups] == [48, 6, 3, 2]
+    again = SwitcherState.from_groups(*groups)
+    assert again.tick == 17 and again.last_mode == SupervisorMode.RETRY
+    for a, b in zip(again.as_groups(), groups):
+        np.testing.assert_array_equal(a, b)
+    assert again.belief is not state.belief                    # copies: the context's arrays stay its own
+    initial = initial_state(MODEL)
+    assert initial.tick == 0 and initial.last_mode == SupervisorMode.RUN
+    np.testing.assert_array_equal(initial.belief, HMM.startprob)
+
+
+def test_filter_ticks_must_be_whole():
+    assert filter_ticks(0.02, 200.0) == 4
+    assert filter_ticks(0.02 + 2e-7, 200.0) == 4              # a recorded stamp's jitter
+    with pytest.raises(ConfigError, match="whole number of filter ticks"):
+        filter_ticks(0.013, 200.0)
+    with pytest.raises(ConfigError, match="whole number of filter ticks"):
+        filter_ticks(0.001, 200.0)
