@@ -6,7 +6,8 @@ height, end time and the supervisor's events, episode by episode.
 import json
 import sys
 
-a = json.load(open(sys.argv[1]))["episodes"]; b = json.load(open(sys.argv[2]))["episodes"]
+a = json.load(open(sys.argv[1]))["episodes"]
+b = json.load(open(sys.argv[2]))["episodes"]
 assert len(a) == len(b)
 same = 0
 for x, y in zip(a, b):
@@ -14,10 +15,11 @@ for x, y in zip(a, b):
     keys = ("success", "reason", "attempts", "stopped")
     diff = {k: (x[k], y[k]) for k in keys if x[k] != y[k]}
     dl = abs(x["lift_height"] - y["lift_height"])
-    ev = [e[1:] for e in x["events"]] == [e[1:] for e in y["events"]]
+    ev = [e[1] for e in x["events"]] == [e[1] for e in y["events"]]  # the decisions
+    text = [e[2] for e in x["events"]] == [e[2] for e in y["events"]]  # reasons quote measured values
     evt = max((abs(e[0] - f[0]) for e, f in zip(x["events"], y["events"])), default=0.0)
     print(f"{x['index']:2d} {x['object']:12s} success {x['success']}->{y['success']} attempts {x['attempts']}->{y['attempts']} "
           f"lift {x['lift_height']*100:.3f}->{y['lift_height']*100:.3f} cm (d {dl*1e3:.4f} mm) time {tx:.3f}->{ty:.3f} "
-          f"events same={ev} dt_max={evt:.4f} {diff or ''}")
+          f"decisions same={ev} dt_max={evt:.4f} reasons same={text} {diff or ''}")
     same += (not diff) and ev
-print(f"{same}/{len(a)} episodes with identical outcome, attempts and event sequence")
+print(f"{same}/{len(a)} episodes with the same outcome, attempts and decisions")
