@@ -23,7 +23,8 @@ from drake_lfd.io.npz_archive import read_npz_with_header
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
-from drake_lfd.learning.skill import Skill, SkillHeaderError, SkillPreprocessing, SkillProvenance
+from drake_lfd.learning.skill import (Skill, SkillHeaderError, SkillPreprocessing, SkillProvenance,
+                                      read_header_fields)
 from drake_lfd.learning.hmm import GmmHmm
 
 FORMAT = "drake-lfd-skill"
@@ -82,12 +83,7 @@ def load_skill(path):
                  arrays["hmm_means"], arrays["hmm_covariances"])
     features = ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"])
     try:
-        for name in header:
-            if name not in _HEADER_FIELDS:
-                raise SkillHeaderError(name, "unexpected field")
-        for name in _HEADER_FIELDS:
-            if name not in header:
-                raise SkillHeaderError(name, "missing")
+        read_header_fields(header, _HEADER_FIELDS)
         if header["feature_names"] != features.names:
             raise SkillHeaderError("feature_names", f"expected {features.names} (of feature_indices), "
                                                     f"got {header['feature_names']!r:.80}")

@@ -31,6 +31,7 @@ from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
 from drake_lfd.learning.hmm import GmmHmm
 from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, train_pose, train_switcher, training_mask
+from drake_lfd.preprocess.normalize import ScaleVectors
 
 # The pose's orientation coordinates: preprocess.config.ORIENTATION_REPRESENTATIONS.
 OrientationRepresentation = Literal["euler", "rotvec"]
@@ -184,10 +185,12 @@ class _HeaderValue:
     @classmethod
     def _header_fields(cls, values):
         """{field: value} of a header object: every field by name, nothing else."""
-        return _read_fields(values, [f.name for f in dataclasses.fields(cls)])
+        return read_header_fields(values, [f.name for f in dataclasses.fields(cls)])
 
 
-def _read_fields(values, names):
+def read_header_fields(values, names):
+    """{name: value} of a JSON object that holds exactly `names`; SkillHeaderError names a missing
+    or an unexpected field."""
     if not isinstance(values, dict):
         raise SkillHeaderError("", f"expected a JSON object, got {values!r:.60}")
     for name in names:
@@ -200,7 +203,7 @@ def _read_fields(values, names):
 
 
 @dataclass(frozen=True, eq=False)
-class SkillPreprocessing(_HeaderValue):
+class SkillPreprocessing(ScaleVectors, _HeaderValue):
     """How the demos were conditioned, to condition the live signals the same way.
 
     position_scale (m), orientation_scale (rad): pose = normalized * [position]*3 +
@@ -229,16 +232,6 @@ class SkillPreprocessing(_HeaderValue):
     contact_pose_B: np.ndarray
     demo_stack_pose: np.ndarray
     normal_force_profile: np.ndarray
-
-    @property
-    def pose_scale_vector(self):
-        """(6,) [position]*3 + [orientation]*3."""
-        return np.repeat([self.position_scale, self.orientation_scale], 3)
-
-    @property
-    def wrench_scale_vector(self):
-        """(6,) [force]*3 + [torque]*3."""
-        return np.repeat([self.force_scale, self.torque_scale], 3)
 
     @classmethod
     def from_header(cls, values):
@@ -313,7 +306,7 @@ def _training_config(name, value):
     """A checked TrainingConfig, from one or from its header object (every field by name)."""
     names = [f.name for f in dataclasses.fields(TrainingConfig)]
     try:
-        values = vars(value) if isinstance(value, TrainingConfig) else _read_fields(value, names)
+        values = vars(value) if isinstance(value, TrainingConfig) else read_header_fields(value, names)
         return TrainingConfig(**{n: _CONFIG_CHECKS[n](n, values[n]) for n in names})
     except SkillHeaderError as error:
         raise error.within(name) from None

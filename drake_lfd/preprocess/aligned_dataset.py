@@ -8,11 +8,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from drake_lfd.preprocess.normalize import ScaleVectors
+
 FORMAT_VERSION = 1
 
 
 @dataclass
-class AlignedDataset:
+class AlignedDataset(ScaleVectors):
     """time (S,) s from 0; pose (N, S, 6) [x y z o1 o2 o3] of the tool frame relative to
     contact, normalized; wrench (N, S, 6) filtered T-frame [Fx Fy Fz Tx Ty Tz], normalized;
     labels (N, S) in {1, 2, 3}; split (N,) "train"/"test"; outlier_score (N,); outlier (N,);
@@ -50,14 +52,6 @@ class AlignedDataset:
     X_FT: np.ndarray
     X_ST: np.ndarray
     header: dict = field(default_factory=dict)
-
-    @property
-    def pose_scale_vector(self):
-        return np.repeat([self.position_scale, self.orientation_scale], 3)
-
-    @property
-    def wrench_scale_vector(self):
-        return np.repeat([self.force_scale, self.torque_scale], 3)
 
     def subset(self, which):
         """Boolean mask (N,) of the demos in split `which` ("train" or "test")."""

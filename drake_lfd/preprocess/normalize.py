@@ -28,6 +28,21 @@ class Scales:
         return np.repeat([self.force, self.torque], 3)
 
 
+class ScaleVectors:
+    """The (6,) scale vectors of a value with position_scale, orientation_scale, force_scale and
+    torque_scale (the dataset, the skill's preprocessing)."""
+
+    @property
+    def pose_scale_vector(self):
+        """(6,) [position]*3 + [orientation]*3."""
+        return np.repeat([self.position_scale, self.orientation_scale], 3)
+
+    @property
+    def wrench_scale_vector(self):
+        """(6,) [force]*3 + [torque]*3."""
+        return np.repeat([self.force_scale, self.torque_scale], 3)
+
+
 def _max_abs(arrays, columns, power_of_two):
     value = max(float(np.max(np.abs(a[:, columns]))) for a in arrays)
     if value == 0.0:
