@@ -50,7 +50,7 @@ def run_quickstart(out, scenario_path=None, components=15, say=print):
     def preprocess():
         result = preprocess_bags(demos, PreprocessConfig(), out / "dataset.npz")
         save_figures(result, out / "preprocess")
-        return f"{len(demos)} demos -> {out / 'dataset.npz'}"
+        return f"{out / 'dataset.npz'}: {result.dataset.summary()}"
 
     def train():
         config = TrainingConfig(components=components)

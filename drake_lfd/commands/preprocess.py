@@ -6,11 +6,7 @@ def run(args):
     from drake_lfd.io.yaml_config import load_preprocess_config
 
     result = preprocess_bags(args.demos, load_preprocess_config(args.config), args.output)
-    d = result.dataset
-    print(f"wrote {args.output}: {d.pose.shape[0]} demos x {d.pose.shape[1]} samples, reference "
-          f"{d.demo_names[d.reference_index]} (primitives {' / '.join(map(str, d.primitive_lengths))}), "
-          f"{int(d.subset('train').sum())} train / {int(d.subset('test').sum())} test, "
-          f"outliers: {', '.join(d.demo_names[d.outlier]) or 'none'}")
+    print(f"wrote {args.output}: {result.dataset.summary()}")
     if args.plots:
         from drake_lfd.analysis.preprocess_plots import save_figures
         for path in save_figures(result, args.plots):

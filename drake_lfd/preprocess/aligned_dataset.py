@@ -56,3 +56,11 @@ class AlignedDataset(ScaleVectors):
     def subset(self, which):
         """Boolean mask (N,) of the demos in split `which` ("train" or "test")."""
         return np.asarray(self.split) == which
+
+    def summary(self):
+        """One line: demos x samples, the reference and its primitive lengths, the split, outliers."""
+        names = np.asarray(self.demo_names)
+        return (f"{self.pose.shape[0]} demos x {self.pose.shape[1]} samples, reference "
+                f"{names[self.reference_index]} (primitives {' / '.join(map(str, self.primitive_lengths))}), "
+                f"{int(self.subset('train').sum())} train / {int(self.subset('test').sum())} test, "
+                f"outliers: {', '.join(names[np.asarray(self.outlier, dtype=bool)]) or 'none'}")
