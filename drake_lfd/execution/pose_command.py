@@ -15,16 +15,19 @@ Every `period` seconds, `pose_command_step`:
    and starts a new attempt; the step that enters primitive 2 anchors at the measured tool
    pose, once per attempt.
 4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
-   each retry, the offset between the measured pose and the skill's there is kept; it fades
-   out (minimum jerk) by the approach's learned end, or within `retry_blend_s` for a retry.
+   each retry, the measured pose is kept; the command blends from it to the skill's pose
+   (minimum jerk) by the approach's learned end, or within `retry_blend_s` for a retry. The
+   blend is convex (the start pose, not an offset): the command leaves it at rest, with zero
+   velocity and acceleration, whatever the skill's velocity there.
 5. Press: while sliding, an offset along -z_T integrates the normal-force error against the
    demonstrated profile (execution.sequencer.press_step); held on HOLD and STOP.
 
 Between the steps, `desired_pose` at time t: the sequencer's phase advanced by
 min(max(t - updated_at, 0), period) + lookahead_s (frozen on HOLD, STOP), and
 
-    R = Rot(w rotvec) R_skill                       w: the start blend's weight, 1 -> 0
-    p = p_skill + w dp - press z_T + (hop - descent) z_W [+ first-attempt offset] [+ retreat]
+    R = Rot(w log(R_start R_skill^T)) R_skill       w: the start blend's weight, 1 -> 0
+    p = p_skill + w (p_start - p_skill) - press z_T + (hop - descent) z_W [+ retreat]
+    (p_skill with the first-attempt offset)
     hop = 4 w (1 - w) retry_hop (a retry's blend only), descent = guard_descent (approach
     run out without contact); the first-attempt offset (an injected miss) until the first
     anchoring; the retreat once stopped.
@@ -103,13 +106,13 @@ class PoseCommandTables(NamedTuple):
 
 
 class StartBlend(NamedTuple):
-    """The offset the approach starts from: started (set at all), elapsed_at_start (s, the
-    approach's elapsed time at the (re)start), dp_W (3,) m the measured position minus the
-    skill's, rotvec_W (3,) rad the rotation vector of R_measured R_skill^T, span (s; 0 = until
-    the approach's learned end, > 0 a retry's, which also hops)."""
+    """The pose the approach starts from: started (set at all), elapsed_at_start (s, the
+    approach's elapsed time at the (re)start), p_W (3,) m the measured position, rotvec_W (3,)
+    rad the rotation vector of the measured R_WT, span (s; 0 = until the approach's learned
+    end, > 0 a retry's, which also hops)."""
     started: bool = False
     elapsed_at_start: float = 0.0
-    dp_W: np.ndarray = _ZERO3
+    p_W: np.ndarray = _ZERO3
     rotvec_W: np.ndarray = _ZERO3
     span: float = 0.0
 
@@ -123,7 +126,7 @@ class PoseCommandState(NamedTuple):
     the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor.
 
     As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
-    started, elapsed_at_start, dp_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4)].
+    started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4)].
     """
     sequence: SequencerState = SequencerState()
     anchored: bool = False
@@ -139,7 +142,7 @@ class PoseCommandState(NamedTuple):
         b = self.blend
         return np.concatenate([self.sequence.as_vector(),
                                [float(self.anchored), float(self.stopped), self.updated_at, float(self.attempt),
-                                float(b.started), b.elapsed_at_start], b.dp_W, b.rotvec_W, [b.span, self.press],
+                                float(b.started), b.elapsed_at_start], b.p_W, b.rotvec_W, [b.span, self.press],
                                self.p_WTc, self.quat_WTc])
 
     @classmethod
@@ -242,19 +245,16 @@ def _attempt_offset(rules, state):
     return rules.first_attempt_offset_W if state.attempt == 0 and not state.anchored else 0.0
 
 
-def _start_blend(rules, tables, state, sequence, p_WTc, quat_WTc, X_WT, span):
-    """The StartBlend from the measured Pose X_WT to the skill's at `sequence`'s phase."""
-    p_skill, R_skill = skill_pose(tables, sequence, p_WTc, quat_WTc)
-    p_skill = p_skill + _attempt_offset(rules, state)
-    rotvec = Rotation.from_matrix(X_WT.R @ R_skill.T).as_rotvec()
-    return StartBlend(True, sequence.elapsed, X_WT.p - p_skill, rotvec, span)
+def _start_blend(sequence, X_WT, span):
+    """The StartBlend from the measured Pose X_WT at `sequence`'s phase."""
+    return StartBlend(True, sequence.elapsed, np.array(X_WT.p, dtype=float),
+                      Rotation.from_matrix(X_WT.R).as_rotvec(), span)
 
 
 def start_pose(rules, tables, state, X_WT):
     """The state with the approach starting from the robot's Pose X_WT (before the first step):
     the motion begins where the robot is."""
-    return state._replace(blend=_start_blend(rules, tables, state, state.sequence, state.p_WTc, state.quat_WTc,
-                                             X_WT, 0.0))
+    return state._replace(blend=_start_blend(state.sequence, X_WT, 0.0))
 
 
 def _feels_contact(tables, wrench_T):
@@ -290,7 +290,7 @@ def pose_command_step(rules, tables, state, inputs):
     blend = state.blend
     if measured is not None and (not blend.started or retrying):
         span = rules.sequencer.retry_blend_s if retrying else 0.0
-        blend = _start_blend(rules, tables, state, after, p_WTc, quat_WTc, measured, span)
+        blend = _start_blend(after, measured, span)
     return PoseCommandState(after, anchored, state.stopped or mode == SupervisorMode.STOP, float(inputs.time),
                             attempt, blend, _next_press(rules, tables, state.press, after, inputs.wrench_T),
                             p_WTc, quat_WTc)
@@ -314,13 +314,16 @@ def desired_pose(rules, tables, state, time):
     p_WT, R_WT = skill_pose(tables, sequence, state.p_WTc, state.quat_WTc)
     w = start_blend_weight(sequence, blend.elapsed_at_start, tables.durations, blend.span or None) \
         if blend.started else 0.0
-    R = rotation_matrix(w * blend.rotvec_W, "rotvec") @ R_WT if w else R_WT
+    p_WT = p_WT + _attempt_offset(rules, state)  # the injected miss, first attempt only
+    R, p = R_WT, p_WT
+    if w:
+        R_start = rotation_matrix(blend.rotvec_W, "rotvec")
+        R = rotation_matrix(w * Rotation.from_matrix(R_start @ R_WT.T).as_rotvec(), "rotvec") @ R_WT
+        p = p_WT + w * (blend.p_W - p_WT)
     hop = 4.0 * w * (1.0 - w) * sequencer.retry_hop if blend.span else 0.0  # retries hop over
     descent = guard_descent(sequencer, tables.durations, sequence)
-    p = p_WT + w * blend.dp_W - state.press * R[:, 2]
+    p = p - state.press * R[:, 2]
     p[2] += hop - descent
-    if state.attempt == 0 and not state.anchored:
-        p = p + rules.first_attempt_offset_W  # the injected miss, first attempt only
     if state.stopped:
         p = p + rules.retreat_W
     return Pose(p, R)

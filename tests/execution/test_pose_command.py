@@ -144,20 +144,42 @@ def test_contact_anchors_at_the_measured_pose_once():
     np.testing.assert_array_equal(moved.quat_WTc, state.quat_WTc)
 
 
+def convex_blend(w, X_start, X_skill):
+    """The closed form of the start blend: p = p_skill + w (p_start - p_skill),
+    R = Rot(w log(R_start R_skill^T)) R_skill."""
+    rotvec = Rotation.from_matrix(X_start.R @ X_skill.R.T).as_rotvec()
+    return Pose(X_skill.p + w * (X_start.p - X_skill.p), Rotation.from_rotvec(w * rotvec).as_matrix() @ X_skill.R)
+
+
 def test_the_approach_starts_where_the_robot_is_and_blends_into_the_skill():
     X_start = Pose(np.array([0.40, 0.05, 0.45]), Rotation.from_euler("xyz", [0.0, 0.3, 0.1]).as_matrix())
     state = start_pose(RULES, TABLES, initial_state(TABLES), X_start)
     assert_pose(desired_pose(RULES, TABLES, state, 0.0), X_start)
-    X0 = expected(0.0, X_NOMINAL)
-    dp, rotvec = X_start.p - X0.p, Rotation.from_matrix(X_start.R @ X0.R.T).as_rotvec()
     # Halfway through the approach the minimum-jerk weight is exactly 1/2 (s(1/2) = 1/2).
     half = at(state, 1, 0.5)
-    X = expected(0.5, X_NOMINAL)
-    assert_pose(desired_pose(RULES, TABLES, half, half.updated_at),
-                Pose(X.p + 0.5 * dp, Rotation.from_rotvec(0.5 * rotvec).as_matrix() @ X.R))
-    # ... and at the approach's learned end the offset is gone.
+    assert_pose(desired_pose(RULES, TABLES, half, half.updated_at), convex_blend(0.5, X_start, expected(0.5, X_NOMINAL)))
+    # ... and at the approach's learned end the robot is on the skill's pose.
     end = at(state, 1, 1.0)
     assert_pose(desired_pose(RULES, TABLES, end, end.updated_at), expected(OFFSETS[0] + 49 * DT, X_NOMINAL))
+
+
+def test_the_approach_leaves_the_start_pose_at_rest():
+    # The skill moves from its first sample on (0.1 m/s along x here); the command must not:
+    # a velocity step at the start is a jerk for the arm (and a velocity discontinuity a
+    # Panda's controller refuses). Minimum jerk: the offset from the start grows as t^3.
+    X_start = Pose(np.array([0.40, 0.05, 0.45]), Rotation.from_euler("xyz", [0.0, 0.3, 0.1]).as_matrix())
+    state = start_pose(RULES, TABLES, initial_state(TABLES), X_start)
+    def moved(h):
+        X = desired_pose(RULES, TABLES, state._replace(sequence=state.sequence._replace(elapsed=h)), 0.0)
+        return np.linalg.norm(X.p - X_start.p), np.linalg.norm(Rotation.from_matrix(X.R @ X_start.R.T).as_rotvec())
+
+    h = 1e-3
+    skill_speed = np.linalg.norm(expected(h, X_NOMINAL).p - expected(0.0, X_NOMINAL).p) / h
+    assert skill_speed > 0.1                          # an offset blend would start at this speed
+    (d1, a1), (d2, a2) = moved(h), moved(2 * h)
+    assert d1 / h < 1e-3 * skill_speed and a1 / h < 1e-3
+    # Minimum jerk: the command leaves the start pose as s(t / T) ~ 10 (t / T)^3, T the approach.
+    assert d2 / d1 == pytest.approx(8.0, rel=0.01) and a2 / a1 == pytest.approx(8.0, rel=0.01)
 
 
 def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
@@ -174,16 +196,15 @@ def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
     # Halfway through the retry's blend: w = 1/2, so the hop 4 w (1 - w) is at its full height.
     mid = at(state, 1, start + 0.5 * SEQUENCER.retry_blend_s)
     t = mid.sequence.elapsed
-    X = expected(t, X_NOMINAL)
-    dp = X_back.p - expected(start, X_NOMINAL).p
+    X = convex_blend(0.5, X_back, expected(t, X_NOMINAL))
     np.testing.assert_allclose(desired_pose(RULES, TABLES, mid, mid.updated_at).p,
-                               X.p + 0.5 * dp + [0.0, 0.0, SEQUENCER.retry_hop], rtol=0, atol=1e-12)
+                               X.p + [0.0, 0.0, SEQUENCER.retry_hop], rtol=0, atol=1e-12)
     # At a quarter: w = 1 - s(1/4), hop = 4 w (1 - w) retry_hop.
     quarter = at(state, 1, start + 0.25 * SEQUENCER.retry_blend_s)
     w = 1.0 - minimum_jerk(0.25)
-    X = expected(quarter.sequence.elapsed, X_NOMINAL)
+    X = convex_blend(w, X_back, expected(quarter.sequence.elapsed, X_NOMINAL))
     np.testing.assert_allclose(desired_pose(RULES, TABLES, quarter, quarter.updated_at).p,
-                               X.p + w * dp + [0.0, 0.0, 4.0 * w * (1.0 - w) * SEQUENCER.retry_hop],
+                               X.p + [0.0, 0.0, 4.0 * w * (1.0 - w) * SEQUENCER.retry_hop],
                                rtol=0, atol=1e-12)
     # The next contact anchors again, at its own measured pose.
     state = state._replace(sequence=SequencerState(1, 0.95, 0.0, SupervisorMode.RUN))
