@@ -42,7 +42,8 @@ def log_sum_exp(values, axis=-1):
     """log Σ exp(values) along `axis`, stable; rows of all -inf give -inf."""
     peak = np.max(values, axis=axis, keepdims=True)
     peak = np.where(np.isfinite(peak), peak, 0.0)
-    summed = np.log(np.sum(np.exp(values - peak), axis=axis))
+    with np.errstate(divide="ignore"):
+        summed = np.log(np.sum(np.exp(values - peak), axis=axis))
     return summed + np.squeeze(peak, axis=axis)
 
 

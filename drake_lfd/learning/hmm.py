@@ -16,11 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drake_lfd.learning.gaussian import exp_normal, log_gaussians, log_sum_exp, precision_factors
-from drake_lfd.learning.gmm import fit_gmm, scatter_basis, weighted_moments
-
-_LOG_FLOOR = -700.0
-_FLOOR = float(np.exp(_LOG_FLOOR))
+from drake_lfd.learning.gaussian import exp_normal, log_sum_exp
+from drake_lfd.learning.gmm import fit_gmm, scatter_basis
+from drake_lfd.learning.gmm_emissions import LOG_FLOOR as _LOG_FLOOR, GmmEmissions
 
 
 def left_to_right_mask(n_states):
@@ -42,47 +40,24 @@ class GmmHmm:
     def __init__(self, startprob, transmat, weights, means, covariances):
         self.startprob = np.asarray(startprob, dtype=float)
         self.transmat = np.asarray(transmat, dtype=float)
-        self.weights = np.asarray(weights, dtype=float)
-        self.means = np.asarray(means, dtype=float)
-        self.covariances = np.asarray(covariances, dtype=float)
+        self.emissions = GmmEmissions(weights, means, covariances)
         self.fit_report = None
-        self._precompute()
 
-    @property
-    def n_states(self) -> int:
-        return self.weights.shape[0]
-
-    @property
-    def n_mixtures(self) -> int:
-        return self.weights.shape[1]
-
-    @property
-    def dim(self) -> int:
-        return self.means.shape[2]
-
-    def _precompute(self):
-        k, m, d = self.means.shape
-        inverse_chol, log_norm = precision_factors(self.covariances.reshape(k * m, d, d))
-        self._inverse_chol = inverse_chol
-        with np.errstate(divide="ignore"):
-            self._log_prior = np.log(self.weights).reshape(-1) + log_norm
-        self._flat_means = self.means.reshape(k * m, d)
-        # filter_step: z = W x - c for all K·M components at once, scaled by 1/√2.
-        self._whiten = inverse_chol.reshape(k * m * d, d) * np.sqrt(0.5)
-        self._whiten_offset = np.einsum("kij,kj->ki", inverse_chol, self._flat_means).reshape(-1) * np.sqrt(0.5)
-        self._sum_dims = np.kron(np.eye(k * m), np.ones((d, 1)))        # (K·M·D, K·M): Σ over d
-        self._sum_mixtures = np.kron(np.eye(k), np.ones((m, 1)))        # (K·M, K): Σ over m
+    weights = property(lambda self: self.emissions.weights)
+    means = property(lambda self: self.emissions.means)
+    covariances = property(lambda self: self.emissions.covariances)
+    n_states = property(lambda self: self.emissions.n_states)
+    n_mixtures = property(lambda self: self.emissions.n_mixtures)
+    dim = property(lambda self: self.emissions.dim)
 
     # --- emissions -----------------------------------------------------------------------
     def component_log_densities(self, X):
         """log w_km + log N(x_t; μ_km, Σ_km), shape (T, K, M)."""
-        X = np.asarray(X, dtype=float)
-        flat = log_gaussians(X, self._flat_means, self._inverse_chol, self._log_prior)
-        return flat.reshape(len(X), self.n_states, self.n_mixtures)
+        return self.emissions.component_log_densities(X)
 
     def log_emissions(self, X):
         """log p(x_t | state k), shape (T, K)."""
-        return log_sum_exp(self.component_log_densities(X), axis=2)
+        return self.emissions.log_densities(X)
 
     # --- recursions ----------------------------------------------------------------------
     @staticmethod
@@ -161,10 +136,7 @@ class GmmHmm:
         Equal to `filter(X)[t]` when fed the samples one by one (same floor). A dozen small
         products on precomputed factors; no scipy, no per-call allocation of factors.
         """
-        z = self._whiten @ x - self._whiten_offset
-        log_c = self._log_prior - (z * z) @ self._sum_dims
-        e = np.exp(log_c - log_c.max()) @ self._sum_mixtures
-        e = np.maximum(e, e.max() * _FLOOR)
+        e, _ = self.emissions.scaled_density(x)
         a = (self.startprob if belief is None else belief @ self.transmat) * e
         return a / a.sum()
 
@@ -238,16 +210,10 @@ class GmmHmm:
         return total, np.concatenate(resps), xi
 
     def _maximize(self, X, basis, resp, xi, mask, reg_covar):
-        weights = np.empty_like(self.weights)
-        means = np.empty_like(self.means)
-        covariances = np.empty_like(self.covariances)
-        for k in range(self.n_states):
-            state_resp = resp[:, k, :]
-            w, mu, sigma = weighted_moments(X, state_resp, reg_covar, basis)
-            weights[k], means[k], covariances[k] = w, mu, sigma
         transmat = np.where(mask, xi, 0.0)
         transmat /= transmat.sum(axis=1, keepdims=True)
-        return GmmHmm(self.startprob, transmat, weights, means, covariances)
+        emissions = self.emissions.maximized(X, resp, reg_covar, basis)
+        return GmmHmm(self.startprob, transmat, emissions.weights, emissions.means, emissions.covariances)
 
 
 def fit_best_single_demo(sequences, states, n_mixtures, **fit_options):

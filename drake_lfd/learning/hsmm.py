@@ -1,0 +1,346 @@
+"""Explicit-duration (hidden semi-Markov) model with GMM emissions, left-to-right.
+
+A state k lasts a random number of samples d >= 1 drawn from its duration model, then hands
+over to a later state j with probability next_state[k, j]; an absorbing state (next_state[k, k]
+= 1) lasts for ever. The duration model enters as a hazard table: hazard[k, d-1] = P(the
+segment ends after exactly d samples | it has lasted d), for d = 1 .. D (`max_duration`); from
+D samples on the hazard is held at hazard[k, D-1], so the last bin means "D or more" and a
+geometric duration (constant hazard 1 - a_kk) is exact: the model then equals the ordinary
+GmmHmm whose self-transition is a_kk. Parametric durations as in pbdlib's HSMM: a Gaussian over
+d (truncated to d >= 1) per state, `gaussian_hazard`.
+
+Everything runs in log space over the pairs (state k, elapsed d): the forward variable is
+log α_t(k, d) = log p(s_t = k, in it for d+1 samples | x_1..t), normalized per sample. One
+step (`filter_step`, the online switcher's):
+    leave_k  = logsumexp_d α(k, d) + log h(k, d)
+    α'(j, 0) = logsumexp_k leave_k + log next_state[k, j]        (a new segment starts)
+    α'(k, d+1) = α(k, d) + log(1 - h(k, d)), the last bin also keeping its own mass
+    α' += log p(x_t | k), renormalized.
+`viterbi` is the max-product over the same lattice; `baum_welch` (EM over all sequences):
+the emissions from the state posteriors, the next-state table from the expected hand-overs,
+and, unless held, each non-absorbing state's Gaussian duration from the expected segment
+ends (a segment still running at a sequence's end is censored and not counted).
+
+States are 0-based (primitive = state + 1).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import stats
+
+from drake_lfd.learning.gaussian import exp_normal, log_sum_exp
+from drake_lfd.learning.gmm import fit_gmm, scatter_basis
+from drake_lfd.learning.gmm_emissions import GmmEmissions
+
+# The least duration spread a Gaussian duration model may have, samples.
+MIN_DURATION_STD = 1.0
+
+
+def _log(values):
+    with np.errstate(divide="ignore"):
+        return np.log(values)
+
+
+def gaussian_hazard(mean, std, max_duration):
+    """(D,) hazard of a Gaussian duration N(mean, std²) over d = 1, 2, ... (samples),
+    truncated to d >= 1: h(d) = P(d) / P(>= d), from the survival function in log space (no
+    0/0 far in the tail)."""
+    d = np.arange(1, max_duration + 1, dtype=float)
+    dist = stats.norm(mean, max(std, MIN_DURATION_STD))
+    # Discretized: duration d covers (d - 1/2, d + 1/2]; the mass below 1/2 is dropped.
+    log_survive_before = dist.logsf(d - 0.5)       # P(duration >= d)
+    log_survive_after = dist.logsf(d + 0.5)        # P(duration > d)
+    hazard = -np.expm1(log_survive_after - log_survive_before)
+    return np.clip(np.nan_to_num(hazard, nan=1.0), 0.0, 1.0)
+
+
+def geometric_hazard(stay_probability, max_duration):
+    """(D,) the constant hazard 1 - a of a geometric duration (an ordinary HMM's self-loop a)."""
+    return np.full(max_duration, 1.0 - float(stay_probability))
+
+
+def left_to_right_next_state(n_states):
+    """next_state of a chain 0 -> 1 -> ... -> K-1, the last state absorbing."""
+    table = np.zeros((n_states, n_states))
+    table[np.arange(n_states - 1), np.arange(1, n_states)] = 1.0
+    table[-1, -1] = 1.0
+    return table
+
+
+def segment_lengths(states):
+    """[(state, length)] of the runs of equal labels in one label sequence (0-based)."""
+    states = np.asarray(states)
+    edges = np.flatnonzero(np.diff(states)) + 1
+    starts = np.concatenate([[0], edges])
+    ends = np.concatenate([edges, [len(states)]])
+    return [(int(states[s]), int(e - s)) for s, e in zip(starts, ends)]
+
+
+@dataclass
+class HsmmFitReport:
+    """How EM ended: total log-likelihood per iteration."""
+
+    log_likelihood_trace: list
+    converged: bool
+
+
+class GmmHsmm:
+    """startprob (K,); next_state (K, K) the hand-over at a segment's end (zero diagonal except
+    absorbing rows, zero below the diagonal); hazard (K, D) per state and elapsed samples;
+    duration_mean, duration_std (K,) samples: the Gaussian durations the hazard was made from
+    (nan for absorbing states, or for a table given directly); weights (K, M), means (K, M, Dx),
+    covariances (K, M, Dx, Dx) the emissions."""
+
+    def __init__(self, startprob, next_state, hazard, weights, means, covariances,
+                 duration_mean=None, duration_std=None):
+        self.startprob = np.asarray(startprob, dtype=float)
+        self.next_state = np.asarray(next_state, dtype=float)
+        self.absorbing = np.isclose(np.diagonal(self.next_state), 1.0)
+        self.hazard = np.where(self.absorbing[:, None], 0.0, np.asarray(hazard, dtype=float))
+        self.emissions = GmmEmissions(weights, means, covariances)
+        n = len(self.startprob)
+        self.duration_mean = np.full(n, np.nan) if duration_mean is None else np.asarray(duration_mean, float)
+        self.duration_std = np.full(n, np.nan) if duration_std is None else np.asarray(duration_std, float)
+        self.fit_report = None
+        self._log_start = _log(self.startprob)
+        self._log_end = _log(self.hazard)
+        self._log_stay = _log(1.0 - self.hazard)
+        self._log_next = _log(np.where(self.absorbing[:, None], 0.0, self.next_state))
+
+    weights = property(lambda self: self.emissions.weights)
+    means = property(lambda self: self.emissions.means)
+    covariances = property(lambda self: self.emissions.covariances)
+    n_states = property(lambda self: self.emissions.n_states)
+    n_mixtures = property(lambda self: self.emissions.n_mixtures)
+    dim = property(lambda self: self.emissions.dim)
+    max_duration = property(lambda self: self.hazard.shape[1])
+
+    @classmethod
+    def with_gaussian_durations(cls, startprob, next_state, duration_mean, duration_std, max_duration,
+                                weights, means, covariances):
+        """A model whose non-absorbing states last N(mean, std²) samples."""
+        mean = np.asarray(duration_mean, dtype=float)
+        std = np.maximum(np.asarray(duration_std, dtype=float), MIN_DURATION_STD)
+        absorbing = np.isclose(np.diagonal(np.asarray(next_state, dtype=float)), 1.0)
+        hazard = np.array([np.zeros(max_duration) if a else gaussian_hazard(m, s, max_duration)
+                           for a, m, s in zip(absorbing, mean, std)])
+        return cls(startprob, next_state, hazard, weights, means, covariances,
+                   np.where(absorbing, np.nan, mean), np.where(absorbing, np.nan, std))
+
+    # --- the lattice ----------------------------------------------------------------------
+    def initial_log_alpha(self):
+        """log α before any sample: every state at elapsed 0 with its start probability
+        (the first `filter_step` adds the first sample's evidence only)."""
+        log_alpha = np.full((self.n_states, self.max_duration), -np.inf)
+        log_alpha[:, 0] = self._log_start
+        return log_alpha
+
+    def _predict(self, log_alpha):
+        """log p(s_t, d_t | x_..t-1) from the normalized log α_{t-1} (K, D) (or a stack (..., K, D))."""
+        leave = log_sum_exp(log_alpha + self._log_end, axis=-1)
+        out = np.full(log_alpha.shape, -np.inf)
+        out[..., 0] = log_sum_exp(leave[..., :, None] + self._log_next, axis=-2)
+        stay = log_alpha + self._log_stay
+        out[..., 1:] = stay[..., :-1]
+        out[..., -1] = np.logaddexp(out[..., -1], stay[..., -1])
+        return out
+
+    def _evidence(self, predicted, log_e):
+        """(normalized log α_t, log c_t): the prediction times the sample's densities log_e (.., K)."""
+        joint = predicted + log_e[..., :, None]
+        log_c = log_sum_exp(joint.reshape(*joint.shape[:-2], -1), axis=-1)
+        return joint - log_c[..., None, None], log_c
+
+    def _forward(self, log_e):
+        """Over a stack of equal-length sequences log_e (N, T, K): normalized log α (N, T, K, D)
+        and log c (N, T), with log p(x) = Σ_t log c_t."""
+        n, t_len, k = log_e.shape
+        log_alpha = np.empty((n, t_len, k, self.max_duration))
+        log_c = np.empty((n, t_len))
+        start = np.broadcast_to(self.initial_log_alpha(), (n, k, self.max_duration))
+        for t in range(t_len):
+            predicted = start if t == 0 else self._predict(log_alpha[:, t - 1])
+            log_alpha[:, t], log_c[:, t] = self._evidence(predicted, log_e[:, t])
+        return log_alpha, log_c
+
+    def _backward(self, log_e, log_c):
+        """Scaled log β (N, T, K, D): log p(x_t+1..T | s_t, d_t) - Σ_{τ>t} log c_τ."""
+        n, t_len, k = log_e.shape
+        log_beta = np.zeros((n, t_len, k, self.max_duration))
+        for t in range(t_len - 2, -1, -1):
+            after = log_beta[:, t + 1] + log_e[:, t + 1, :, None]      # (N, K, D) at t+1
+            start_next = log_sum_exp(self._log_next + after[:, None, :, 0], axis=-1)   # (N, K)
+            shifted = np.concatenate([after[..., 1:], after[..., -1:]], axis=-1)
+            log_beta[:, t] = np.logaddexp(self._log_stay + shifted, self._log_end + start_next[..., None])
+            log_beta[:, t] -= log_c[:, t + 1, None, None]
+        return log_beta
+
+    # --- inference ------------------------------------------------------------------------
+    def log_likelihood(self, X) -> float:
+        """log p(x_1..x_T) of one sequence X (T, Dx)."""
+        _, log_c = self._forward(self.emissions.log_densities(X)[None])
+        return float(log_c.sum())
+
+    def filter_joint(self, X):
+        """p(s_t = k, elapsed d+1 | x_1..t), shape (T, K, D)."""
+        return np.exp(self._forward(self.emissions.log_densities(X)[None])[0][0])
+
+    def filter(self, X):
+        """Online state beliefs p(s_t | x_1..t), shape (T, K)."""
+        return self.filter_joint(X).sum(axis=-1)
+
+    def posteriors(self, X):
+        """Smoothed state posteriors p(s_t | x_1..x_T), shape (T, K)."""
+        log_e = self.emissions.log_densities(X)[None]
+        log_alpha, log_c = self._forward(log_e)
+        gamma = np.exp(log_alpha + self._backward(log_e, log_c))[0].sum(axis=-1)
+        return gamma / gamma.sum(axis=1, keepdims=True)
+
+    def filter_step(self, log_alpha, x):
+        """One online forward step: normalized log α (K, D) of the samples so far, or None before
+        the first -> log α after x (Dx,). Equal to log(filter_joint(X)[t]) fed sample by sample."""
+        e, peak = self.emissions.scaled_density(np.asarray(x, dtype=float))
+        predicted = self.initial_log_alpha() if log_alpha is None else self._predict(np.asarray(log_alpha))
+        return self._evidence(predicted, np.log(e) + peak)[0]
+
+    def state_belief(self, log_alpha):
+        """p(s_t = k | x_..t) (K,) of a normalized log α."""
+        return np.exp(log_alpha).sum(axis=-1)
+
+    def ends_within(self, log_alpha, state, steps):
+        """P(state k's segment ends within the next `steps` samples, given the evidence so far
+        and no more), (0..1): Σ_d α(k, d) (1 - S_k(d + steps) / S_k(d)) with the hazards'
+        survival products; 0 when state k is not current."""
+        log_stay = self._log_stay[state]
+        # log survival from elapsed index d over the next `steps` samples, the last bin held.
+        d = np.arange(self.max_duration)
+        index = np.minimum(d[:, None] + np.arange(steps)[None, :], self.max_duration - 1)
+        log_survive = log_stay[index].sum(axis=1)
+        alpha = np.exp(log_alpha[state])
+        return float(np.sum(alpha * -np.expm1(log_survive)))
+
+    def starting_at(self, state, elapsed):
+        """A normalized log α: certainly in `state` (0-based), in it for `elapsed` samples (>= 1)."""
+        log_alpha = np.full((self.n_states, self.max_duration), -np.inf)
+        log_alpha[state, min(max(int(elapsed), 1), self.max_duration) - 1] = 0.0
+        return log_alpha
+
+    def viterbi(self, X):
+        """Most probable state path (T,) (0-based) and its log-probability."""
+        log_e = self.emissions.log_densities(X)
+        k, dmax = self.n_states, self.max_duration
+        delta = np.full((k, dmax), -np.inf)
+        delta[:, 0] = self._log_start + log_e[0]
+        back = np.zeros((len(log_e), k, dmax), dtype=int)      # flat index k * D + d of the predecessor
+        flat = np.arange(k * dmax).reshape(k, dmax)
+        for t in range(1, len(log_e)):
+            new = np.full((k, dmax), -np.inf)
+            ending = (delta + self._log_end).reshape(-1)                       # (K·D,)
+            candidates = ending[:, None] + np.repeat(self._log_next, dmax, axis=0)   # (K·D, K)
+            best = candidates.argmax(axis=0)
+            new[:, 0] = candidates[best, np.arange(k)]
+            back[t, :, 0] = best
+            stay = delta + self._log_stay
+            new[:, 1:] = stay[:, :-1]
+            back[t, :, 1:] = flat[:, :-1]
+            keep_last = stay[:, -1] > new[:, -1]
+            new[keep_last, -1] = stay[keep_last, -1]
+            back[t, keep_last, -1] = flat[keep_last, -1]
+            delta = new + log_e[t][:, None]
+        index = int(delta.argmax())
+        log_prob = float(delta.reshape(-1)[index])
+        path = np.empty(len(log_e), dtype=int)
+        for t in range(len(log_e) - 1, -1, -1):
+            path[t] = index // dmax
+            index = back[t].reshape(-1)[index]
+        return path, log_prob
+
+    # --- training -------------------------------------------------------------------------
+    @classmethod
+    def from_labels(cls, sequences, states, n_mixtures, *, max_duration, durations=None, reg_covar=1e-6,
+                    seed=0):
+        """Initial left-to-right model from labelled sequences: per-state GMMs on the labelled
+        samples; Gaussian durations from the label runs, or from `durations` (a list per state of
+        segment lengths in samples) when the labels' own runs are not the real ones (e.g. after
+        time alignment)."""
+        n_states = int(max(s.max() for s in states)) + 1
+        X = np.concatenate(sequences)
+        labels = np.concatenate(states)
+        gmms = [fit_gmm(X[labels == k], n_mixtures, reg_covar=reg_covar, tol=1e-4, max_iter=100, seed=seed)
+                for k in range(n_states)]
+        if durations is None:
+            durations = [[] for _ in range(n_states)]
+            for s in states:
+                for k, length in segment_lengths(s)[:-1]:   # the last run is cut by the sequence's end
+                    durations[k].append(length)
+        mean = np.array([np.mean(d) if len(d) else np.nan for d in durations])
+        std = np.array([np.std(d) if len(d) else np.nan for d in durations])
+        return cls.with_gaussian_durations(np.eye(n_states)[0], left_to_right_next_state(n_states), mean, std,
+                                           max_duration, np.array([g.weights for g in gmms]),
+                                           np.array([g.means for g in gmms]), np.array([g.covariances for g in gmms]))
+
+    def baum_welch(self, sequences, *, reg_covar=1e-6, tol=1e-6, max_iter=100, update_durations=True):
+        """EM from the current parameters over all sequences jointly; returns a new fitted
+        GmmHsmm (with .fit_report). update_durations=False holds the duration models (and the
+        hazard table) as they are."""
+        sequences = [np.asarray(s, dtype=float) for s in sequences]
+        by_length = {}
+        for s in sequences:
+            by_length.setdefault(len(s), []).append(s)
+        groups = [np.stack(g) for g in by_length.values()]
+        X = np.concatenate([g.reshape(-1, g.shape[-1]) for g in groups])
+        basis = scatter_basis(X)
+        model, trace, converged = self, [], False
+        for _ in range(max_iter):
+            total, resp, hand_overs, ends = model._expectations(groups)
+            trace.append(total)
+            if len(trace) > 1 and abs(trace[-1] - trace[-2]) <= tol * abs(trace[-1]):
+                converged = True
+                break
+            model = model._maximize(X, basis, resp, hand_overs, ends, reg_covar, update_durations)
+        model.fit_report = HsmmFitReport(trace, converged)
+        return model
+
+    def _expectations(self, groups):
+        """E-step: (log L, component responsibilities (ΣT, K, M), expected hand-overs (K, K),
+        expected segment ends (K, D) by duration)."""
+        total, resps = 0.0, []
+        hand_overs = np.zeros((self.n_states, self.n_states))
+        ends = np.zeros((self.n_states, self.max_duration))
+        for group in groups:
+            n, t_len, dim = group.shape
+            log_comp = self.emissions.component_log_densities(group.reshape(-1, dim))
+            log_e_flat = log_sum_exp(log_comp, axis=2)
+            log_e = log_e_flat.reshape(n, t_len, -1)
+            log_alpha, log_c = self._forward(log_e)
+            log_beta = self._backward(log_e, log_c)
+            total += float(log_c.sum())
+            gamma = np.exp(log_alpha + log_beta).sum(axis=-1)              # (N, T, K)
+            gamma /= gamma.sum(axis=-1, keepdims=True)
+            within = exp_normal(log_comp - log_e_flat[:, :, None])
+            resps.append(gamma.reshape(-1, self.n_states)[:, :, None] * within)
+            # A segment of k ends at t with elapsed d and j starts at t+1.
+            start_next = log_e[:, 1:] + log_beta[:, 1:, :, 0] - log_c[:, 1:, None]   # (N, T-1, K)
+            log_end = log_alpha[:, :-1] + self._log_end                            # (N, T-1, K, D)
+            pair = log_sum_exp(log_end, axis=-1)[..., :, None] + self._log_next + start_next[..., None, :]
+            hand_overs += exp_normal(pair).sum(axis=(0, 1))
+            to_any = log_sum_exp(self._log_next + start_next[..., None, :], axis=-1)   # (N, T-1, K)
+            ends += exp_normal(log_end + to_any[..., None]).sum(axis=(0, 1))
+        return total, np.concatenate(resps), hand_overs, ends
+
+    def _maximize(self, X, basis, resp, hand_overs, ends, reg_covar, update_durations):
+        emissions = self.emissions.maximized(X, resp, reg_covar, basis)
+        next_state = np.where(np.triu(np.ones_like(hand_overs), 1) > 0, hand_overs, 0.0)
+        totals = next_state.sum(axis=1, keepdims=True)
+        next_state = np.where(totals > 0, next_state / np.where(totals > 0, totals, 1.0), self.next_state)
+        next_state[self.absorbing] = self.next_state[self.absorbing]
+        args = (emissions.weights, emissions.means, emissions.covariances)
+        if not update_durations:
+            return GmmHsmm(self.startprob, next_state, self.hazard, *args, self.duration_mean, self.duration_std)
+        d = np.arange(1, self.max_duration + 1, dtype=float)
+        counts = ends.sum(axis=1)
+        safe = np.where(counts > 0, counts, 1.0)
+        mean = np.where(counts > 0, ends @ d / safe, self.duration_mean)
+        std = np.where(counts > 0, np.sqrt(np.maximum(ends @ d ** 2 / safe - mean ** 2, 0.0)), self.duration_std)
+        return GmmHsmm.with_gaussian_durations(self.startprob, next_state, mean, std, self.max_duration, *args)
