@@ -42,23 +42,37 @@ def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
     regression = evaluation.gmr_rows(dataset, config, components, progress=bar("GMR"))
     runs = evaluation.integrated_runs(skill, dataset)
     integrated = evaluation.integrated_rows(runs, dataset)
+    decisions = evaluation.decision_rows(skill, dataset)
     naive, merged = boundary_jumps(split_merged(skill.pose_gmm, skill.primitive_components), skill.pose_gmm,
                                    skill.time, skill.primitive_lengths)
     for name, rows in (("switcher_metrics", switcher), ("gmr_metrics", regression),
-                       ("integrated_metrics", integrated)):
+                       ("integrated_metrics", integrated), ("switch_decisions", decisions)):
         write_csv(out / f"{name}.csv", rows)
     figures = _plots(out, skill, dataset, runs)
     report = out / "report.md"
-    _write_report(report, title, skill, dataset, switcher, regression, integrated, (naive, merged), figures)
+    _write_report(report, title, skill, dataset, switcher, regression, integrated, decisions, (naive, merged),
+                  figures)
     return report, figures
 
 
-def _write_report(path, title, skill, dataset, switcher, regression, integrated, jumps, figures):
+def _switcher_text(skill):
+    """One line on the skill's switcher: its kind and, for the explicit-duration model, the
+    learned durations in s."""
+    hmm = skill.hmm
+    text = f"{type(hmm).__name__} {hmm.n_states} states x {hmm.n_mixtures} mixtures over {', '.join(skill.features.names)}"
+    if hasattr(hmm, "duration_mean"):
+        dt = skill.sample_period
+        text += "; durations " + ", ".join(
+            f"{m * dt:.2f} ± {s * dt:.2f} s" for m, s in zip(hmm.duration_mean, hmm.duration_std) if np.isfinite(m))
+        text += " (the last primitive absorbing)"
+    return text
+
+
+def _write_report(path, title, skill, dataset, switcher, regression, integrated, decisions, jumps, figures):
     orientation = "Euler" if skill.preprocessing.orientation_representation == "euler" else "Rotvec"
     pose_columns = _pose_columns(orientation)
     parts = [f"# {title}",
-             f"Skill: HMM {skill.hmm.n_states} states x {skill.hmm.n_mixtures} mixtures over "
-             f"{', '.join(skill.features.names)}; pose GMM components per primitive "
+             f"Skill: {_switcher_text(skill)}; pose GMM components per primitive "
              f"{', '.join(map(str, skill.primitive_components))}. Demos: "
              f"{int(np.sum(dataset.split == 'train'))} train, {int(np.sum(dataset.split == 'test'))} test. "
              "Errors in normalized units unless marked mm/deg; orientation as "
@@ -78,6 +92,14 @@ def _write_report(path, title, skill, dataset, switcher, regression, integrated,
     parts += ["## Integrated HMM + GMR (skill's models, online)",
               markdown_table(integrated, [("split", "Set"), ("demo", "Demo"),
                                           ("primitive_accuracy", "Primitive accuracy")] + pose_columns)]
+    parts += ["## Switch decisions (skill's model and learned thresholds, online)",
+              "Primitive j+1 starts once the belief of having reached it is at least the threshold "
+              "(learned on the training demos: least mean absolute error against the labelled "
+              "boundaries). A commanded switch (the lift) is decided from the duration model while the "
+              "slide is held. Error: decision vs labelled boundary.",
+              markdown_table(decisions, [("split", "Set"), ("boundary", "Boundary"), ("commanded", "Commanded"),
+                                         ("threshold", "Threshold"), ("mean_error_ms", "Mean |error| (ms)"),
+                                         ("max_error_ms", "Max |error| (ms)"), ("undecided", "Undecided")])]
     naive, merged = jumps
     parts += ["## Primitive boundaries",
               "Pose jump (normalized, Euclidean over 6 dims) between the last sample of a primitive and "

@@ -9,7 +9,8 @@ Output ports:
   panda.position (7): joint position command (diff IK, within the Panda's limits).
   gripper.command (1): finger closure, 0 open ... 1 closed.
   primitive (1): the executed primitive 1 approach, 2 contact + sliding, 3 lifting.
-  primitive_sensed (1): the HMM switcher's primitive (argmax of its belief).
+  primitive_sensed (1): the switcher's decided primitive (the executed one follows it, unless
+    an ablation's hand rule holds it back).
   belief (K): the switcher's belief.
   wrench_T (6): the tared, low-passed wrench about the tool frame T, in T (N, N*m).
   X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
@@ -31,6 +32,7 @@ the time until the solution is due.
 """
 
 import dataclasses as dc
+from typing import Optional
 
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
@@ -40,6 +42,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import SharedPointerSystem, ZeroOrderHold
 
 from drake_lfd.execution.sequencer import SequencerRules
+from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
@@ -69,6 +72,10 @@ class ControllerOptions:
     sequencer: SequencerRules = SequencerRules()
     # Shift of the first attempt's approach, m in W: an injected miss that exercises the retry.
     first_attempt_offset_W: tuple = (0.0, 0.0, 0.0)
+    # The pose trajectory's low-pass, Hz (learning/trajectory.py; None = the exact GMR) ...
+    trajectory_cutoff_hz: Optional[float] = DEFAULT_CUTOFF_HZ
+    # ... and whether its slide and lift only advance (the monotone slide).
+    monotone_slide: bool = True
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -98,11 +105,12 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
     wrench_filter = builder.AddNamedSystem("wrench_filter", make_wrench_filter(skill))
     switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(
-        skill, prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"]))
+        skill, prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"], rules=options.sequencer))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
         skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,
         first_attempt_offset_W=options.first_attempt_offset_W, offset=UPDATE_OFFSETS["pose_source"],
-        lookahead_s=_pose_lookahead(options)))
+        lookahead_s=_pose_lookahead(options), trajectory_cutoff_hz=options.trajectory_cutoff_hz,
+        monotone_slide=options.monotone_slide))
     pose_sample = builder.AddNamedSystem("pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["pose_sample"]))
     supervisor = builder.AddNamedSystem("supervisor", Supervisor(
@@ -125,6 +133,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(switcher.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
     builder.Connect(switcher.GetOutputPort("wrench_T"), supervisor.GetInputPort("wrench_T"))
     builder.Connect(switcher.GetOutputPort("wrench_T"), pose_source.GetInputPort("wrench_T"))
+    builder.Connect(switcher.GetOutputPort("closing"), pose_source.GetInputPort("closing"))
     builder.Connect(pose_source.GetOutputPort("primitive_executed"), supervisor.GetInputPort("primitive"))
     mode = supervisor.GetOutputPort("mode")
     builder.Connect(mode, switcher.GetInputPort("supervisor_mode"))

@@ -19,8 +19,9 @@ def register(subparsers):
                         help="pose GMM components per primitive: auto (BIC over 3..35) or K (default auto)")
     parser.add_argument("--min-components", type=int, default=3, help="BIC sweep start (default 3)")
     parser.add_argument("--max-components", type=int, default=35, help="BIC sweep end, inclusive (default 35)")
-    parser.add_argument("--hmm-variant", choices=HMM_VARIANTS, default="joint",
-                        help="joint Baum-Welch over all demos, or the thesis's best single-demo model")
+    parser.add_argument("--hmm-variant", choices=HMM_VARIANTS, default=TrainingConfig.hmm_variant,
+                        help="explicit-duration (HSMM, the default), joint Baum-Welch of the ordinary HMM "
+                             "over all demos, or the thesis's best single-demo HMM")
     parser.add_argument("--drop-outliers", action="store_true", help="leave demos flagged as outliers out")
     parser.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")
     parser.add_argument("--hmm-reg-covar", type=float, default=TrainingConfig.hmm_reg_covar,

@@ -84,8 +84,7 @@ class PoseCommandTables(NamedTuple):
     covariance at merged time t; scales (6,): de-normalization [position]*3 (m) +
     [orientation]*3 (rad); representation: the orientation coordinates'; durations (K,) s:
     each primitive's learned duration; phase_span: K (first, last) merged times of each
-    primitive's reference samples (floats); merged_time(k, elapsed) -> t: Skill.merged_time
-    (k 0-based); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
+    primitive's reference samples (floats); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
     force; normal_index: the wrench component of the normal force; contact_force (N): the
     least that counts as contact; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
     nominal contact pose.
@@ -96,7 +95,6 @@ class PoseCommandTables(NamedTuple):
     representation: str
     durations: np.ndarray
     phase_span: tuple
-    merged_time: Callable
     time: np.ndarray
     force_profile: Optional[np.ndarray]
     normal_index: int
@@ -117,7 +115,7 @@ class StartBlend(NamedTuple):
     span: float = 0.0
 
 
-STATE_SIZE = 26
+STATE_SIZE = 27
 
 
 class PoseCommandState(NamedTuple):
@@ -125,7 +123,7 @@ class PoseCommandState(NamedTuple):
     STOP came (final); updated_at (s): the last step's time; attempt: 0 = the first; blend:
     the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor.
 
-    As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
+    As a vector (STATE_SIZE,): [sequence (6), anchored, stopped, updated_at, attempt,
     started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4)].
     """
     sequence: SequencerState = SequencerState()
@@ -148,20 +146,21 @@ class PoseCommandState(NamedTuple):
     @classmethod
     def from_vector(cls, v):
         v = np.array(v, dtype=float)  # a copy: the arrays below are views of it
-        return cls(SequencerState.from_vector(v[0:5]), bool(v[5]), bool(v[6]), float(v[7]), int(round(v[8])),
-                   StartBlend(bool(v[9]), float(v[10]), v[11:14], v[14:17], float(v[17])), float(v[18]),
-                   v[19:22], v[22:26])
+        return cls(SequencerState.from_vector(v[0:6]), bool(v[6]), bool(v[7]), float(v[8]), int(round(v[9])),
+                   StartBlend(bool(v[10]), float(v[11]), v[12:15], v[15:18], float(v[18])), float(v[19]),
+                   v[20:23], v[23:27])
 
 
 class PoseCommandInputs(NamedTuple):
-    """One step's inputs: time (s); sensed: the switcher's primitive 1, 2, 3; mode:
-    SupervisorMode; wrench_T (6,) the filtered tool wrench, N and N*m (None: not sensed, the
+    """One step's inputs: time (s); sensed: the switcher's decided primitive 1, 2, 3; mode:
+    SupervisorMode; closing: the switcher's (the fingers close); wrench_T (6,) the filtered tool wrench, N and N*m (None: not sensed, the
     pose alone); X_WT_measured: the measured tool Pose (None: keep the nominal anchor)."""
     time: float
     sensed: int
     mode: int = SupervisorMode.RUN
     wrench_T: Optional[np.ndarray] = None
     X_WT_measured: Optional[Pose] = None
+    closing: bool = False
 
 
 def quaternion_from_rotation(R):
@@ -196,33 +195,34 @@ def rotation_from_quaternion(q):
 
 
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
-                        contact_force_fraction, cutoff_hz=DEFAULT_CUTOFF_HZ):
+                        contact_force_fraction, cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
 
     scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
     preprocessing. cutoff_hz: the pose trajectory's low-pass (learning/trajectory.py; the slide
     through the lift only advances, so the lift never pulls the blade back out); None = the
-    exact GMR at every query. contact_force = contact_force_fraction x the profile's median
-    while sliding (0 without a profile)."""
+    exact GMR at every query; monotone_slide: the smoothed slide and lift only advance along
+    their main direction (learning/trajectory.py). contact_force = contact_force_fraction x the profile's median
+    while sliding (0 without a profile or without a fraction: no gate)."""
     if cutoff_hz is None:
         trajectory, mean = skill.pose_regressor.predict, skill.pose_regressor.predict_mean
     else:
         slide = (skill.primitive_offsets[1], skill.primitive_offsets[2], skill.time[-1])
         trajectory = smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1], cutoff_hz,
-                                         monotone_segments=[slide])
+                                         monotone_segments=[slide] if monotone_slide else [])
         mean = trajectory.mean
     durations = np.asarray(skill.primitive_durations, dtype=float)
     # Skill.merged_time's clamp per primitive, as plain floats (the pose runs every IK step).
     phase_span = tuple((float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
                        for k in range(len(durations)))
     profile = None if force_profile is None else np.asarray(force_profile, dtype=float)
-    if profile is None:
+    if profile is None or contact_force_fraction is None:
         contact_force = 0.0
     else:
         sliding = (skill.time >= skill.primitive_offsets[1]) & (skill.time < skill.primitive_offsets[2])
         contact_force = contact_force_fraction * float(np.median(profile[sliding]))
     return PoseCommandTables(mean, trajectory, np.asarray(scales, dtype=float), representation, durations,
-                             phase_span, skill.merged_time, skill.time, profile, int(normal_index), contact_force,
+                             phase_span, skill.time, profile, int(normal_index), contact_force,
                              np.array(X_WTc_nominal.p, dtype=float), quaternion_from_rotation(X_WTc_nominal.R))
 
 
@@ -231,11 +231,18 @@ def initial_state(tables):
     return PoseCommandState(p_WTc=tables.p_WTc_nominal, quat_WTc=tables.quat_WTc_nominal)
 
 
-def skill_pose(tables, sequence, p_WTc, quat_WTc):
-    """The skill's Pose at the sequencer's phase (clamped to the primitive's samples), anchored
-    at [p_WTc (3,), quat_WTc (4,)]: p = p_WTc + dp (W axes), R = R_WTc R_TcT."""
+def phase_time(tables, sequence):
+    """The merged time of the sequencer's phase: its primitive's first sample (the lift's
+    `lead` earlier) plus the elapsed time, clamped to the primitive's samples."""
     first, last = tables.phase_span[sequence.primitive - 1]
-    pose = np.ravel(tables.mean(min(max(first + sequence.elapsed, first), last))) * tables.scales
+    first -= sequence.lead
+    return min(max(first + sequence.elapsed, first), last)
+
+
+def skill_pose(tables, sequence, p_WTc, quat_WTc):
+    """The skill's Pose at the sequencer's phase (`phase_time`), anchored at [p_WTc (3,),
+    quat_WTc (4,)]: p = p_WTc + dp (W axes), R = R_WTc R_TcT."""
+    pose = np.ravel(tables.mean(phase_time(tables, sequence))) * tables.scales
     R_WTc = rotation_from_quaternion(quat_WTc / np.linalg.norm(quat_WTc))
     return Pose(p_WTc + pose[:3], R_WTc @ rotation_matrix(pose[3:], tables.representation))
 
@@ -265,8 +272,7 @@ def _next_press(rules, tables, press, sequence, wrench_T):
     if tables.force_profile is None or wrench_T is None or \
             sequence.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
         return press
-    t = tables.merged_time(sequence.primitive - 1, sequence.elapsed)
-    desired = float(np.interp(t, tables.time, tables.force_profile))
+    desired = float(np.interp(phase_time(tables, sequence), tables.time, tables.force_profile))
     measured = float(wrench_T[tables.normal_index])
     return press_step(rules.sequencer, press, sequence.primitive, desired, measured, rules.period)
 
@@ -275,11 +281,11 @@ def pose_command_step(rules, tables, state, inputs):
     """One step of `rules.period` at inputs.time: the next PoseCommandState (module doc, 1-5)."""
     before = state.sequence
     sensed, mode = inputs.sensed, inputs.mode
-    if sensed >= 2 and not _feels_contact(tables, inputs.wrench_T):
-        sensed = 1  # the HMM says contact, but the blade is not pushed up: not yet
+    if sensed >= 2 and before.primitive == 1 and not _feels_contact(tables, inputs.wrench_T):
+        sensed = 1  # the force gate: the switcher says contact, but the blade is not pushed up
     if state.stopped:
         mode = SupervisorMode.STOP
-    after = sequence_step(rules.sequencer, tables.durations, before, sensed, mode, rules.period)
+    after = sequence_step(rules.sequencer, tables.durations, before, sensed, mode, rules.period, inputs.closing)
     anchored, attempt, p_WTc, quat_WTc = state.anchored, state.attempt, state.p_WTc, state.quat_WTc
     measured = inputs.X_WT_measured
     retrying = after.primitive == 1 and before.primitive != 1
@@ -333,5 +339,5 @@ def pose_covariance(tables, state):
     """(6, 6) GMR covariance at the state's phase, de-normalized: [position (m), orientation
     coordinates of R_TcT in the skill's representation (rad)]."""
     sequence = state.sequence
-    _, covariance = tables.trajectory(tables.merged_time(sequence.primitive - 1, sequence.elapsed))
+    _, covariance = tables.trajectory(phase_time(tables, sequence))
     return covariance * np.outer(tables.scales, tables.scales)

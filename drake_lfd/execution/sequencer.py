@@ -1,19 +1,26 @@
 """Which part of the skill runs now: the primitive sequencer, pure Python (no Drake).
 
-The HMM senses the primitive from the wrench, but it cannot start a motion: the lift only
-shows in the wrench once the controller lifts. So the executed primitive advances by two
-kinds of event:
-- 1 -> 2 when the switcher senses contact (the skill re-anchors there);
-- 2 -> 3 when the slide has run its learned duration (the fingers close just before);
-- a supervisor RETRY restarts the end of the approach (a little before the learned
-  contact) and ignores sensed contact until the scoop has backed off.
+The executed primitive follows the switcher's decisions (execution/switcher.py: the skill's
+model and its learned thresholds):
+- 1 -> 2 when the switcher has decided contact (the skill re-anchors there);
+- 2 -> 3 when it has decided the lift (the slide's duration model, with the contact it sensed);
+  the lift's trajectory then starts where the slide's phase is (`lead`: the slide's remaining
+  time, when it ends early), so the command does not jump;
+- the fingers close when the switcher says (`closing`, latched), and for the lift;
+- a supervisor RETRY restarts the end of the approach (a little before the learned contact).
 Past the end of the learned approach without contact (a stack lower than believed), the
 pose keeps descending slowly, at most `guard_depth`.
+
+Hand rules kept as named options, for ablations (off by default): `contact_force_fraction`,
+the force gate of the first version (contact only counts while the blade feels that fraction
+of the demonstrated sliding force, for `contact_confirm_s`); `slide_timer`, its timer (the
+lift starts when the slide has run its learned duration, the fingers close `close_lead_s`
+before, and the switcher's lift decision is ignored).
 """
 
 import dataclasses as dc
 import enum
-from typing import NamedTuple
+from typing import NamedTuple, Optional
 
 from drake_lfd.execution.profiles import minimum_jerk
 
@@ -32,8 +39,8 @@ class SequencerRules:
     # approach before it descends past the object's near edge (1.0 s came down on the book's
     # edge at 47 N: 17/20 injected misses recovered; 1.5 s: 19/20).
     retry_backoff_s: float = 1.5
-    # After a retry, sensed contact is ignored for this long (the scoop is still backing off
-    # and blending back onto the approach; the learned contact is 0.3 s after it), s.
+    # After a retry, the switcher stays restarted for this long (the scoop is still backing
+    # off and blending back onto the approach; the learned contact is 0.3 s after it), s.
     retry_lockout_s: float = 1.2
     # A retry's motion joins the learned approach within this long, s (before contact is
     # sensed again: joining later would bring the blade down on the object's edge).
@@ -45,15 +52,18 @@ class SequencerRules:
     guard_speed: float = 0.02
     # ... at most this far, m.
     guard_depth: float = 0.04
-    # The fingers close this long before the learned end of the slide, s.
+    # The fingers close this long before the expected end of the slide, s (the switcher's
+    # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5
-    # Contact counts once the switcher has sensed it for this long, s (a debounce: one
-    # spurious step of the HMM does not start the slide).
-    contact_confirm_s: float = 0.03
-    # ... and only while the blade feels at least this fraction of the demonstrated sliding
-    # normal force (the median of the skill's profile): inertial wrenches of a fast motion
-    # can fool the HMM, but they do not push the blade up with newtons.
-    contact_force_fraction: float = 0.25
+    # The first version's force gate (an ablation; None = off): sensed contact counts only while
+    # the blade feels at least this fraction of the demonstrated sliding normal force (the
+    # median of the skill's profile) ...
+    contact_force_fraction: Optional[float] = None
+    # ... for this long without a break, s (its debounce).
+    contact_confirm_s: float = 0.0
+    # The first version's slide timer (an ablation): the lift starts when the slide has run its
+    # learned duration, whatever the switcher decides.
+    slide_timer: bool = False
     # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
     # integrates the normal-force error against the demonstrated profile, m/(N*s): with the
     # arm's ~2 N/mm contact stiffness, a ~0.1 s time constant (0.02 overshot to 47 N).
@@ -65,35 +75,40 @@ class SequencerRules:
 class SequencerState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
     primitive: int = 1       # executed primitive 1, 2, 3
     elapsed: float = 0.0     # s since it started
-    lockout: float = 0.0     # s left during which sensed contact is ignored
     last_mode: int = SupervisorMode.RUN
-    contact_for: float = 0.0  # s the switcher has sensed contact without a break
+    contact_for: float = 0.0  # s the switcher has decided contact without a break (the force gate's)
+    lead: float = 0.0        # s the lift's phase starts early (the slide's remaining time)
+    closing: bool = False    # the fingers close
 
     def as_vector(self):
-        return [float(self.primitive), self.elapsed, self.lockout, float(self.last_mode), self.contact_for]
+        return [float(self.primitive), self.elapsed, float(self.last_mode), self.contact_for, self.lead,
+                float(self.closing)]
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(round(v[0])), float(v[1]), float(v[2]), int(round(v[3])), float(v[4]))
+        return cls(int(round(v[0])), float(v[1]), int(round(v[2])), float(v[3]), float(v[4]), bool(v[5]))
 
 
-def sequence_step(rules, durations, state, sensed, mode, dt):
-    """Advances the sequencer by dt. durations: the skill's learned primitive durations, s."""
+def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
+    """Advances the sequencer by dt. durations: the skill's learned primitive durations on its
+    time axis, s; sensed: the switcher's decided primitive; closing: the switcher's."""
     mode = SupervisorMode(int(mode))
     if mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
         return state._replace(last_mode=mode)
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
-        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0),
-                              rules.retry_lockout_s, mode)
+        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0), mode)
     elapsed = state.elapsed + dt
-    lockout = max(state.lockout - dt, 0.0)
-    in_contact = sensed >= 2 and lockout == 0.0
-    contact_for = state.contact_for + dt if in_contact else 0.0
-    if state.primitive == 1 and in_contact and contact_for >= rules.contact_confirm_s - 1e-9:
-        return SequencerState(2, 0.0, 0.0, mode)
-    if state.primitive == 2 and elapsed >= durations[1]:
-        return SequencerState(3, 0.0, 0.0, mode)
-    return SequencerState(state.primitive, elapsed, lockout, mode, contact_for)
+    contact_for = state.contact_for + dt if sensed >= 2 else 0.0
+    if state.primitive == 1:
+        if sensed >= 2 and contact_for >= rules.contact_confirm_s - 1e-9:
+            return SequencerState(2, 0.0, mode)
+        return SequencerState(1, elapsed, mode, contact_for)
+    if state.primitive == 2:
+        lift = elapsed >= durations[1] if rules.slide_timer else sensed >= 3
+        if lift:
+            return SequencerState(3, 0.0, mode, lead=max(durations[1] - elapsed, 0.0), closing=True)
+        return SequencerState(2, elapsed, mode, closing=state.closing or bool(closing))
+    return state._replace(elapsed=elapsed, last_mode=mode)
 
 
 def start_blend_weight(state, blend_from, durations, blend_span=None):
@@ -119,12 +134,13 @@ def guard_descent(rules, durations, state):
 
 
 def finger_closure(rules, durations, state):
-    """0 open ... 1 closed: closed from `close_lead_s` before the slide's end, and lifting."""
+    """0 open ... 1 closed: closed once the sequencer says closing (the switcher's, latched)
+    and for the lift; with `slide_timer`, from `close_lead_s` before the slide's learned end."""
     if state.primitive == 3:
         return 1.0
-    if state.primitive == 2 and state.elapsed >= durations[1] - rules.close_lead_s:
-        return 1.0
-    return 0.0
+    if state.primitive == 2 and rules.slide_timer:
+        return 1.0 if state.elapsed >= durations[1] - rules.close_lead_s else 0.0
+    return 1.0 if state.primitive == 2 and state.closing else 0.0
 
 
 def press_step(rules, offset, primitive, force_desired, force_measured, dt):

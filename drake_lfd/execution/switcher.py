@@ -1,6 +1,7 @@
-"""Which primitive is running: the skill's HMM forward-filtered online on the sensed wrench.
-Pure numpy (the wrench pipeline is execution.wrench_features), no Drake;
-`systems.primitive_switcher.PrimitiveSwitcher` is its LeafSystem.
+"""Which primitive runs: the skill's switcher (GmmHsmm or GmmHmm) filtered online on the
+sensed wrench, and its decisions. Pure numpy (the wrench pipeline is execution.wrench_features,
+the decision rule learning.switch_thresholds), no Drake; `systems.primitive_switcher.
+PrimitiveSwitcher` is its LeafSystem.
 
 Every filter tick, `switcher_step`:
 1. Settle: before `settle_s` seconds the inputs are ignored and the state is kept (before its
@@ -11,14 +12,20 @@ Every filter tick, `switcher_step`:
 3. Low-pass: one causal Butterworth step with the carried filter state
    (OnlineWrenchFeatures.filter_step); with `prefiltered` the input was low-passed upstream
    (systems.wrench_filter) and is taken as it is, the filter state untouched.
-4. Every `ticks_per_step` ticks (every tick if prefiltered; the first at tick 0) one HMM
-   forward step on the filtered wrench's features (GmmHmm.filter_step), the first from the
-   HMM's start probabilities. On the step where the supervisor's mode turns to RETRY (it was
-   not RETRY at the previous step), the belief is first reset to primitive 1: the scoop
-   backs off and must find contact again.
+4. Every `ticks_per_step` ticks (every tick if prefiltered; the first at tick 0) one decision
+   step (learning.switch_thresholds.decision_step): a forward step of the model on the
+   filtered wrench's features, then the decided primitive moves up by one once the belief of
+   having reached the next one is at least the skill's learned threshold (the lift's, a
+   commanded switch, from the duration model while the slide is held). The fingers close
+   (`closing`, latched) once the model expects the commanded switch within
+   `close_lead_steps` with at least that threshold's probability, or it is decided.
+5. Retry: on the step where the supervisor's mode turns to RETRY, and for `lockout_steps`
+   steps after it (the scoop backs off and blends back onto the approach: what it touches
+   then is not the contact), the model restarts in primitive 1 at the approach's phase the
+   sequencer restarts at (`restart_elapsed_steps`, advancing), undecided and open.
 
-The outputs are functions of the state alone (`switcher_outputs`): the belief, the active
-primitive (its argmax, 1-based) and the filtered tool wrench.
+The outputs are functions of the state alone (`switcher_outputs`): the decided primitive, the
+belief p(primitive | wrench so far), closing and the filtered tool wrench.
 """
 
 from typing import NamedTuple
@@ -28,46 +35,63 @@ import numpy as np
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SupervisorMode
 from drake_lfd.execution.wrench_features import OnlineWrenchFeatures
+from drake_lfd.learning.switch_thresholds import COMMANDED, DecisionState, decision_step
 
 
 class SwitcherRules(NamedTuple):
-    """ticks_per_step: filter ticks per HMM step (>= 1); prefiltered: the wrench comes
-    low-passed (every tick is a step); settle_s (s): nothing is read before this time."""
+    """ticks_per_step: filter ticks per decision step (>= 1); prefiltered: the wrench comes
+    low-passed (every tick is a step); settle_s (s): nothing is read before this time;
+    restart_elapsed_steps: the approach's elapsed steps where a retry restarts it;
+    lockout_steps: steps after a retry's start during which the model stays restarted;
+    close_lead_steps: how far ahead the fingers' closing looks, steps."""
     ticks_per_step: int = 1
     prefiltered: bool = False
     settle_s: float = 0.0
+    restart_elapsed_steps: int = 1
+    lockout_steps: int = 0
+    close_lead_steps: int = 0
 
 
 class SwitcherModel(NamedTuple):
     """What the rules read from the skill (`switcher_model` makes it): the online wrench
-    pipeline, the HMM (n_states, startprob, filter_step) and R_TS (3, 3) the sensor's
-    orientation in T."""
+    pipeline, the model (GmmHsmm or GmmHmm: n_states, filter_state_shape, filter_step,
+    state_belief, starting_at, ends_within), R_TS (3, 3) the sensor's orientation in T, the
+    learned thresholds (K-1,) and which boundaries are commanded (K-1,)."""
     wrench: OnlineWrenchFeatures
     hmm: object
     R_TS: np.ndarray
+    thresholds: np.ndarray
+    commanded: tuple = COMMANDED
 
 
 class SwitcherState(NamedTuple):
     """filter_state (OnlineWrenchFeatures.filter_state_size,): the low-pass's; wrench_T (6,)
-    the last filtered tool wrench, N and N*m; belief (K,) p(primitive | wrench so far);
-    tick: filter ticks read so far; last_mode: the SupervisorMode read at the last HMM step.
+    the last filtered tool wrench, N and N*m; model_state: the model's filter state, flat
+    (meaningless before the first step, tick 0); decided: primitive 1..K; closing: the fingers
+    close; tick: filter ticks read so far; last_mode: the SupervisorMode at the last step;
+    since_retry: steps since the last retry began (-1: none pending).
 
     As Drake discrete state groups (`as_groups`, `from_groups`): filter_state, wrench_T,
-    belief, [tick, last_mode].
+    model_state, [decided, closing, tick, last_mode, since_retry].
     """
     filter_state: np.ndarray
     wrench_T: np.ndarray
-    belief: np.ndarray
+    model_state: np.ndarray
+    decided: int = 1
+    closing: bool = False
     tick: int = 0
     last_mode: int = SupervisorMode.RUN
+    since_retry: int = -1
 
     def as_groups(self):
-        return (self.filter_state, self.wrench_T, self.belief, np.array([self.tick, self.last_mode], dtype=float))
+        return (self.filter_state, self.wrench_T, self.model_state,
+                np.array([self.decided, self.closing, self.tick, self.last_mode, self.since_retry], dtype=float))
 
     @classmethod
-    def from_groups(cls, filter_state, wrench_T, belief, counters):
+    def from_groups(cls, filter_state, wrench_T, model_state, counters):
+        decided, closing, tick, last_mode, since_retry = (int(c) for c in counters)
         return cls(np.array(filter_state, dtype=float), np.array(wrench_T, dtype=float),
-                   np.array(belief, dtype=float), int(counters[0]), int(counters[1]))
+                   np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry)
 
 
 class SwitcherInputs(NamedTuple):
@@ -81,10 +105,11 @@ class SwitcherInputs(NamedTuple):
 
 
 class SwitcherOutputs(NamedTuple):
-    """primitive: the active primitive 1, 2, 3 (argmax of the belief); belief (K,); wrench_T
-    (6,) the tared, filtered wrench about T in T, N and N*m."""
+    """primitive: the decided primitive 1, 2, 3; belief (K,) p(primitive | wrench so far);
+    closing: the fingers close; wrench_T (6,) the tared, filtered wrench about T in T, N and N*m."""
     primitive: int
     belief: np.ndarray
+    closing: bool
     wrench_T: np.ndarray
 
 
@@ -99,32 +124,45 @@ def filter_ticks(period, filter_rate_hz):
 
 
 def switcher_model(skill, filter_rate_hz, tare_tool_weight=True):
-    """The SwitcherModel of a Skill (hmm, X_ST, features, preprocessing) with its low-pass
-    designed for `filter_rate_hz`."""
+    """The SwitcherModel of a Skill (hmm, switch_thresholds, X_ST, features, preprocessing) with
+    its low-pass designed for `filter_rate_hz`."""
     return SwitcherModel(OnlineWrenchFeatures(skill, filter_rate_hz, tare_tool_weight), skill.hmm,
-                         np.asarray(skill.X_ST, dtype=float)[:3, :3].T)
+                         np.asarray(skill.X_ST, dtype=float)[:3, :3].T,
+                         np.asarray(skill.switch_thresholds, dtype=float))
 
 
 def initial_state(model):
-    """Before the first tick: filter at rest, zero wrench, the HMM's start probabilities."""
+    """Before the first tick: filter at rest, zero wrench, primitive 1 decided, open."""
     return SwitcherState(model.wrench.initial_filter_state(), np.zeros(6),
-                         np.array(model.hmm.startprob, dtype=float))
+                         np.zeros(int(np.prod(model.hmm.filter_state_shape))))
 
 
-def active_primitive(belief):
-    """The most probable primitive, 1-based."""
-    return int(np.argmax(belief)) + 1
+def _model_state(model, state):
+    return None if state.tick == 0 else state.model_state.reshape(model.hmm.filter_state_shape)
 
 
-def switcher_outputs(state):
+def switcher_outputs(model, state):
     """The SwitcherOutputs of a state (what the LeafSystem's output ports read)."""
-    return SwitcherOutputs(active_primitive(state.belief), state.belief, state.wrench_T)
+    model_state = _model_state(model, state)
+    belief = np.eye(model.hmm.n_states)[0] if model_state is None else model.hmm.state_belief(model_state)
+    return SwitcherOutputs(state.decided, belief, state.closing, state.wrench_T)
+
+
+def _closing(model, rules, decided, model_state):
+    """The fingers close: the commanded last switch decided, or expected within the lead."""
+    last = model.hmm.n_states
+    if decided == last:
+        return True
+    if decided != last - 1 or not model.commanded[last - 2] or rules.close_lead_steps <= 0:
+        return False
+    expected = model.hmm.ends_within(model_state, last - 2, rules.close_lead_steps)
+    return expected >= model.thresholds[last - 2]
 
 
 def switcher_step(rules, model, state, inputs):
-    """One filter tick (module doc, 1-4): (new SwitcherState, its SwitcherOutputs)."""
+    """One filter tick (module doc, 1-5): (new SwitcherState, its SwitcherOutputs)."""
     if inputs.time < rules.settle_s:
-        return state, switcher_outputs(state)
+        return state, switcher_outputs(model, state)
     wrench_T = model.wrench.tool_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS)
     if rules.prefiltered:
         filtered, filter_state = wrench_T, state.filter_state   # tared at the current pose
@@ -133,10 +171,19 @@ def switcher_step(rules, model, state, inputs):
     tick = state.tick
     if not rules.prefiltered and tick % rules.ticks_per_step:
         state = state._replace(filter_state=filter_state, wrench_T=filtered, tick=tick + 1)
-        return state, switcher_outputs(state)
-    belief = None if tick == 0 else state.belief
-    if inputs.mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
-        belief = np.eye(model.hmm.n_states)[0]
-    belief = model.hmm.filter_step(belief, model.wrench(filtered))
-    state = SwitcherState(filter_state, filtered, belief, tick + 1, int(inputs.mode))
-    return state, switcher_outputs(state)
+        return state, switcher_outputs(model, state)
+    mode = int(inputs.mode)
+    since_retry = state.since_retry
+    if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
+        since_retry = 0
+    if 0 <= since_retry <= rules.lockout_steps:
+        restarted = model.hmm.starting_at(0, rules.restart_elapsed_steps + since_retry)
+        state = SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,
+                              since_retry + 1 if since_retry < rules.lockout_steps else -1)
+        return state, switcher_outputs(model, state)
+    decision = decision_step(model.hmm, model.thresholds, DecisionState(_model_state(model, state), state.decided),
+                             model.wrench(filtered), model.commanded)
+    closing = state.closing or _closing(model, rules, decision.decided, decision.filter_state)
+    state = SwitcherState(filter_state, filtered, np.asarray(decision.filter_state).reshape(-1), decision.decided,
+                          closing, tick + 1, mode, -1)
+    return state, switcher_outputs(model, state)

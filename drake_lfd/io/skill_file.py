@@ -1,6 +1,8 @@
-"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 2).
+"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 3).
 
-A skill is data: the primitive switcher (GmmHmm over standardized force features), the
+A skill is data: the primitive switcher (an explicit-duration GmmHsmm, arrays "hsmm_*", or an
+ordinary GmmHmm, "hmm_transmat", over standardized force features) and its learned decision
+thresholds, the
 merged pose GMM over [t, pose(6)] with its time axis, and a JSON header holding the format,
 the feature names, `preprocessing` (SkillPreprocessing) and `provenance` (SkillProvenance),
 every field by name. `load_skill` checks the format version, every array's presence, shape
@@ -9,8 +11,9 @@ positive definite), X_FT and X_ST (rigid transforms), and every header field (th
 learning/skill.py); `save_skill` runs the same checks before it writes. Any defect raises
 one SkillFileError naming the file and the field. No pickle; writes are atomic.
 
-Version 2 made the header typed (version 1 held free-form dicts): a version-1 file is
-refused with a request to retrain.
+Version 2 made the header typed (version 1 held free-form dicts); version 3 added the
+explicit-duration switcher and the decision thresholds. Older files are refused with a request
+to retrain.
 """
 
 import json
@@ -26,9 +29,10 @@ from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.skill import (Skill, SkillHeaderError, SkillPreprocessing, SkillProvenance,
                                       read_header_fields)
 from drake_lfd.learning.hmm import GmmHmm
+from drake_lfd.learning.hsmm import GmmHsmm
 
 FORMAT = "drake-lfd-skill"
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 _HEADER_FIELDS = ("format", "format_version", "feature_names", "preprocessing", "provenance")
 _PROBABILITY_TOLERANCE = 1e-9
 # Of X_FT's and X_ST's rotation: |R^T R - I| and |det R - 1| at most this.
@@ -37,7 +41,7 @@ _ROTATION_TOLERANCE = 1e-6
 
 def _arrays_of(skill):
     arrays = {
-        "hmm_startprob": skill.hmm.startprob, "hmm_transmat": skill.hmm.transmat,
+        "hmm_startprob": skill.hmm.startprob, "switch_thresholds": skill.switch_thresholds,
         "hmm_weights": skill.hmm.weights, "hmm_means": skill.hmm.means,
         "hmm_covariances": skill.hmm.covariances,
         "feature_indices": skill.features.indices, "feature_mean": skill.features.mean,
@@ -47,6 +51,10 @@ def _arrays_of(skill):
         "time": skill.time, "primitive_lengths": skill.primitive_lengths,
         "primitive_components": skill.primitive_components, "X_FT": skill.X_FT, "X_ST": skill.X_ST,
     }
+    if isinstance(skill.hmm, GmmHsmm):
+        arrays.update(hsmm_next_state=skill.hmm.next_state, hsmm_hazard=skill.hmm.hazard)
+    else:
+        arrays["hmm_transmat"] = skill.hmm.transmat
     if skill.bic_values is not None:
         arrays["bic_n_components"] = skill.bic_n_components
         arrays["bic_values"] = skill.bic_values
@@ -79,8 +87,11 @@ def load_skill(path):
     arrays, header = read_npz_with_header(path, SkillFileError, "skill")
     _check_format(path, header)
     _validate(path, arrays)
-    hmm = GmmHmm(arrays["hmm_startprob"], arrays["hmm_transmat"], arrays["hmm_weights"],
-                 arrays["hmm_means"], arrays["hmm_covariances"])
+    emissions = (arrays["hmm_weights"], arrays["hmm_means"], arrays["hmm_covariances"])
+    if "hsmm_hazard" in arrays:
+        hmm = GmmHsmm(arrays["hmm_startprob"], arrays["hsmm_next_state"], arrays["hsmm_hazard"], *emissions)
+    else:
+        hmm = GmmHmm(arrays["hmm_startprob"], arrays["hmm_transmat"], *emissions)
     features = ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"])
     try:
         read_header_fields(header, _HEADER_FIELDS)
@@ -90,7 +101,7 @@ def load_skill(path):
         preprocessing = _part(header, "preprocessing", SkillPreprocessing.from_header)
         provenance = _part(header, "provenance", SkillProvenance.from_header)
         skill = Skill(
-            hmm=hmm, features=features,
+            hmm=hmm, switch_thresholds=arrays["switch_thresholds"], features=features,
             pose_gmm=Gmm(arrays["gmm_weights"], arrays["gmm_means"], arrays["gmm_covariances"]),
             time=arrays["time"], primitive_lengths=arrays["primitive_lengths"],
             primitive_components=arrays["primitive_components"],
@@ -156,8 +167,21 @@ def _validate(where, arrays):
 
     startprob = get("hmm_startprob", 1)
     n_states = len(startprob)
-    transmat = get("hmm_transmat", 2)
-    shape("hmm_transmat", transmat, (n_states, n_states))
+    if "hsmm_hazard" in arrays or "hsmm_next_state" in arrays:
+        transmat = get("hsmm_next_state", 2)
+        shape("hsmm_next_state", transmat, (n_states, n_states))
+        hazard = get("hsmm_hazard", 2)
+        if hazard.shape[0] != n_states or hazard.shape[1] < 1 or np.any((hazard < 0) | (hazard > 1)):
+            fail("hsmm_hazard", f"({n_states}, D) probabilities in [0, 1], got {hazard.shape}")
+        transition_name = "hsmm_next_state"
+    else:
+        transmat = get("hmm_transmat", 2)
+        shape("hmm_transmat", transmat, (n_states, n_states))
+        transition_name = "hmm_transmat"
+    thresholds = get("switch_thresholds", 1)
+    shape("switch_thresholds", thresholds, (n_states - 1,))
+    if np.any((thresholds <= 0) | (thresholds >= 1)):
+        fail("switch_thresholds", "probabilities strictly between 0 and 1")
     weights = get("hmm_weights", 2)
     n_mixtures = weights.shape[1]
     shape("hmm_weights", weights, (n_states, n_mixtures))
@@ -166,9 +190,9 @@ def _validate(where, arrays):
     shape("hmm_means", get("hmm_means", 3), (n_states, n_mixtures, dim))
     shape("hmm_covariances", get("hmm_covariances", 4), (n_states, n_mixtures, dim, dim))
     probabilities("hmm_startprob", startprob)
-    probabilities("hmm_transmat", transmat)
+    probabilities(transition_name, transmat)
     if np.any(np.tril(transmat, -1) != 0):
-        fail("hmm_transmat", "zeros below the diagonal (left-to-right topology)")
+        fail(transition_name, "zeros below the diagonal (left-to-right topology)")
     probabilities("hmm_weights", weights)
     covariances("hmm_covariances", arrays["hmm_covariances"])
 

@@ -9,6 +9,7 @@ from drake_lfd.learning.gmr import gmr
 from drake_lfd.learning.metrics import classification_scores, regression_scores
 from drake_lfd.learning.pose_model import primitive_training_data
 from drake_lfd.learning.rollout import integrated_rollout
+from drake_lfd.learning.switch_thresholds import COMMANDED, decision_errors, decisions
 from drake_lfd.learning.training import train_pose, train_switcher, training_mask
 
 SWITCHER_GRID = tuple((f, m) for f in (2, 3, 6) for m in (1, 2, 3))
@@ -73,6 +74,28 @@ def gmr_rows(dataset, config, components=GMR_COMPONENTS, progress=None):
             predicted = regressor.predict_mean(data[:, 0])
             rows.append({"split": split, "gaussians": k, **pose_scores(
                 data[:, 1:], predicted, float(dataset.position_scale), float(dataset.orientation_scale))})
+    return rows
+
+
+def decision_rows(skill, dataset):
+    """The switcher's decisions (learning/switch_thresholds.py) per split and boundary: the
+    skill's threshold and the decision's error against the labelled boundary, ms (mean and
+    largest absolute), with how many demos never decided."""
+    ms = 1e3 * skill.sample_period
+    rows = []
+    for split in SPLITS:
+        chosen = _split_mask(dataset, split)
+        if not chosen.any():
+            continue
+        sequences = [skill.features(w) for w in dataset.wrench[chosen]]
+        labels = np.asarray(dataset.labels)[chosen]
+        errors = decision_errors(skill.hmm, skill.switch_thresholds, sequences, labels)
+        for b in range(errors.shape[1]):
+            decided = [np.any(decisions(skill.hmm, skill.switch_thresholds, x)[0] >= b + 2) for x in sequences]
+            rows.append({"split": split, "boundary": f"{b + 1}->{b + 2}",
+                         "commanded": bool(COMMANDED[b]), "threshold": float(skill.switch_thresholds[b]),
+                         "mean_error_ms": float(errors[:, b].mean() * ms), "max_error_ms": float(errors[:, b].max() * ms),
+                         "undecided": int(len(decided) - sum(decided))})
     return rows
 
 

@@ -130,15 +130,36 @@ class GmmHmm:
             path[t - 1] = back[t, path[t]]
         return path, float(delta.max())
 
-    def filter_step(self, belief, x):
+    def filter_step(self, belief, x, emission_of=None):
         """One online forward step: belief p(s_{t-1} | x_..t-1) (K,) or None at t = 0 → p(s_t | x_..t).
+        emission_of (K,) ints: state k scores x with state emission_of[k]'s density (None: its own).
 
         Equal to `filter(X)[t]` when fed the samples one by one (same floor). A dozen small
         products on precomputed factors; no scipy, no per-call allocation of factors.
         """
         e, _ = self.emissions.scaled_density(x)
+        if emission_of is not None:
+            e = e[emission_of]
         a = (self.startprob if belief is None else belief @ self.transmat) * e
         return a / a.sum()
+
+    # --- the online filter's interface (shared with GmmHsmm) --------------------------------
+    @property
+    def filter_state_shape(self):
+        return (self.n_states,)
+
+    def state_belief(self, belief):
+        """p(s_t | x_..t) (K,) of the filter state (here the belief itself)."""
+        return np.asarray(belief)
+
+    def starting_at(self, state, elapsed):
+        """The filter state certainly in `state` (0-based); `elapsed` is not tracked here."""
+        return np.eye(self.n_states)[state]
+
+    def ends_within(self, belief, state, steps):
+        """P(state k's segment ends within the next `steps` samples | evidence so far):
+        belief_k (1 - a_kk^steps), the geometric duration's closed form."""
+        return float(belief[state] * (1.0 - self.transmat[state, state] ** steps))
 
     # --- training ------------------------------------------------------------------------
     @classmethod

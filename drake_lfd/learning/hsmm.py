@@ -9,14 +9,16 @@ geometric duration (constant hazard 1 - a_kk) is exact: the model then equals th
 GmmHmm whose self-transition is a_kk. Parametric durations as in pbdlib's HSMM: a Gaussian over
 d (truncated to d >= 1) per state, `gaussian_hazard`.
 
-Everything runs in log space over the pairs (state k, elapsed d): the forward variable is
-log α_t(k, d) = log p(s_t = k, in it for d+1 samples | x_1..t), normalized per sample. One
-step (`filter_step`, the online switcher's):
+The recursions run over the pairs (state k, elapsed d). The online step (`filter_step`, the
+switcher's) is in log space: log α_t(k, d) = log p(s_t = k, in it for d+1 samples | x_1..t),
+normalized per sample:
     leave_k  = logsumexp_d α(k, d) + log h(k, d)
     α'(j, 0) = logsumexp_k leave_k + log next_state[k, j]        (a new segment starts)
     α'(k, d+1) = α(k, d) + log(1 - h(k, d)), the last bin also keeping its own mass
     α' += log p(x_t | k), renormalized.
-`viterbi` is the max-product over the same lattice; `baum_welch` (EM over all sequences):
+The batch forward-backward (offline filtering, posteriors, EM) is the same recursion in the
+scaled linear domain (Rabiner's scaling: no exp or log per step); `viterbi` is the max-product
+in log space over the same lattice; `baum_welch` (EM over all sequences):
 the emissions from the state posteriors, the next-state table from the expected hand-overs,
 and, unless held, each non-absorbing state's Gaussian duration from the expected segment
 ends (a segment still running at a sequence's end is censored and not counted).
@@ -31,7 +33,7 @@ from scipy import stats
 
 from drake_lfd.learning.gaussian import exp_normal, log_sum_exp
 from drake_lfd.learning.gmm import fit_gmm, scatter_basis
-from drake_lfd.learning.gmm_emissions import GmmEmissions
+from drake_lfd.learning.gmm_emissions import LOG_FLOOR, GmmEmissions
 
 # The least duration spread a Gaussian duration model may have, samples.
 MIN_DURATION_STD = 1.0
@@ -88,25 +90,21 @@ class HsmmFitReport:
 class GmmHsmm:
     """startprob (K,); next_state (K, K) the hand-over at a segment's end (zero diagonal except
     absorbing rows, zero below the diagonal); hazard (K, D) per state and elapsed samples;
-    duration_mean, duration_std (K,) samples: the Gaussian durations the hazard was made from
-    (nan for absorbing states, or for a table given directly); weights (K, M), means (K, M, Dx),
-    covariances (K, M, Dx, Dx) the emissions."""
+    weights (K, M), means (K, M, Dx), covariances (K, M, Dx, Dx) the emissions."""
 
-    def __init__(self, startprob, next_state, hazard, weights, means, covariances,
-                 duration_mean=None, duration_std=None):
+    def __init__(self, startprob, next_state, hazard, weights, means, covariances):
         self.startprob = np.asarray(startprob, dtype=float)
         self.next_state = np.asarray(next_state, dtype=float)
         self.absorbing = np.isclose(np.diagonal(self.next_state), 1.0)
         self.hazard = np.where(self.absorbing[:, None], 0.0, np.asarray(hazard, dtype=float))
         self.emissions = GmmEmissions(weights, means, covariances)
-        n = len(self.startprob)
-        self.duration_mean = np.full(n, np.nan) if duration_mean is None else np.asarray(duration_mean, float)
-        self.duration_std = np.full(n, np.nan) if duration_std is None else np.asarray(duration_std, float)
         self.fit_report = None
         self._log_start = _log(self.startprob)
         self._log_end = _log(self.hazard)
         self._log_stay = _log(1.0 - self.hazard)
-        self._log_next = _log(np.where(self.absorbing[:, None], 0.0, self.next_state))
+        self.stay = 1.0 - self.hazard
+        self.handover = np.where(self.absorbing[:, None], 0.0, self.next_state)   # at a segment's end
+        self._log_next = _log(self.handover)
 
     weights = property(lambda self: self.emissions.weights)
     means = property(lambda self: self.emissions.means)
@@ -115,6 +113,27 @@ class GmmHsmm:
     n_mixtures = property(lambda self: self.emissions.n_mixtures)
     dim = property(lambda self: self.emissions.dim)
     max_duration = property(lambda self: self.hazard.shape[1])
+
+    def duration_pmf(self):
+        """(K, D) P(a segment of k lasts d = 1..D samples), the last bin "D or more"."""
+        survive = np.concatenate([np.ones((self.n_states, 1)), np.cumprod(1.0 - self.hazard, axis=1)], axis=1)
+        pmf = survive[:, :-1] * self.hazard
+        pmf[:, -1] += survive[:, -1]
+        return pmf
+
+    @property
+    def duration_mean(self):
+        """(K,) mean duration of each state, samples (nan for absorbing states)."""
+        d = np.arange(1, self.max_duration + 1)
+        return np.where(self.absorbing, np.nan, self.duration_pmf() @ d)
+
+    @property
+    def duration_std(self):
+        """(K,) duration standard deviation of each state, samples (nan for absorbing states)."""
+        d = np.arange(1, self.max_duration + 1)
+        pmf = self.duration_pmf()
+        variance = pmf @ d ** 2 - (pmf @ d) ** 2
+        return np.where(self.absorbing, np.nan, np.sqrt(np.maximum(variance, 0.0)))
 
     @classmethod
     def with_gaussian_durations(cls, startprob, next_state, duration_mean, duration_std, max_duration,
@@ -125,8 +144,7 @@ class GmmHsmm:
         absorbing = np.isclose(np.diagonal(np.asarray(next_state, dtype=float)), 1.0)
         hazard = np.array([np.zeros(max_duration) if a else gaussian_hazard(m, s, max_duration)
                            for a, m, s in zip(absorbing, mean, std)])
-        return cls(startprob, next_state, hazard, weights, means, covariances,
-                   np.where(absorbing, np.nan, mean), np.where(absorbing, np.nan, std))
+        return cls(startprob, next_state, hazard, weights, means, covariances)
 
     # --- the lattice ----------------------------------------------------------------------
     def initial_log_alpha(self):
@@ -152,39 +170,66 @@ class GmmHsmm:
         log_c = log_sum_exp(joint.reshape(*joint.shape[:-2], -1), axis=-1)
         return joint - log_c[..., None, None], log_c
 
-    def _forward(self, log_e):
-        """Over a stack of equal-length sequences log_e (N, T, K): normalized log α (N, T, K, D)
-        and log c (N, T), with log p(x) = Σ_t log c_t."""
-        n, t_len, k = log_e.shape
-        log_alpha = np.empty((n, t_len, k, self.max_duration))
-        log_c = np.empty((n, t_len))
-        start = np.broadcast_to(self.initial_log_alpha(), (n, k, self.max_duration))
-        for t in range(t_len):
-            predicted = start if t == 0 else self._predict(log_alpha[:, t - 1])
-            log_alpha[:, t], log_c[:, t] = self._evidence(predicted, log_e[:, t])
-        return log_alpha, log_c
+    # Batch recursions (EM, offline filtering) in the scaled linear domain (Rabiner): the
+    # emissions divided by their per-sample maximum, α renormalized per sample, β scaled by the
+    # same constants; no exp or log per step. The online step stays in log space.
+    def _scaled_emissions(self, log_e):
+        peak = log_e.max(axis=-1, keepdims=True)
+        return np.exp(np.maximum(log_e - peak, LOG_FLOOR)), peak[..., 0]
 
-    def _backward(self, log_e, log_c):
-        """Scaled log β (N, T, K, D): log p(x_t+1..T | s_t, d_t) - Σ_{τ>t} log c_τ."""
-        n, t_len, k = log_e.shape
-        log_beta = np.zeros((n, t_len, k, self.max_duration))
+    def _forward(self, e):
+        """Over a stack of equal-length sequences of scaled emissions e (N, T, K): α̂ (N, T, K, D),
+        each sample's normalized p(s_t, d_t | x_..t), and the scale c (N, T)."""
+        n, t_len, k = e.shape
+        alpha = np.empty((n, t_len, k, self.max_duration))
+        scale = np.empty((n, t_len))
+        stay, end, after_end = self.stay, self.hazard, self.handover
+        a = np.zeros((n, k, self.max_duration))
+        a[:, :, 0] = self.startprob * e[:, 0]
+        for t in range(t_len):
+            if t:
+                previous = alpha[:, t - 1]
+                a = np.empty_like(previous)
+                a[..., 0] = (previous * end).sum(axis=-1) @ after_end
+                a[..., 1:] = previous[..., :-1] * stay[:, :-1]
+                a[..., -1] += previous[..., -1] * stay[:, -1]
+                a *= e[:, t, :, None]
+            c = a.sum(axis=(1, 2))
+            alpha[:, t] = a / c[:, None, None]
+            scale[:, t] = c
+        return alpha, scale
+
+    def _backward(self, e, scale):
+        """β̂ (N, T, K, D): p(x_t+1..T | s_t, d_t) over the product of the later scales."""
+        n, t_len, k = e.shape
+        beta = np.empty((n, t_len, k, self.max_duration))
+        beta[:, -1] = 1.0
+        stay, end, after_end = self.stay, self.hazard, self.handover
         for t in range(t_len - 2, -1, -1):
-            after = log_beta[:, t + 1] + log_e[:, t + 1, :, None]      # (N, K, D) at t+1
-            start_next = log_sum_exp(self._log_next + after[:, None, :, 0], axis=-1)   # (N, K)
-            shifted = np.concatenate([after[..., 1:], after[..., -1:]], axis=-1)
-            log_beta[:, t] = np.logaddexp(self._log_stay + shifted, self._log_end + start_next[..., None])
-            log_beta[:, t] -= log_c[:, t + 1, None, None]
-        return log_beta
+            after = beta[:, t + 1] * e[:, t + 1, :, None]                   # (N, K, D) at t+1
+            start_next = after[..., 0] @ after_end.T                           # (N, K)
+            b = np.empty_like(after)
+            b[..., :-1] = stay[:, :-1] * after[..., 1:]
+            b[..., -1] = stay[:, -1] * after[..., -1]
+            b += end * start_next[..., None]
+            beta[:, t] = b / scale[:, t + 1, None, None]
+        return beta
+
+    def _batch(self, X):
+        """(α̂, c, e, peak) of one sequence X (T, Dx)."""
+        e, peak = self._scaled_emissions(self.emissions.log_densities(X)[None])
+        alpha, scale = self._forward(e)
+        return alpha, scale, e, peak
 
     # --- inference ------------------------------------------------------------------------
     def log_likelihood(self, X) -> float:
         """log p(x_1..x_T) of one sequence X (T, Dx)."""
-        _, log_c = self._forward(self.emissions.log_densities(X)[None])
-        return float(log_c.sum())
+        _, scale, _, peak = self._batch(X)
+        return float(np.log(scale).sum() + peak.sum())
 
     def filter_joint(self, X):
         """p(s_t = k, elapsed d+1 | x_1..t), shape (T, K, D)."""
-        return np.exp(self._forward(self.emissions.log_densities(X)[None])[0][0])
+        return self._batch(X)[0][0]
 
     def filter(self, X):
         """Online state beliefs p(s_t | x_1..t), shape (T, K)."""
@@ -192,17 +237,23 @@ class GmmHsmm:
 
     def posteriors(self, X):
         """Smoothed state posteriors p(s_t | x_1..x_T), shape (T, K)."""
-        log_e = self.emissions.log_densities(X)[None]
-        log_alpha, log_c = self._forward(log_e)
-        gamma = np.exp(log_alpha + self._backward(log_e, log_c))[0].sum(axis=-1)
+        alpha, scale, e, _ = self._batch(X)
+        gamma = (alpha * self._backward(e, scale))[0].sum(axis=-1)
         return gamma / gamma.sum(axis=1, keepdims=True)
 
-    def filter_step(self, log_alpha, x):
+    def filter_step(self, log_alpha, x, emission_of=None):
         """One online forward step: normalized log α (K, D) of the samples so far, or None before
-        the first -> log α after x (Dx,). Equal to log(filter_joint(X)[t]) fed sample by sample."""
+        the first -> log α after x (Dx,). Equal to log(filter_joint(X)[t]) fed sample by sample.
+        emission_of (K,) ints: state k scores x with state emission_of[k]'s density (None: its own)."""
         e, peak = self.emissions.scaled_density(np.asarray(x, dtype=float))
+        if emission_of is not None:
+            e = e[emission_of]
         predicted = self.initial_log_alpha() if log_alpha is None else self._predict(np.asarray(log_alpha))
         return self._evidence(predicted, np.log(e) + peak)[0]
+
+    @property
+    def filter_state_shape(self):
+        return (self.n_states, self.max_duration)
 
     def state_belief(self, log_alpha):
         """p(s_t = k | x_..t) (K,) of a normalized log α."""
@@ -312,21 +363,20 @@ class GmmHsmm:
             n, t_len, dim = group.shape
             log_comp = self.emissions.component_log_densities(group.reshape(-1, dim))
             log_e_flat = log_sum_exp(log_comp, axis=2)
-            log_e = log_e_flat.reshape(n, t_len, -1)
-            log_alpha, log_c = self._forward(log_e)
-            log_beta = self._backward(log_e, log_c)
-            total += float(log_c.sum())
-            gamma = np.exp(log_alpha + log_beta).sum(axis=-1)              # (N, T, K)
+            e, peak = self._scaled_emissions(log_e_flat.reshape(n, t_len, -1))
+            alpha, scale = self._forward(e)
+            beta = self._backward(e, scale)
+            total += float(np.log(scale).sum() + peak.sum())
+            gamma = (alpha * beta).sum(axis=-1)                               # (N, T, K)
             gamma /= gamma.sum(axis=-1, keepdims=True)
             within = exp_normal(log_comp - log_e_flat[:, :, None])
             resps.append(gamma.reshape(-1, self.n_states)[:, :, None] * within)
             # A segment of k ends at t with elapsed d and j starts at t+1.
-            start_next = log_e[:, 1:] + log_beta[:, 1:, :, 0] - log_c[:, 1:, None]   # (N, T-1, K)
-            log_end = log_alpha[:, :-1] + self._log_end                            # (N, T-1, K, D)
-            pair = log_sum_exp(log_end, axis=-1)[..., :, None] + self._log_next + start_next[..., None, :]
-            hand_overs += exp_normal(pair).sum(axis=(0, 1))
-            to_any = log_sum_exp(self._log_next + start_next[..., None, :], axis=-1)   # (N, T-1, K)
-            ends += exp_normal(log_end + to_any[..., None]).sum(axis=(0, 1))
+            start_next = e[:, 1:] * beta[:, 1:, :, 0] / scale[:, 1:, None]       # (N, T-1, K)
+            ending = alpha[:, :-1] * self.hazard                                # (N, T-1, K, D)
+            hand_overs += np.einsum("ntk,kj,ntj->kj", ending.sum(axis=-1), self.handover, start_next)
+            to_any = start_next @ self.handover.T                               # (N, T-1, K)
+            ends += np.einsum("ntkd,ntk->kd", ending, to_any)
         return total, np.concatenate(resps), hand_overs, ends
 
     def _maximize(self, X, basis, resp, hand_overs, ends, reg_covar, update_durations):
@@ -337,7 +387,7 @@ class GmmHsmm:
         next_state[self.absorbing] = self.next_state[self.absorbing]
         args = (emissions.weights, emissions.means, emissions.covariances)
         if not update_durations:
-            return GmmHsmm(self.startprob, next_state, self.hazard, *args, self.duration_mean, self.duration_std)
+            return GmmHsmm(self.startprob, next_state, self.hazard, *args)
         d = np.arange(1, self.max_duration + 1, dtype=float)
         counts = ends.sum(axis=1)
         safe = np.where(counts > 0, counts, 1.0)

@@ -1,6 +1,6 @@
 """The learned skill as a value, and `build_skill`: dataset -> Skill (io/skill_file reads and writes it).
 
-A skill is data: the primitive switcher (GmmHmm over standardized force features), the
+A skill is data: the primitive switcher (GmmHsmm or GmmHmm over standardized force features) and its decision thresholds, the
 merged pose GMM over [t, pose(6)] with its time axis, the preprocessing parameters copied
 from the dataset (`SkillPreprocessing`), and where it came from (`SkillProvenance`).
 
@@ -29,7 +29,7 @@ from drake_lfd.learning.contact_profile import mean_contact_pose, normal_force_p
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
-from drake_lfd.learning.hmm import GmmHmm
+from drake_lfd.learning.switch_thresholds import learn_thresholds
 from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, train_pose, train_switcher, training_mask
 from drake_lfd.preprocess.normalize import ScaleVectors
 
@@ -367,7 +367,8 @@ class SkillProvenance(_HeaderValue):
 
 @dataclass
 class Skill:
-    """hmm: the switcher; features: its inputs; pose_gmm: merged GMM over [t, pose(6)];
+    """hmm: the switcher (GmmHsmm or GmmHmm); switch_thresholds (K-1,): the belief of having
+    reached primitive j+1 at which it starts (learning/switch_thresholds.py); features: its inputs; pose_gmm: merged GMM over [t, pose(6)];
     time (S,) the reference time axis; primitive_lengths (K,) samples of each primitive on it;
     primitive_components (K,) how many of pose_gmm's components came from each primitive;
     preprocessing: scales, orientation representation, filter settings, component indices,
@@ -375,7 +376,8 @@ class Skill:
     frames; provenance: demos, config, versions, date; bic_n_components (n,) and bic_values
     (K, n) when K was chosen by BIC."""
 
-    hmm: GmmHmm
+    hmm: object
+    switch_thresholds: np.ndarray
     features: ForceFeatures
     pose_gmm: Gmm
     time: np.ndarray
@@ -469,8 +471,10 @@ def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
         train_demos=[n for n, used in zip(names, mask) if used], demo_names=names, config=config,
         dataset_header=getattr(dataset, "header", {}),
         hmm_log_likelihood_trace=hmm.fit_report.log_likelihood_trace if hmm.fit_report else [])
+    sequences = [features(w) for w in dataset.wrench[mask]]
+    choice = learn_thresholds(hmm, sequences, np.asarray(dataset.labels)[mask])
     skill = Skill(
-        hmm=hmm, features=features, pose_gmm=pose.merged, time=np.asarray(dataset.time, dtype=float),
+        hmm=hmm, switch_thresholds=choice.thresholds, features=features, pose_gmm=pose.merged, time=np.asarray(dataset.time, dtype=float),
         primitive_lengths=np.asarray(dataset.primitive_lengths, dtype=int),
         primitive_components=np.array([g.n_components for g in pose.primitive_gmms]),
         preprocessing=preprocessing, X_FT=np.asarray(dataset.X_FT, dtype=float),

@@ -3,6 +3,7 @@ time, pose, wrench, labels, split, outlier, primitive_lengths, normal_force_inde
 pitch_torque_index), restricted to a boolean mask of demos."""
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -11,22 +12,28 @@ from drake_lfd.errors import ConfigError
 from drake_lfd.learning.blas_threads import single_blas_thread
 from drake_lfd.learning.features import ForceFeatures, feature_indices
 from drake_lfd.learning.hmm import GmmHmm, fit_best_single_demo
+from drake_lfd.learning.hsmm import GmmHsmm
 from drake_lfd.learning.pose_model import fit_pose_model, primitive_training_data
 
-HMM_VARIANTS = ("joint", "best-single-demo")
+HMM_VARIANTS = ("explicit-duration", "joint", "best-single-demo")
+# The explicit-duration model's longest tracked segment: this many standard deviations past the
+# longest mean duration (the hazard beyond is held), samples.
+DURATION_SPAN_SIGMAS = 8.0
 
 
 @dataclass(frozen=True)
 class TrainingConfig:
     """n_features: 2, 3 or 6 force features; n_mixtures: per HMM state; components: "auto"
-    (BIC over `candidates`) or a fixed count per primitive; hmm_variant: "joint" Baum–Welch
-    over all demos or the thesis's "best-single-demo"; drop_outliers: leave flagged demos out."""
+    (BIC over `candidates`) or a fixed count per primitive; hmm_variant: "explicit-duration"
+    (learning/hsmm.py: Gaussian durations from the demos' own segment lengths, EM over all
+    demos), "joint" Baum–Welch of the ordinary HMM over all demos or the thesis's
+    "best-single-demo"; drop_outliers: leave flagged demos out."""
 
     n_features: int = 2
     n_mixtures: int = 2
     components: object = "auto"
     candidates: tuple = tuple(range(3, 36))
-    hmm_variant: str = "joint"
+    hmm_variant: str = "explicit-duration"
     drop_outliers: bool = False
     gmm_reg_covar: float = 1e-8
     gmm_tol: float = 1e-10
@@ -64,10 +71,30 @@ def train_switcher(dataset, mask, config):
     options = dict(reg_covar=config.hmm_reg_covar, tol=config.hmm_tol, max_iter=config.hmm_max_iter,
                    seed=config.seed)
     fit = {"joint": GmmHmm.fit, "best-single-demo": fit_best_single_demo}.get(config.hmm_variant)
+    if config.hmm_variant == "explicit-duration":
+        fit = partial(fit_explicit_duration, segment_samples(dataset, mask))
     if fit is None:
         raise ValueError(f"hmm_variant must be one of {HMM_VARIANTS}, got {config.hmm_variant!r}")
     with single_blas_thread():
         return fit(sequences, states, config.n_mixtures, **options), features
+
+
+def segment_samples(dataset, mask):
+    """Per primitive, the masked demos' segment lengths in samples of the dataset's time base:
+    their own durations before alignment (AlignedDataset.segment_durations), since alignment
+    gives every demo the reference's lengths."""
+    period = float(dataset.time[1] - dataset.time[0])
+    return list(np.asarray(dataset.segment_durations, dtype=float)[mask].T / period)
+
+
+def fit_explicit_duration(durations, sequences, states, n_mixtures, *, reg_covar, tol, max_iter, seed):
+    """GmmHsmm: labels and the demos' own segment lengths (`durations`, per primitive) start it;
+    EM over all sequences fits the emissions with the durations held (the aligned sequences'
+    segments all have the reference's lengths: they would teach a timer)."""
+    longest = max(np.mean(d) + DURATION_SPAN_SIGMAS * max(np.std(d), 1.0) for d in durations[:-1])
+    initial = GmmHsmm.from_labels(sequences, states, n_mixtures, max_duration=int(np.ceil(longest)),
+                                  durations=durations, reg_covar=reg_covar, seed=seed)
+    return initial.baum_welch(sequences, reg_covar=reg_covar, tol=tol, max_iter=max_iter, update_durations=False)
 
 
 def train_pose(dataset, mask, config, progress=None):

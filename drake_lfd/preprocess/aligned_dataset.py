@@ -10,7 +10,7 @@ import numpy as np
 
 from drake_lfd.preprocess.normalize import ScaleVectors
 
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 
 
 @dataclass
@@ -22,7 +22,9 @@ class AlignedDataset(ScaleVectors):
     [force]*3 + [torque]*3; wrench_scale == force_scale == torque_scale unless separated);
     contact_pose (N, 7) [p_BT, quat_BT wxyz] at contact; event_times (N, 2) detected
     [impact, lift] stamps in each demo's own clock; true_event_times (N, 2) the sidecar's
-    [approach_end, sliding_end] (NaN when absent); filter settings; rig transforms; header:
+    [approach_end, sliding_end] (NaN when absent); segment_durations (N, 3) s: each demo's
+    approach, slide and lift in its own clock, before alignment (alignment gives every demo the
+    reference's lengths; the duration models learn from these); filter settings; rig transforms; header:
     JSON-able provenance (config, sources, dropped demos)."""
 
     time: np.ndarray
@@ -44,6 +46,7 @@ class AlignedDataset(ScaleVectors):
     demo_names: np.ndarray
     event_times: np.ndarray
     true_event_times: np.ndarray
+    segment_durations: np.ndarray
     cutoff_hz: float
     order: int
     sample_rate_hz: float

@@ -124,6 +124,11 @@ def _true_event_times(sidecar):
     return [float(phases.get(key, np.nan)) for key in ("approach_end", "sliding_end")]
 
 
+def segment_durations(t, events):
+    """[approach, slide, lift] durations (s) of one demo from its stamps t and its events."""
+    return [t[events.impact] - t[0], t[events.lift] - t[events.impact], t[-1] - t[events.lift]]
+
+
 def _reference_index(names, split, features, config):
     if config.reference:
         if config.reference not in names:
@@ -192,6 +197,7 @@ def run_pipeline(demos, config=None, progress=False):
         demo_names=np.array(kept_names),
         event_times=np.array([[d.t[e.impact], d.t[e.lift]] for d, e in zip(kept, events)]),
         true_event_times=np.array([_true_event_times(d.sidecar) for d in kept]),
+        segment_durations=np.array([segment_durations(d.t, e) for d, e in zip(kept, events)]),
         cutoff_hz=config.filter_cutoff_hz, order=config.filter_order,
         sample_rate_hz=float(np.median([d.wrench_rate_hz for d in kept])),
         normal_force_index=config.normal_force_index, pitch_torque_index=config.pitch_torque_index,

@@ -32,13 +32,14 @@ class GmrPoseSource(LeafSystem):
     trajectory_cutoff_hz: the trajectory's low-pass (None = the exact GMR per query).
 
     Input ports:
-      primitive (1): the switcher's sensed primitive 1, 2, 3.
+      primitive (1): the switcher's decided primitive 1, 2, 3.
       X_WT_measured (abstract RigidTransform, optional): the measured tool pose; unconnected
         = keep the nominal anchor.
       supervisor_mode (1, optional): SupervisorMode; unconnected = RUN.
       wrench_T (6, optional): the switcher's filtered tool wrench; while sliding, the pose
         presses along -z_T until the normal force follows the demonstrated one (the skill's
         normal_force_profile). Unconnected = the pose alone.
+      closing (1, optional): the switcher's; the fingers close (latched). Unconnected = 0.
     Output ports:
       X_WT_desired (abstract RigidTransform): desired tool pose in W.
       pose_covariance (36): row-major 6x6 GMR covariance of [position (m), orientation
@@ -51,7 +52,7 @@ class GmrPoseSource(LeafSystem):
 
     def __init__(self, skill, X_WTc_nominal, period=None, retreat_W=(0.0, 0.0, 0.05),
                  rules=SequencerRules(), trajectory_cutoff_hz=DEFAULT_CUTOFF_HZ,
-                 first_attempt_offset_W=(0.0, 0.0, 0.0), offset=0.0, lookahead_s=0.0):
+                 first_attempt_offset_W=(0.0, 0.0, 0.0), offset=0.0, lookahead_s=0.0, monotone_slide=True):
         super().__init__()
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
@@ -64,11 +65,12 @@ class GmrPoseSource(LeafSystem):
         profile = pre.normal_force_profile
         normal = pre.normal_force_index
         self.tables = pose_command_tables(skill, _pose(X_WTc_nominal), scales, representation, profile, normal,
-                                          rules.contact_force_fraction, trajectory_cutoff_hz)
+                                          rules.contact_force_fraction, trajectory_cutoff_hz, monotone_slide)
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
         self._wrench_T = self.DeclareVectorInputPort("wrench_T", 6)
+        self._closing = self.DeclareVectorInputPort("closing", 1)
         self._state = self.DeclareDiscreteState(initial_state(self.tables).as_vector())
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
@@ -92,7 +94,8 @@ class GmrPoseSource(LeafSystem):
             sensed=int(round(self._primitive.Eval(context)[0])),
             mode=int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN,
             wrench_T=self._wrench_T.Eval(context) if self._wrench_T.HasValue(context) else None,
-            X_WT_measured=_pose(self._X_WT.Eval(context)) if self._X_WT.HasValue(context) else None)
+            X_WT_measured=_pose(self._X_WT.Eval(context)) if self._X_WT.HasValue(context) else None,
+            closing=bool(self._closing.Eval(context)[0]) if self._closing.HasValue(context) else False)
         state = pose_command_step(self._pose_rules, self.tables, self._read(context), inputs)
         discrete_state.set_value(self._state, state.as_vector())
 

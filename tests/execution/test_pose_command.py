@@ -52,9 +52,10 @@ SKILL = SimpleNamespace(time=TIME, primitive_offsets=OFFSETS, primitive_duration
                         pose_regressor=SimpleNamespace(predict=lambda t: (mean(t), covariance(t)), predict_mean=mean))
 TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, contact_force_fraction=0.25,
                              cutoff_hz=None)
-# Contact counts at the first sensed step; a retry backs 0.4 s off the approach's end and
+# With the force gate (contact counts at the first decided step where the blade feels 0.25 of
+# the profile's median); a retry backs 0.4 s off the approach's end and
 # blends within 0.3 s (both shorter than the hand-made approach).
-SEQUENCER = SequencerRules(contact_confirm_s=0.0, retry_backoff_s=0.4, retry_blend_s=0.3)
+SEQUENCER = SequencerRules(contact_force_fraction=0.25, retry_backoff_s=0.4, retry_blend_s=0.3)
 RULES = PoseCommandRules(SEQUENCER, DT)
 
 
@@ -104,7 +105,7 @@ def test_quaternions_round_trip_with_w_nonnegative():
 
 
 def test_state_vector_round_trip():
-    state = PoseCommandState(SequencerState(2, 0.3, 0.1, SupervisorMode.RETRY, 0.04), True, False, 1.25, 2,
+    state = PoseCommandState(SequencerState(2, 0.3, SupervisorMode.RETRY, 0.04, 0.07, True), True, False, 1.25, 2,
                              StartBlend(True, 0.4, np.array([0.1, -0.2, 0.3]), np.array([0.01, 0.02, -0.03]), 0.6),
                              0.004, np.array([0.5, 0.1, 0.2]), np.array([0.9, 0.1, -0.3, 0.2]))
     back = PoseCommandState.from_vector(state.as_vector())
@@ -263,3 +264,18 @@ def test_the_injected_miss_shifts_the_first_attempt_until_contact():
     np.testing.assert_allclose(X.p, expected(0.0, X_NOMINAL).p + [0.0, 0.07, 0.0], rtol=0, atol=1e-15)
     state = step(state, 2, X=X_MEASURED, rules=rules)
     assert_pose(desired_pose(rules, TABLES, state, state.updated_at), expected(OFFSETS[1], X_MEASURED))
+
+
+def test_an_early_lift_continues_from_the_slide_without_a_jump():
+    # The switcher decides the lift 0.3 s before the slide's learned end: the lift's phase
+    # starts where the slide's is (merged time runs on), so the command moves by one step's
+    # motion, not by the slide's remaining 0.3 s.
+    state = step(initial_state(TABLES), 2, X=X_MEASURED)
+    sliding = at(state, 2, 0.8 - 0.3 - DT)
+    before = desired_pose(RULES, TABLES, sliding, sliding.updated_at)
+    lifted = step(sliding, 3, X=X_MEASURED)
+    assert lifted.sequence.primitive == 3 and lifted.sequence.lead == pytest.approx(0.3, abs=1e-12)
+    after = desired_pose(RULES, TABLES, lifted, lifted.updated_at)
+    assert_pose(after, expected(OFFSETS[1] + 0.5, X_MEASURED))
+    assert np.linalg.norm(after.p - before.p) == pytest.approx(np.linalg.norm(mean(DT)[:3] - mean(0)[:3]) * SCALES[0],
+                                                                rel=1e-9)

@@ -1,41 +1,57 @@
-"""The primitive sequencer: contact starts the slide, time ends it, a retry backs off."""
+"""The primitive sequencer: the switcher's decisions start the slide and the lift, the lift
+starts where the slide's phase is, a retry backs off; the first version's force gate and slide
+timer as options."""
 
 import pytest
 
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode,
-                                       finger_closure, guard_descent, sequence_step)
+                                           finger_closure, guard_descent, sequence_step)
 
-RULES = SequencerRules(contact_confirm_s=0.0)
+RULES = SequencerRules()
 DURATIONS = [1.7, 1.8, 1.8]
 DT = 0.01
 
 
-def advance(state, sensed, mode=SupervisorMode.RUN, steps=1):
+def advance(state, sensed, mode=SupervisorMode.RUN, steps=1, rules=RULES, closing=False):
     for _ in range(steps):
-        state = sequence_step(RULES, DURATIONS, state, sensed, mode, DT)
+        state = sequence_step(rules, DURATIONS, state, sensed, mode, DT, closing)
     return state
 
 
-def test_contact_starts_the_slide_and_its_duration_ends_it():
+def test_the_decisions_start_the_slide_and_the_lift():
     state = advance(SequencerState(), sensed=1, steps=50)
     assert (state.primitive, state.elapsed) == (1, pytest.approx(0.5))
     state = advance(state, sensed=2)
     assert (state.primitive, state.elapsed) == (2, 0.0)
-    state = advance(state, sensed=3, steps=100)       # a sensed lift does not end the slide early
+    state = advance(state, sensed=2, steps=300)        # no timer: the slide waits for the decision
     assert state.primitive == 2
-    state = advance(state, sensed=2, steps=81)
-    assert state.primitive == 3
+    state = advance(state, sensed=3)
+    assert (state.primitive, state.lead, state.closing) == (3, 0.0, True)
 
 
-def test_a_retry_backs_off_and_ignores_contact_for_a_while():
-    state = SequencerState(3, 0.6)
+def test_an_early_lift_starts_where_the_slide_is():
+    state = advance(SequencerState(2, 1.2), sensed=3)
+    assert state.primitive == 3 and state.lead == pytest.approx(DURATIONS[1] - 1.21)
+
+
+def test_the_fingers_close_when_the_switcher_says_and_stay_closed():
+    state = advance(SequencerState(2, 0.2), sensed=2, steps=5)
+    assert finger_closure(RULES, DURATIONS, state) == 0.0
+    state = advance(state, sensed=2, closing=True)
+    state = advance(state, sensed=2, steps=3)
+    assert finger_closure(RULES, DURATIONS, state) == 1.0
+    assert finger_closure(RULES, DURATIONS, SequencerState(3, 0.0)) == 1.0
+    assert finger_closure(RULES, DURATIONS, SequencerState(1, 5.0, closing=True)) == 0.0
+
+
+def test_a_retry_backs_off_opens_and_waits_for_contact_again():
+    state = SequencerState(3, 0.6, closing=True)
     state = advance(state, sensed=3, mode=SupervisorMode.RETRY)
-    assert state.primitive == 1
+    assert (state.primitive, state.closing) == (1, False)
     assert state.elapsed == pytest.approx(DURATIONS[0] - RULES.retry_backoff_s)
-    lockout_steps = int(RULES.retry_lockout_s / DT)
-    state = advance(state, sensed=2, mode=SupervisorMode.RETRY, steps=lockout_steps - 1)
-    assert state.primitive == 1                        # still backing off
-    state = advance(state, sensed=2, mode=SupervisorMode.RETRY, steps=2)
+    state = advance(state, sensed=1, mode=SupervisorMode.RETRY, steps=20)
+    assert state.primitive == 1
+    state = advance(state, sensed=2, mode=SupervisorMode.RETRY)
     assert state.primitive == 2                        # contact again: the slide restarts
 
 
@@ -45,18 +61,25 @@ def test_hold_and_stop_freeze():
         assert advance(state, sensed=3, mode=mode, steps=10).elapsed == 0.4
 
 
-def test_guard_descent_and_finger_closure():
+def test_guard_descent():
     assert guard_descent(RULES, DURATIONS, SequencerState(1, 1.0)) == 0.0
     assert guard_descent(RULES, DURATIONS, SequencerState(1, 2.2)) == pytest.approx(0.5 * RULES.guard_speed)
     assert guard_descent(RULES, DURATIONS, SequencerState(1, 100.0)) == RULES.guard_depth
-    assert finger_closure(RULES, DURATIONS, SequencerState(2, 1.0)) == 0.0
-    assert finger_closure(RULES, DURATIONS, SequencerState(2, 1.35)) == 1.0
-    assert finger_closure(RULES, DURATIONS, SequencerState(3, 0.0)) == 1.0
-    assert finger_closure(RULES, DURATIONS, SequencerState(1, 5.0)) == 0.0
 
 
-def test_one_spurious_contact_step_does_not_start_the_slide():
-    rules = SequencerRules(contact_confirm_s=0.03)
+def test_the_slide_timer_ablation_lifts_on_time_only():
+    rules = SequencerRules(slide_timer=True)
+    state = advance(SequencerState(2, 0.0), sensed=3, steps=100, rules=rules)   # a decided lift is ignored
+    assert state.primitive == 2
+    assert finger_closure(rules, DURATIONS, state) == 0.0
+    state = advance(state, sensed=2, steps=35, rules=rules)
+    assert finger_closure(rules, DURATIONS, state) == 1.0          # close_lead_s before the end
+    state = advance(state, sensed=2, steps=46, rules=rules)
+    assert state.primitive == 3
+
+
+def test_the_force_gate_debounce_ignores_one_spurious_step():
+    rules = SequencerRules(contact_force_fraction=0.25, contact_confirm_s=0.03)
     state = SequencerState()
     for sensed in (2, 1, 2, 2, 1):
         state = sequence_step(rules, DURATIONS, state, sensed, SupervisorMode.RUN, DT)

@@ -1,7 +1,8 @@
 """execution.switcher alone, on a hand-made skill (a left-to-right 3-state GmmHmm over the
-standardized [Fz, Ty] of the tool wrench): the settle gate, the tick count and the HMM step
-every ticks_per_step ticks, the RETRY reset to primitive 1, the forward step and the tool
-wrench against the pieces they are made of.
+standardized [Fz, Ty] of the tool wrench, thresholds 0.5 and 0.6): the settle gate, the tick
+count and the decision step every ticks_per_step ticks, the retry's restart through the
+lockout, the fingers' closing, the forward step and the tool wrench against the pieces they
+are made of.
 
 Tolerances: 0 (assert_array_equal) where switcher_step must run the very operations of its
 pieces (OnlineWrenchFeatures, GmmHmm.filter_step) on the same inputs: the LeafSystem's
@@ -20,11 +21,11 @@ from scipy.spatial.transform import Rotation
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SupervisorMode
-from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, active_primitive,
-                                          filter_ticks, initial_state, switcher_model, switcher_outputs,
-                                          switcher_step)
+from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, filter_ticks,
+                                          initial_state, switcher_model, switcher_outputs, switcher_step)
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.hmm import GmmHmm
+from drake_lfd.learning.switch_thresholds import DecisionState, decision_step, emission_map
 from drake_lfd.robot import rig
 
 RATE = 200.0                                   # filter ticks per second
@@ -34,8 +35,9 @@ MEANS = np.array([[[0.0, 0.0]], [[1.5, -1.0]], [[-1.0, 1.0]]])
 HMM = GmmHmm(startprob=[1.0, 0.0, 0.0],
              transmat=[[0.9, 0.1, 0.0], [0.0, 0.9, 0.1], [0.0, 0.0, 1.0]],
              weights=np.ones((3, 1)), means=MEANS, covariances=np.tile(0.2 * np.eye(2), (3, 1, 1, 1)))
+THRESHOLDS = np.array([0.5, 0.6])
 SKILL = SimpleNamespace(
-    hmm=HMM, X_ST=rig.X_ST, features=ForceFeatures(np.array([2, 4]), np.array([0.1, 0.0]), np.array([0.5, 0.1])),
+    hmm=HMM, switch_thresholds=THRESHOLDS, X_ST=rig.X_ST, features=ForceFeatures(np.array([2, 4]), np.array([0.1, 0.0]), np.array([0.5, 0.1])),
     preprocessing=SimpleNamespace(cutoff_hz=5.0, order=4, wrench_scale_vector=SCALES))
 MODEL = switcher_model(SKILL, RATE)
 R_WT = Rotation.from_euler("xyz", [0.1, -0.3, 0.2]).as_matrix()
@@ -63,75 +65,104 @@ def features(filtered):
     return MODEL.wrench(filtered)
 
 
+def model_state(state):
+    return state.model_state.reshape(MODEL.hmm.filter_state_shape)
+
+
 def test_nothing_is_read_while_the_sensor_settles():
     rules = SwitcherRules(ticks_per_step=4, settle_s=0.05)
     state = initial_state(MODEL)
     for k in range(10):                                     # t = 0 ... 0.045 s
         after, outputs = step(rules, state, k / RATE, wrench_T=np.zeros(6))
         assert after is state                               # the very same state: nothing read
-        assert outputs.primitive == 1 and outputs.belief is state.belief and outputs.wrench_T is state.wrench_T
+        assert outputs.primitive == 1 and outputs.wrench_T is state.wrench_T and not outputs.closing
+        np.testing.assert_array_equal(outputs.belief, [1.0, 0.0, 0.0])
     after, _ = step(rules, state, 0.05)                     # the settle time itself: read
     assert after.tick == 1
     filtered, _ = MODEL.wrench.filter_step(MODEL.wrench.tool_wrench(sensor_reading(SLIDE_T, R_WT), R_WT @ MODEL.R_TS),
                                            state.filter_state)
     np.testing.assert_array_equal(after.wrench_T, filtered)
-    np.testing.assert_array_equal(after.belief, HMM.filter_step(None, features(filtered)))   # tick 0: a step
+    np.testing.assert_array_equal(model_state(after), HMM.filter_step(None, features(filtered)))   # tick 0: a step
 
 
-def test_the_belief_steps_every_ticks_per_step_ticks():
+def test_the_model_steps_every_ticks_per_step_ticks_and_the_decision_latches():
     rules = SwitcherRules(ticks_per_step=4)
     rng = np.random.default_rng(3)
     wrenches = SLIDE_T + rng.normal(scale=[1.0, 1.0, 3.0, 0.2, 0.2, 0.2], size=(40, 6))
-    state, belief, filtered = initial_state(MODEL), None, []
+    state, decision, filtered = initial_state(MODEL), DecisionState(), []
     for k, w in enumerate(wrenches):
         before = state
         state, outputs = step(rules, state, k / RATE, wrench_T=w)
         assert state.tick == k + 1
         filtered.append(state.wrench_T)
         if k % 4:
-            assert state.belief is before.belief            # between the steps: held
+            assert state.model_state is before.model_state and state.decided == before.decided   # held
         else:
-            belief = HMM.filter_step(belief, features(state.wrench_T))
-            np.testing.assert_array_equal(state.belief, belief)
-        assert outputs == switcher_outputs(state)
+            decision = decision_step(HMM, THRESHOLDS, decision, features(state.wrench_T))
+            np.testing.assert_array_equal(model_state(state), decision.filter_state)
+            assert state.decided == decision.decided
+        again = switcher_outputs(MODEL, state)
+        assert (outputs.primitive, outputs.closing) == (again.primitive, again.closing)
+        np.testing.assert_array_equal(outputs.belief, again.belief)
     # The filter ran on every tick: sosfilt of the tared, shifted wrench (= the contact wrench).
     sos = signal.butter(4, 5.0, fs=RATE, output="sos")
     np.testing.assert_allclose(filtered, signal.sosfilt(sos, wrenches, axis=0), rtol=0, atol=1e-12)
     assert state.filter_state.shape == (MODEL.wrench.filter_state_size,)
-    assert active_primitive(state.belief) == 2               # the slide, pushed up along z_T
+    assert state.decided == 2                                  # the slide, pushed up along z_T
+    # The lift is commanded: while it is pending the lift state scores the sample with the
+    # slide's density, so the sliding wrench cannot hold the belief back from the duration's.
+    np.testing.assert_array_equal(emission_map(3, 2), [0, 1, 1])
+    assert emission_map(3, 1) is None and emission_map(3, 3) is None
 
 
 def test_the_mode_is_read_at_the_steps_only():
     rules = SwitcherRules(ticks_per_step=4)
-    state = initial_state(MODEL)._replace(belief=np.eye(3)[1], tick=1)     # sliding, after a step
+    state = initial_state(MODEL)._replace(model_state=np.eye(3)[1], decided=2, tick=1)   # sliding, after a step
     for k in (1, 2, 3):                                                    # not steps: RETRY unseen
         state, _ = step(rules, state, k / RATE, mode=SupervisorMode.RETRY)
-        assert state.last_mode == SupervisorMode.RUN
-        np.testing.assert_array_equal(state.belief, np.eye(3)[1])
+        assert state.last_mode == SupervisorMode.RUN and state.decided == 2
     state, _ = step(rules, state, 4 / RATE, mode=SupervisorMode.RETRY)     # tick 4: a step
-    assert state.last_mode == SupervisorMode.RETRY and state.tick == 5
-    x = features(state.wrench_T)
-    np.testing.assert_array_equal(state.belief, HMM.filter_step(np.eye(3)[0], x))
-    assert not np.allclose(state.belief, HMM.filter_step(np.eye(3)[1], x))
+    assert state.last_mode == SupervisorMode.RETRY and state.tick == 5 and state.decided == 1
 
 
-def test_retry_resets_the_belief_to_primitive_one_once():
-    rules = SwitcherRules(prefiltered=True)
+def test_a_retry_restarts_the_model_in_primitive_one_through_the_lockout():
+    rules = SwitcherRules(prefiltered=True, restart_elapsed_steps=7, lockout_steps=3)
     lift = np.array([-0.1, 0.0, -8.0, -0.02, 1.2, 0.0])
-    state = initial_state(MODEL)._replace(belief=np.eye(3)[2], tick=5)     # past the first step, in the lift
+    state = initial_state(MODEL)._replace(model_state=np.eye(3)[2], decided=3, closing=True, tick=5)
     state, outputs = step(rules, state, 0.1, wrench_T=lift)
-    assert outputs.primitive == 3
-    state, outputs = step(rules, state, 0.12, wrench_T=lift, mode=SupervisorMode.RETRY)
-    reset = HMM.filter_step(np.eye(3)[0], features(state.wrench_T))
-    np.testing.assert_array_equal(outputs.belief, reset)                    # primitive 1's, then one step
-    assert outputs.primitive == 1 and state.last_mode == SupervisorMode.RETRY
-    state, outputs = step(rules, state, 0.14, wrench_T=lift, mode=SupervisorMode.RETRY)  # still RETRY
-    np.testing.assert_array_equal(outputs.belief, HMM.filter_step(reset, features(state.wrench_T)))
-    state, _ = step(rules, state, 0.16, wrench_T=lift)                       # RUN, then RETRY again
-    before = state.belief
-    state, outputs = step(rules, state, 0.18, wrench_T=lift, mode=SupervisorMode.RETRY)
-    np.testing.assert_array_equal(outputs.belief, HMM.filter_step(np.eye(3)[0], features(state.wrench_T)))
-    assert not np.array_equal(outputs.belief, HMM.filter_step(before, features(state.wrench_T)))
+    assert outputs.primitive == 3 and outputs.closing
+    times = iter(np.arange(0.12, 1.0, 0.02))
+    for k in range(4):                                      # the RETRY step and 3 lockout steps
+        state, outputs = step(rules, state, next(times), wrench_T=SLIDE_T, mode=SupervisorMode.RETRY)
+        assert (outputs.primitive, outputs.closing) == (1, False)
+        np.testing.assert_array_equal(model_state(state), HMM.starting_at(0, 7 + k))
+    assert state.since_retry == -1
+    restarted = model_state(state)
+    state, _ = step(rules, state, next(times), wrench_T=SLIDE_T, mode=SupervisorMode.RETRY)   # decisions again
+    np.testing.assert_array_equal(model_state(state), HMM.filter_step(restarted, features(state.wrench_T)))
+    assert state.decided == 2
+    state, _ = step(rules, state, next(times), wrench_T=SLIDE_T)       # RUN, then RETRY again: a new restart
+    state, outputs = step(rules, state, next(times), wrench_T=SLIDE_T, mode=SupervisorMode.RETRY)
+    assert outputs.primitive == 1 and state.since_retry == 1
+
+
+def test_the_fingers_close_when_the_lift_is_expected_within_the_lead():
+    rules = SwitcherRules(prefiltered=True, close_lead_steps=10)
+    state = initial_state(MODEL)._replace(model_state=np.eye(3)[1], decided=2, tick=5)
+    before_closing = False
+    for k in range(60):
+        before = model_state(state)
+        state, outputs = step(rules, state, 0.1 + 0.02 * k)
+        belief = HMM.filter_step(before, features(state.wrench_T), emission_map(3, 2))
+        expected = HMM.ends_within(belief, 1, 10) >= THRESHOLDS[1] or state.decided == 3
+        if not before_closing:
+            assert outputs.closing == expected
+        before_closing = outputs.closing
+        if outputs.closing:
+            break
+    assert outputs.closing
+    # Geometric durations' closed form: P(the slide ends within n steps) = b_2 (1 - a^n).
+    assert HMM.ends_within(np.array([0.0, 0.8, 0.2]), 1, 10) == pytest.approx(0.8 * (1 - 0.9 ** 10), rel=1e-12)
 
 
 @pytest.mark.parametrize("euler", [[0.0, 0.0, 0.0], [0.1, -0.3, 0.2], [np.pi, 0.0, 0.5], [2.5, 1.4, -3.0]])
@@ -155,25 +186,27 @@ def test_prefiltered_steps_every_tick_and_keeps_the_filter_state():
     state, belief = initial_state(MODEL), None
     wrench_T = MODEL.wrench.tool_wrench(sensor_reading(SLIDE_T, R_WT), R_WT @ MODEL.R_TS)
     for k in range(3):
+        before = state.decided
         state, _ = step(rules, state, k * 0.02)
         np.testing.assert_array_equal(state.wrench_T, wrench_T)
-        belief = HMM.filter_step(belief, features(wrench_T))
-        np.testing.assert_array_equal(state.belief, belief)
+        belief = HMM.filter_step(belief, features(wrench_T), emission_map(3, before))
+        np.testing.assert_array_equal(model_state(state), belief)
     assert state.tick == 3 and not state.filter_state.any()
 
 
 def test_state_groups_round_trip():
-    state = SwitcherState(np.arange(48.0), np.arange(6.0), np.array([0.2, 0.5, 0.3]), 17, SupervisorMode.RETRY)
+    state = SwitcherState(np.arange(48.0), np.arange(6.0), np.array([0.2, 0.5, 0.3]), 2, True, 17,
+                          SupervisorMode.RETRY, 4)
     groups = state.as_groups()
-    assert [len(g) for g in groups] == [48, 6, 3, 2]
+    assert [len(g) for g in groups] == [48, 6, 3, 5]
     again = SwitcherState.from_groups(*groups)
-    assert again.tick == 17 and again.last_mode == SupervisorMode.RETRY
+    assert (again.decided, again.closing, again.tick, again.last_mode, again.since_retry) == \
+        (2, True, 17, SupervisorMode.RETRY, 4)
     for a, b in zip(again.as_groups(), groups):
         np.testing.assert_array_equal(a, b)
-    assert again.belief is not state.belief                    # copies: the context's arrays stay its own
+    assert again.model_state is not state.model_state          # copies: the context's arrays stay its own
     initial = initial_state(MODEL)
-    assert initial.tick == 0 and initial.last_mode == SupervisorMode.RUN
-    np.testing.assert_array_equal(initial.belief, HMM.startprob)
+    assert initial.tick == 0 and initial.last_mode == SupervisorMode.RUN and initial.decided == 1
 
 
 def test_filter_ticks_must_be_whole():

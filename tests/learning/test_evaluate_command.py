@@ -21,7 +21,7 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
     out = tmp_path / "report"
     assert main(["evaluate", str(skill_path), str(dataset), "-o", str(out), "--components", "4"]) == 0
     report = (out / "report.md").read_text()
-    for title in ("Table 5.1", "Table 5.2", "Table 5.3", "Table 5.4", "Integrated", "boundaries"):
+    for title in ("Table 5.1", "Table 5.2", "Table 5.3", "Table 5.4", "Integrated", "boundaries", "Switch decisions"):
         assert title in report
     with open(out / "switcher_metrics.csv") as stream:
         rows = list(csv.DictReader(stream))
@@ -30,7 +30,9 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
     assert all(float(r["accuracy"]) >= 0.99 for r in best)
     with open(out / "integrated_metrics.csv") as stream:
         integrated = {(r["split"], r["demo"]): r for r in csv.DictReader(stream)}
-    assert float(integrated["test", "all"]["primitive_accuracy"]) >= 0.99
+    # The lift is decided from the slide's duration model: the synthetic slides spread by
+    # +-12 of 440 samples around it.
+    assert float(integrated["test", "all"]["primitive_accuracy"]) >= 0.96
     rmse = float(integrated["test", "all"]["position_rmse"])
     assert float(integrated["test", "all"]["position_rmse_mm"]) == pytest.approx(rmse * 0.25 * 1e3)
     for png in ("bic_curves.png", "gmm_ellipses.png", "trajectories.png", "hmm_states.png"):

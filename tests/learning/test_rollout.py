@@ -1,4 +1,4 @@
-"""The integrated HMM + GMR rollout on synthetic demos with known phases."""
+"""The integrated switcher + GMR rollout on synthetic demos with known phases."""
 
 import numpy as np
 
@@ -9,9 +9,14 @@ def test_rollout_tracks_phases_and_pose(skill, synthetic_dataset):
     d = synthetic_dataset
     for n in np.flatnonzero(d.split == "test"):
         primitives, beliefs, poses = integrated_rollout(skill, d.wrench[n])
-        assert np.mean(primitives == d.labels[n] - 1) >= 0.99
+        # The lift is decided from the slide's duration model (a commanded switch): the
+        # demos' own slides spread by +-12 samples (std 7) around it, 440 samples each.
+        assert np.mean(primitives == d.labels[n] - 1) >= 0.97
         np.testing.assert_allclose(beliefs.sum(axis=1), 1.0)
-        # Same beliefs as the batch forward filter.
-        np.testing.assert_allclose(beliefs, skill.hmm.filter(skill.features(d.wrench[n])), atol=1e-12)
+        # Up to the contact decision, the beliefs are the batch forward filter's (then the
+        # lift's evidence is taken as the slide's, see learning/switch_thresholds.py).
+        contact = int(np.flatnonzero(primitives >= 1)[0])
+        np.testing.assert_allclose(beliefs[:contact + 1], skill.hmm.filter(skill.features(d.wrench[n]))[:contact + 1],
+                                   atol=1e-12)
         # Poses: within the demo-to-demo variation (0.02 per dim) plus the phase jitter.
         assert np.sqrt(np.mean((poses - d.pose[n]) ** 2)) < 0.05

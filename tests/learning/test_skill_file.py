@@ -32,8 +32,10 @@ def rewrite(path, **changes):
 
 def test_round_trip(skill, skill_path):
     loaded = load_skill(skill_path)
-    for name in ("startprob", "transmat", "weights", "means", "covariances"):
+    assert type(loaded.hmm).__name__ == "GmmHsmm"
+    for name in ("startprob", "next_state", "hazard", "weights", "means", "covariances"):
         np.testing.assert_array_equal(getattr(loaded.hmm, name), getattr(skill.hmm, name))
+    np.testing.assert_array_equal(loaded.switch_thresholds, skill.switch_thresholds)
     np.testing.assert_array_equal(loaded.pose_gmm.covariances, skill.pose_gmm.covariances)
     np.testing.assert_array_equal(loaded.features.mean, skill.features.mean)
     assert loaded.features.names == ["normal_force", "pitch_torque"]
@@ -61,7 +63,9 @@ def test_merged_time_stays_inside_the_active_primitive(skill):
     ("hmm_means", lambda a: a[:, :, :1], "hmm_means"),
     ("gmm_covariances", lambda a: a * np.where(np.eye(7), -1.0, 1.0), "positive definite"),
     ("hmm_covariances", lambda a: a + np.triu(np.ones(a.shape[-2:]), 1), "symmetric"),
-    ("hmm_transmat", lambda a: np.full_like(a, 1 / 3), "left-to-right"),
+    ("hsmm_next_state", lambda a: np.full_like(a, 1 / 3), "left-to-right"),
+    ("hsmm_hazard", lambda a: a + 1.0, "probabilities in"),
+    ("switch_thresholds", lambda a: a * 0.0, "strictly between 0 and 1"),
     ("gmm_weights", lambda a: a * 2, "summing to one"),
     ("feature_std", lambda a: -a, "positive"),
 ])
@@ -187,7 +191,7 @@ def _rotated_contact(header):
     ("provenance.config.n_features", 4, "one of 2, 3, 6"),
     ("provenance.config.components", "many", "'auto' or an integer"),
     ("provenance.config.candidates", "3..5", "list of component counts"),
-    ("provenance.config.hmm_variant", "other", "one of 'joint'"),
+    ("provenance.config.hmm_variant", "other", "one of 'explicit-duration'"),
     ("provenance.config.drop_outliers", "no", "true or false"),
     ("provenance.config.seed", 1.5, "expected an integer"),
     ("provenance.config.extra", 1, "unexpected field"),

@@ -5,6 +5,7 @@ import pytest
 
 from drake_lfd.errors import DatasetFileError
 from drake_lfd.io.dataset_file import load_dataset, save_dataset
+from drake_lfd.preprocess.aligned_dataset import FORMAT_VERSION
 
 
 def _rewrite(src, dst, **changes):
@@ -27,7 +28,7 @@ def test_round_trip(pipeline_result, tmp_path):
                  "order", "sample_rate_hz", "normal_force_index", "pitch_torque_index",
                  "orientation_representation"):
         assert getattr(e, name) == getattr(d, name), name
-    assert e.header["config"] == d.header["config"] and e.header["format_version"] == 1
+    assert e.header["config"] == d.header["config"] and e.header["format_version"] == FORMAT_VERSION
     assert list(tmp_path.iterdir()) == [path]          # no temporary file left behind
 
 

@@ -1,6 +1,7 @@
 """GmrPoseSource alone: the pose is the GMR (checked with the gmr package) at the phase of
-the active primitive, de-normalized and anchored; it re-anchors at contact, clamps at a
-primitive's end, holds, and retreats on STOP."""
+the executed primitive, de-normalized and anchored; the switcher's decisions start the slide
+and the lift; it re-anchors at contact, clamps at a primitive's end, closes the fingers when
+the switcher says, holds, and retreats on STOP."""
 
 import numpy as np
 import pytest
@@ -37,15 +38,15 @@ def assert_same_pose(X, Y):
 
 @pytest.fixture
 def source(skill):
-    # The exact GMR, and contact counted at the first sensed step (no debounce).
-    system = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None,
-                           rules=SequencerRules(contact_confirm_s=0.0))
+    # The exact GMR; the switcher's decisions alone (no force gate, no slide timer).
+    system = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None)
     context = system.CreateDefaultContext()
     return system, context
 
 
-def run(system, context, forced_step, primitive, steps, mode=SupervisorMode.RUN):
+def run(system, context, forced_step, primitive, steps, mode=SupervisorMode.RUN, closing=0.0):
     system.GetInputPort("primitive").FixValue(context, [primitive])
+    system.GetInputPort("closing").FixValue(context, [closing])
     system.GetInputPort("supervisor_mode").FixValue(context, [mode])
     for _ in range(steps):
         forced_step(system, context)
@@ -73,36 +74,51 @@ def test_pose_follows_gmr_and_reanchors_at_contact(skill, source, forced_step):
     assert executed(system, context) == 2
     t2 = skill.time[skill.primitive_lengths[0]] + 5 * dt
     assert_same_pose(desired(system, context), expected_pose(skill, t2, X_WTc_MEASURED))
-    # The anchor is taken once: a later measured pose does not move it; and the lift is not
-    # started by the switcher (only by the slide's learned duration).
+    # The anchor is taken once: a later measured pose does not move it; the decided lift
+    # starts where the slide's phase is (its remaining time is the lift's lead).
     system.GetInputPort("X_WT_measured").FixValue(context, RigidTransform([9.0, 9.0, 9.0]))
     run(system, context, forced_step, 3, 1)
-    assert executed(system, context) == 2
+    assert executed(system, context) == 3
     assert_same_pose(desired(system, context), expected_pose(skill, t2 + dt, X_WTc_MEASURED))
 
 
-def test_slide_ends_by_its_learned_duration_and_the_lift_clamps(skill, source, forced_step):
+def test_the_slide_waits_for_the_decided_lift_and_the_lift_clamps(skill, source, forced_step):
     system, context = source
     lengths = skill.primitive_lengths
-    run(system, context, forced_step, 2, 1 + lengths[1])
+    run(system, context, forced_step, 2, 1 + lengths[1] + 30)         # past the slide's learned end
+    assert executed(system, context) == 2
+    last_slide = skill.time[lengths[0] + lengths[1] - 1]
+    assert_same_pose(desired(system, context), expected_pose(skill, last_slide, X_WTc_NOMINAL))
+    run(system, context, forced_step, 3, 1)
     assert executed(system, context) == 3
     assert system.GetOutputPort("gripper.command").Eval(context)[0] == 1.0
-    run(system, context, forced_step, 2, lengths[2] + 40)
+    run(system, context, forced_step, 3, lengths[2] + 40)
     last = skill.time[np.sum(lengths) - 1]
     assert_same_pose(desired(system, context), expected_pose(skill, last, X_WTc_NOMINAL))
 
 
-def test_fingers_close_before_the_lift(skill, source, forced_step):
+def test_fingers_close_when_the_switcher_says(skill, source, forced_step):
     system, context = source
+    run(system, context, forced_step, 2, 20)
+    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 0.0
+    run(system, context, forced_step, 2, 1, closing=1.0)
+    run(system, context, forced_step, 2, 5)                              # latched
+    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 1.0
+    assert executed(system, context) == 2
+
+
+def test_the_slide_timer_ablation_closes_and_lifts_on_time(skill, forced_step):
+    system = GmrPoseSource(skill, X_WTc_NOMINAL, trajectory_cutoff_hz=None, rules=SequencerRules(slide_timer=True))
+    context = system.CreateDefaultContext()
     dt = skill.sample_period
     run(system, context, forced_step, 2, 1)
-    slide_steps = skill.primitive_lengths[1]
     open_steps = int(np.ceil((skill.primitive_durations[1] - system.rules.close_lead_s) / dt)) - 1
-    run(system, context, forced_step, 2, open_steps)
-    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 0.0
-    run(system, context, forced_step, 2, 2)
+    run(system, context, forced_step, 3, open_steps)                     # a decided lift is ignored
+    assert system.GetOutputPort("gripper.command").Eval(context)[0] == 0.0 and executed(system, context) == 2
+    run(system, context, forced_step, 3, 2)
     assert system.GetOutputPort("gripper.command").Eval(context)[0] == 1.0
-    assert executed(system, context) == 2 and open_steps + 2 < slide_steps
+    run(system, context, forced_step, 3, skill.primitive_lengths[1])
+    assert executed(system, context) == 3
 
 
 def test_without_contact_the_approach_keeps_descending_slowly(skill, source, forced_step):

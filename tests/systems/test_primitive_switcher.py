@@ -1,5 +1,6 @@
 """PrimitiveSwitcher alone: the online pipeline equals the batch one (tare, shift, causal
-filter, features, forward filter), the periodic timing, the retry reset and bad periods."""
+filter, features, the skill's decision rule), the periodic timing, the retry's restart and bad
+periods."""
 
 import dataclasses
 
@@ -14,7 +15,8 @@ from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError
 from drake_lfd.learning.skill import SkillHeaderError
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
-from drake_lfd.execution.sequencer import SupervisorMode
+from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
+from drake_lfd.learning.switch_thresholds import DecisionState, decision_step
 
 SCALE = 20.0          # the synthetic skill's wrench scale
 TICKS = 4             # 200 Hz filter, 50 Hz HMM
@@ -35,6 +37,16 @@ def sensor_reading(wrench_T, X_WT):
 
 def tool_pose(k):
     return RigidTransform(RollPitchYaw(0.3 * np.sin(0.01 * k), -0.2 + 0.001 * k, 0.1), [0.4, 0.0, 0.3])
+
+
+def offline(skill, features):
+    """The decision rule run offline (learning.switch_thresholds): decided primitives, beliefs."""
+    state, decided, beliefs = DecisionState(), [], []
+    for x in features:
+        state = decision_step(skill.hmm, skill.switch_thresholds, state, x)
+        decided.append(state.decided)
+        beliefs.append(skill.hmm.state_belief(state.filter_state))
+    return np.array(decided), np.array(beliefs)
 
 
 def make(skill, **kwargs):
@@ -61,9 +73,9 @@ def test_belief_equals_batch_forward_filter(skill, synthetic_dataset, forced_ste
     sos = signal.butter(4, 5.0, fs=200.0, output="sos")
     expected_filtered = signal.sosfilt(sos, wrench_T, axis=0)
     np.testing.assert_allclose(filtered, expected_filtered, atol=1e-9)
-    expected = skill.hmm.filter(skill.features(expected_filtered[::TICKS] / SCALE))
+    decided, expected = offline(skill, skill.features(expected_filtered[::TICKS] / SCALE))
     np.testing.assert_allclose(beliefs, expected, atol=1e-9)
-    np.testing.assert_array_equal(primitives, expected.argmax(axis=1) + 1)
+    np.testing.assert_array_equal(primitives, decided)
     # The causal filter lags a few samples; the phases are still found.
     assert np.mean(np.array(primitives) == d.labels[n]) > 0.9
 
@@ -80,34 +92,41 @@ def test_periodic_updates_in_a_simulator(skill):
     sos = signal.butter(4, 5.0, fs=200.0, output="sos")
     filtered = signal.sosfilt(sos, np.tile(wrench_T, (15, 1)), axis=0)
     np.testing.assert_allclose(switcher.GetOutputPort("wrench_T").Eval(context), filtered[-1], atol=1e-9)
-    expected = skill.hmm.filter(skill.features(filtered[::TICKS] / SCALE))
+    _, expected = offline(skill, skill.features(filtered[::TICKS] / SCALE))
     np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context), expected[-1], atol=1e-9)
 
 
-def test_retry_resets_belief_to_primitive_one_once(skill, forced_step):
-    switcher, context = make(skill, filter_rate_hz=50.0)        # one filter tick per HMM step
+def test_a_retry_restarts_the_model_in_the_approach(skill, forced_step):
+    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06)
+    switcher, context = make(skill, filter_rate_hz=50.0, rules=rules)   # one filter tick per step
+    restart = int(round((skill.primitive_durations[0] - 0.5) / switcher.period))
+    assert switcher.rules.restart_elapsed_steps == restart and switcher.rules.lockout_steps == 3
     lift = np.array([-0.10, 0.0, 0.25, -0.02, 0.35, 0.0]) * SCALE
     X_WT = tool_pose(0)
     switcher.GetInputPort("X_WT_measured").FixValue(context, X_WT)
     switcher.GetInputPort("ft_sensor.wrench").FixValue(context, sensor_reading(lift, X_WT))
     switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RUN])
-    context.SetDiscreteState(2, np.eye(3)[2])                   # belief: primitive 3
-    context.SetDiscreteState(3, [5.0, SupervisorMode.RUN])      # past the first step
+    for _ in range(3):
+        forced_step(switcher, context)
+    context.SetDiscreteState(3, [3, 1, 5, SupervisorMode.RUN, -1])       # decided the lift, closing
     forced_step(switcher, context)
     assert switcher.GetOutputPort("primitive").Eval(context)[0] == 3
-    belief_before = context.get_discrete_state(2).value().copy()
+    assert switcher.GetOutputPort("closing").Eval(context)[0] == 1.0
     filter_state = context.get_discrete_state(0).value().copy()
     switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RETRY])
-    forced_step(switcher, context)
+    for k in range(4):                                                  # the RETRY step + 3 locked out
+        forced_step(switcher, context)
+        assert switcher.GetOutputPort("primitive").Eval(context)[0] == 1
+        assert switcher.GetOutputPort("closing").Eval(context)[0] == 0.0
+        np.testing.assert_array_equal(context.get_discrete_state(2).value(),
+                                      skill.hmm.starting_at(0, restart + k).reshape(-1))
+    np.testing.assert_array_equal(switcher.GetOutputPort("belief").Eval(context), [1.0, 0.0, 0.0])
+    assert not np.allclose(filter_state, context.get_discrete_state(0).value())   # the low-pass kept running
+    restarted = context.get_discrete_state(2).value().reshape(skill.hmm.filter_state_shape).copy()
+    forced_step(switcher, context)                                      # decisions again, from there
     x = switcher._core(switcher.GetOutputPort("wrench_T").Eval(context))
-    reset = switcher.GetOutputPort("belief").Eval(context).copy()
-    np.testing.assert_allclose(reset, skill.hmm.filter_step(np.eye(3)[0], x), atol=1e-12)
-    assert not np.allclose(filter_state, context.get_discrete_state(0).value())   # filter kept running
-    assert belief_before.argmax() == 2
-    forced_step(switcher, context)                               # still RETRY: no second reset
-    x = switcher._core(switcher.GetOutputPort("wrench_T").Eval(context))
-    np.testing.assert_allclose(switcher.GetOutputPort("belief").Eval(context),
-                               skill.hmm.filter_step(reset, x), atol=1e-12)
+    np.testing.assert_allclose(context.get_discrete_state(2).value(),
+                               skill.hmm.filter_step(restarted, x).reshape(-1), atol=1e-12)
 
 
 def test_bad_rates_raise_config_error(skill):
