@@ -14,18 +14,22 @@ COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "succes
 
 
 def run_campaign_to_folder(skill_path, episodes, objects, seed, out_dir, workers=None, inject_miss=False,
-                           progress=None):
+                           progress=None, ablation="full"):
     """Draws `episodes` randomized episodes of `objects` from `seed`, runs them on `workers`
-    processes and writes the report into out_dir -> (summary rows, written paths)."""
+    processes with the controller of `ablation` (app/ablations.py) and writes the report into
+    out_dir -> (summary rows, written paths)."""
+    from drake_lfd.app.ablations import ablated_options
+    from drake_lfd.app.controller import ControllerOptions
     from drake_lfd.io.skill_file import load_skill
 
     load_skill(skill_path)  # fail here, in one line, not in every worker
+    ablated_options(ablation, ControllerOptions())
     specs = draw_episodes(episodes, objects, seed, inject_miss=inject_miss)
-    results = run_campaign(skill_path, specs, workers=workers, progress=progress)
+    results = run_campaign(skill_path, specs, workers=workers, progress=progress, ablation=ablation)
     rows = summarize(results)
     paths = write_campaign_report(out_dir, results, rows, COLUMNS, header={
         "skill": str(skill_path), "episodes": episodes, "objects": list(objects), "seed": seed,
-        "inject_miss": inject_miss})
+        "inject_miss": inject_miss, "ablation": ablation})
     return rows, paths
 
 

@@ -78,10 +78,12 @@ def scenario_of(spec):
 _SKILLS = {}
 
 
-def run_spec(skill_path, spec):
-    """One episode of a spec (in a worker process): a plain dict of the outcome."""
+def run_spec(skill_path, spec, ablation="full"):
+    """One episode of a spec (in a worker process) with the controller of `ablation`
+    (app/ablations.py): a plain dict of the outcome."""
     from pydrake.math import RigidTransform, RollPitchYaw
 
+    from drake_lfd.app.ablations import ablated_options
     from drake_lfd.app.controller import ControllerOptions
     from drake_lfd.app.run_loop import run_summary
     from drake_lfd.app.sim_driver import run_episode
@@ -93,22 +95,22 @@ def run_spec(skill_path, spec):
     scenario = scenario_of(spec)
     X_WK_believed = RigidTransform(RollPitchYaw(0, 0, math.radians(scenario.stack_yaw_deg)),
                                    list(spec.believed_stack_position))
-    options = ControllerOptions(first_attempt_offset_W=(0.0, spec.miss_offset_y, 0.0))
+    options = ablated_options(ablation, ControllerOptions(first_attempt_offset_W=(0.0, spec.miss_offset_y, 0.0)))
     run = run_episode(scenario, skill, X_WK_believed=X_WK_believed, options=options)
     return {**dc.asdict(spec), **run_summary(run)}
 
 
-def run_campaign(skill_path, specs, workers=None, progress=None):
+def run_campaign(skill_path, specs, workers=None, progress=None, ablation="full"):
     """Runs the specs over `workers` processes (default: the machine's cores)."""
     workers = workers or os.cpu_count() or 1
     results = []
     if workers == 1:
-        iterator = (run_spec(skill_path, spec) for spec in specs)
+        iterator = (run_spec(skill_path, spec, ablation) for spec in specs)
         for result in (progress(iterator, total=len(specs)) if progress else iterator):
             results.append(result)
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = pool.map(run_spec, [skill_path] * len(specs), specs)
+            futures = pool.map(run_spec, [skill_path] * len(specs), specs, [ablation] * len(specs))
             for result in (progress(futures, total=len(specs)) if progress else futures):
                 results.append(result)
     return sorted(results, key=lambda r: r["index"])

@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+from drake_lfd.app.ablations import ABLATIONS
 from drake_lfd.errors import ConfigError
 from drake_lfd.station.scenario import OBJECTS, parse_objects
 
@@ -19,6 +20,9 @@ def register(subparsers):
     parser.add_argument("--workers", type=int, default=0, help="processes (default: all cores)")
     parser.add_argument("--inject-miss", action="store_true",
                         help="shift every first slide beside the object, to measure the retry")
+    parser.add_argument("--ablation", default="full", choices=list(ABLATIONS),
+                        help="the controller with one hand rule removed or put back: " +
+                             "; ".join(f"{name}: {text}" for name, (text, _, _) in ABLATIONS.items()))
     parser.add_argument("-o", "--out", type=Path, default=Path("runs/campaign"), help="report folder")
     parser.set_defaults(func=run)
 
@@ -34,6 +38,7 @@ def run(args):
         raise ConfigError(f"--episodes: expected a positive number, got {args.episodes}")
     rows, paths = run_campaign_to_folder(args.skill, args.episodes, objects, args.seed, args.out,
                                          workers=args.workers or None, inject_miss=args.inject_miss,
+                                         ablation=args.ablation,
                                          progress=lambda it, total: tqdm(it, total=total, desc="episodes"))
     print(markdown_table(rows, COLUMNS))
     for path in paths:

@@ -4,6 +4,7 @@ import functools
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
+from drake_lfd.learning.features import WRENCH_POINTS
 from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, parse_components
 
 
@@ -22,6 +23,9 @@ def register(subparsers):
     parser.add_argument("--hmm-variant", choices=HMM_VARIANTS, default=TrainingConfig.hmm_variant,
                         help="explicit-duration (HSMM, the default), joint Baum-Welch of the ordinary HMM "
                              "over all demos, or the thesis's best single-demo HMM")
+    parser.add_argument("--wrench-point", choices=WRENCH_POINTS, default=TrainingConfig.wrench_point,
+                        help="the switcher's wrench about the tool's origin (the blade tip, default) or the "
+                             "sensor's (the thesis's: the pitch torque carries the contact's lever arm)")
     parser.add_argument("--drop-outliers", action="store_true", help="leave demos flagged as outliers out")
     parser.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")
     parser.add_argument("--hmm-reg-covar", type=float, default=TrainingConfig.hmm_reg_covar,
@@ -46,7 +50,8 @@ def run(args):
     config = TrainingConfig(n_features=args.features, n_mixtures=args.mixtures,
                             components=parse_components(args.components),
                             candidates=tuple(range(args.min_components, args.max_components + 1)),
-                            hmm_variant=args.hmm_variant, drop_outliers=args.drop_outliers, seed=args.seed,
+                            hmm_variant=args.hmm_variant, drop_outliers=args.drop_outliers,
+                            wrench_point=args.wrench_point, seed=args.seed,
                             hmm_reg_covar=args.hmm_reg_covar)
     skill = train_skill_file(args.dataset, config, args.output, args.demo_stack,
                              progress=functools.partial(tqdm, leave=False))

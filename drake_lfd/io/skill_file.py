@@ -45,7 +45,7 @@ def _arrays_of(skill):
         "hmm_weights": skill.hmm.weights, "hmm_means": skill.hmm.means,
         "hmm_covariances": skill.hmm.covariances,
         "feature_indices": skill.features.indices, "feature_mean": skill.features.mean,
-        "feature_std": skill.features.std,
+        "feature_std": skill.features.std, "feature_shift": skill.features.shift,
         "gmm_weights": skill.pose_gmm.weights, "gmm_means": skill.pose_gmm.means,
         "gmm_covariances": skill.pose_gmm.covariances,
         "time": skill.time, "primitive_lengths": skill.primitive_lengths,
@@ -92,7 +92,8 @@ def load_skill(path):
         hmm = GmmHsmm(arrays["hmm_startprob"], arrays["hsmm_next_state"], arrays["hsmm_hazard"], *emissions)
     else:
         hmm = GmmHmm(arrays["hmm_startprob"], arrays["hmm_transmat"], *emissions)
-    features = ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"])
+    features = ForceFeatures(arrays["feature_indices"], arrays["feature_mean"], arrays["feature_std"],
+                             arrays["feature_shift"])
     try:
         read_header_fields(header, _HEADER_FIELDS)
         if header["feature_names"] != features.names:
@@ -203,6 +204,7 @@ def _validate(where, arrays):
     shape("feature_std", std, (dim,))
     if np.any(std <= 0):
         fail("feature_std", "positive standard deviations")
+    shape("feature_shift", get("feature_shift", 2), (6, 6))
 
     gmm_weights = get("gmm_weights", 1)
     n_components = len(gmm_weights)

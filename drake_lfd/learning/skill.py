@@ -26,7 +26,7 @@ import numpy as np
 
 import drake_lfd
 from drake_lfd.learning.contact_profile import mean_contact_pose, normal_force_profile
-from drake_lfd.learning.features import ForceFeatures
+from drake_lfd.learning.features import WRENCH_POINTS, ForceFeatures
 from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
 from drake_lfd.learning.switch_thresholds import learn_thresholds
@@ -291,6 +291,7 @@ _CONFIG_CHECKS = {
     "candidates": _candidates,
     "hmm_variant": lambda n, v: _choice(n, v, HMM_VARIANTS),
     "drop_outliers": _boolean,
+    "wrench_point": lambda n, v: _choice(n, v, WRENCH_POINTS),
     "gmm_reg_covar": lambda n, v: _number(n, v, minimum=0.0),
     "gmm_tol": lambda n, v: _number(n, v, positive=True),
     "gmm_max_iter": lambda n, v: _integer(n, v, low=1),

@@ -10,7 +10,7 @@ import numpy as np
 from drake_lfd.errors import ConfigError
 
 from drake_lfd.learning.blas_threads import single_blas_thread
-from drake_lfd.learning.features import ForceFeatures, feature_indices
+from drake_lfd.learning.features import ForceFeatures, feature_indices, wrench_point_shift
 from drake_lfd.learning.hmm import GmmHmm, fit_best_single_demo
 from drake_lfd.learning.hsmm import GmmHsmm
 from drake_lfd.learning.pose_model import fit_pose_model, primitive_training_data
@@ -35,6 +35,9 @@ class TrainingConfig:
     candidates: tuple = tuple(range(3, 36))
     hmm_variant: str = "explicit-duration"
     drop_outliers: bool = False
+    # The point the switcher's wrench is taken about (learning/features.py): "tool" (the blade
+    # tip) or "sensor" (the thesis's, with the contact's lever arm in the pitch torque).
+    wrench_point: str = "tool"
     gmm_reg_covar: float = 1e-8
     gmm_tol: float = 1e-10
     gmm_max_iter: int = 500
@@ -65,7 +68,8 @@ def train_switcher(dataset, mask, config):
     """(GmmHmm, ForceFeatures) from the masked demos' wrenches and labels."""
     indices = feature_indices(config.n_features, int(dataset.normal_force_index),
                               int(dataset.pitch_torque_index))
-    features = ForceFeatures.fit(dataset.wrench[mask], indices)
+    shift = wrench_point_shift(config.wrench_point, dataset.X_ST, dataset.force_scale, dataset.torque_scale)
+    features = ForceFeatures.fit(dataset.wrench[mask], indices, shift)
     sequences = [features(w) for w in dataset.wrench[mask]]
     states = [np.asarray(l, dtype=int) - 1 for l in dataset.labels[mask]]
     options = dict(reg_covar=config.hmm_reg_covar, tol=config.hmm_tol, max_iter=config.hmm_max_iter,

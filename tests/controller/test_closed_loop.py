@@ -2,10 +2,13 @@
 
 import re
 
+import numpy as np
 import pytest
 
+from drake_lfd.app.ablations import ablated_options
 from drake_lfd.app.controller import CONTROLLER_COMMANDS, CONTROLLER_INPUTS, ControllerOptions
 from drake_lfd.app.sim_driver import build_episode_diagram, run_episode
+from drake_lfd.errors import ConfigError
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
 
@@ -34,6 +37,31 @@ def test_the_learned_skill_picks_the_book(shipped_skill):
     assert len(judged) == 1, episode.events
     load_N = float(re.search(r"load: ([-0-9.]+) N", judged[0]).group(1))
     assert load_N == pytest.approx(OBJECT_SPECS["book"].mass * 9.81, rel=0.25)
+    # The learned decisions drive the skill: the executed primitive is the switcher's decided
+    # one at every logged sample (both update in the same 10 ms cycle; the log samples at its
+    # start, so the executed one may trail by that one cycle).
+    t, executed = episode.logs["primitive"]
+    t_sensed, decided = episode.logs["primitive_sensed"]
+    assert np.array_equal(t, t_sensed)
+    executed, decided = executed[:, 0], decided[:, 0]
+    lagging = executed != decided
+    assert np.all(executed[lagging] == decided[np.flatnonzero(lagging) - 1])
+    assert lagging.sum() <= 2 and list(np.unique(executed)) == [1, 2, 3]
+
+
+def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
+    options = ControllerOptions()
+    assert options.sequencer.contact_force_fraction is None and not options.sequencer.slide_timer
+    scripted = ablated_options("scripted", options)
+    assert scripted.sequencer.contact_force_fraction == 0.25 and scripted.sequencer.slide_timer
+    assert ablated_options("no-low-pass", options).trajectory_cutoff_hz is None
+    assert not ablated_options("no-monotone", options).monotone_slide
+    assert ablated_options("no-press", options).sequencer.press_gain == 0.0
+    assert ablated_options("no-retry-hop", options).sequencer.retry_hop == 0.0
+    assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
+    assert ablated_options("full", options) == options
+    with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
+        ablated_options("no-learning", options)
 
 
 @pytest.mark.slow

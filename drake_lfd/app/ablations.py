@@ -1,0 +1,38 @@
+"""Ablations: the controller with one hand-made rule removed (or one of the first version's
+put back), by name, for campaigns that measure what each rule contributes.
+
+`ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
+controller as it ships (the switcher's learned decisions, the trajectory's low-pass and
+monotone slide, the press, the retry's hop and the guard descent).
+"""
+
+import dataclasses as dc
+
+from drake_lfd.errors import ConfigError
+
+# The first version's force gate: contact counts while the blade feels 1/4 of the demonstrated
+# sliding force, for 30 ms.
+FIRST_VERSION_GATE = dict(contact_force_fraction=0.25, contact_confirm_s=0.03)
+
+ABLATIONS = {
+    "full": ("the controller as it ships", {}, {}),
+    "force-gate": ("+ the first version's force gate on the contact decision", FIRST_VERSION_GATE, {}),
+    "slide-timer": ("+ the first version's slide timer: the lift after the learned slide duration", 
+                    dict(slide_timer=True), {}),
+    "scripted": ("the first version's decisions: force gate and slide timer",
+                 dict(FIRST_VERSION_GATE, slide_timer=True), {}),
+    "no-low-pass": ("- the trajectory's low-pass (and monotone slide): the exact GMR", {},
+                    dict(trajectory_cutoff_hz=None)),
+    "no-monotone": ("- the monotone slide and lift (the low-pass kept)", {}, dict(monotone_slide=False)),
+    "no-press": ("- the press: the pose alone while sliding", dict(press_gain=0.0), {}),
+    "no-retry-hop": ("- the retry's hop over the object", dict(retry_hop=0.0), {}),
+    "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
+}
+
+
+def ablated_options(name, options):
+    """The ControllerOptions of ablation `name` applied to `options`; ConfigError if unknown."""
+    if name not in ABLATIONS:
+        raise ConfigError(f"--ablation: expected one of {', '.join(ABLATIONS)}, got {name!r}")
+    _, sequencer, controller = ABLATIONS[name]
+    return dc.replace(options, sequencer=dc.replace(options.sequencer, **sequencer), **controller)
