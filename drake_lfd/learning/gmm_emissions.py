@@ -1,14 +1,14 @@
-"""Gaussian-mixture emission densities of a hidden state model, one mixture per state.
-
-Shared by the HMM (learning/hmm.py) and the explicit-duration HMM (learning/hsmm.py): the
-densities of a stack of samples in log space, a fast path for one sample (the online filter
-step, a dozen small products on precomputed factors), and the M-step from responsibilities.
+"""Gaussian-mixture emission densities of a hidden state model, one mixture per state, and
+what the HMM (learning/hmm.py) and the explicit-duration HMM (learning/hsmm.py) share around
+them: the densities of a stack of samples in log space, a fast path for one sample (the online
+filter step, a dozen small products on precomputed factors), the M-step from responsibilities,
+the models' emission properties and the EM loop over equal-length groups of sequences.
 """
 
 import numpy as np
 
 from drake_lfd.learning.gaussian import log_gaussians, log_sum_exp, precision_factors
-from drake_lfd.learning.gmm import weighted_moments
+from drake_lfd.learning.gmm import scatter_basis, weighted_moments
 
 LOG_FLOOR = -700.0
 FLOOR = float(np.exp(LOG_FLOOR))
@@ -77,3 +77,34 @@ class GmmEmissions:
         for k in range(self.n_states):
             weights[k], means[k], covariances[k] = weighted_moments(X, resp[:, k, :], reg_covar, basis)
         return GmmEmissions(weights, means, covariances)
+
+
+class WithGmmEmissions:
+    """The emission properties of a model holding `self.emissions` (a GmmEmissions)."""
+    weights = property(lambda self: self.emissions.weights)
+    means = property(lambda self: self.emissions.means)
+    covariances = property(lambda self: self.emissions.covariances)
+    n_states = property(lambda self: self.emissions.n_states)
+    n_mixtures = property(lambda self: self.emissions.n_mixtures)
+    dim = property(lambda self: self.emissions.dim)
+
+
+def expectation_maximization(model, sequences, step, tol, max_iter):
+    """EM over sequences (T_i, D), stacked in groups of equal length: `step(model, groups, X,
+    basis)` -> (log-likelihood of `model`, the next model) until the relative change of the
+    log-likelihood is at most `tol` or `max_iter` steps. Returns (model, trace, converged): on
+    convergence the model whose likelihood converged, else the last one reached."""
+    by_length = {}
+    for s in sequences:
+        by_length.setdefault(len(s), []).append(np.asarray(s, dtype=float))
+    groups = [np.stack(g) for g in by_length.values()]
+    X = np.concatenate([g.reshape(-1, g.shape[-1]) for g in groups])
+    basis = scatter_basis(X)
+    trace = []
+    for _ in range(max_iter):
+        total, following = step(model, groups, X, basis)
+        trace.append(total)
+        if len(trace) > 1 and abs(trace[-1] - trace[-2]) <= tol * abs(trace[-1]):
+            return model, trace, True
+        model = following
+    return model, trace, False

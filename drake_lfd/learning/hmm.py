@@ -17,8 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from drake_lfd.learning.gaussian import exp_normal, log_sum_exp
-from drake_lfd.learning.gmm import fit_gmm, scatter_basis
-from drake_lfd.learning.gmm_emissions import LOG_FLOOR as _LOG_FLOOR, GmmEmissions
+from drake_lfd.learning.gmm import fit_gmm
+from drake_lfd.learning.gmm_emissions import LOG_FLOOR as _LOG_FLOOR, GmmEmissions, WithGmmEmissions, \
+    expectation_maximization
 
 
 def left_to_right_mask(n_states):
@@ -34,7 +35,7 @@ class HmmFitReport:
     converged: bool
 
 
-class GmmHmm:
+class GmmHmm(WithGmmEmissions):
     """startprob (K,), transmat (K, K), weights (K, M), means (K, M, D), covariances (K, M, D, D)."""
 
     def __init__(self, startprob, transmat, weights, means, covariances):
@@ -42,13 +43,6 @@ class GmmHmm:
         self.transmat = np.asarray(transmat, dtype=float)
         self.emissions = GmmEmissions(weights, means, covariances)
         self.fit_report = None
-
-    weights = property(lambda self: self.emissions.weights)
-    means = property(lambda self: self.emissions.means)
-    covariances = property(lambda self: self.emissions.covariances)
-    n_states = property(lambda self: self.emissions.n_states)
-    n_mixtures = property(lambda self: self.emissions.n_mixtures)
-    dim = property(lambda self: self.emissions.dim)
 
     # --- emissions -----------------------------------------------------------------------
     def component_log_densities(self, X):
@@ -191,22 +185,13 @@ class GmmHmm:
 
     def baum_welch(self, sequences, *, reg_covar=1e-6, tol=1e-6, max_iter=100):
         """Runs EM from the current parameters; returns a new fitted GmmHmm (with .fit_report)."""
-        sequences = [np.asarray(s, dtype=float) for s in sequences]
-        by_length = {}
-        for s in sequences:
-            by_length.setdefault(len(s), []).append(s)
-        groups = [np.stack(g) for g in by_length.values()]
-        X = np.concatenate([g.reshape(-1, g.shape[-1]) for g in groups])
-        basis = scatter_basis(X)
         mask = left_to_right_mask(self.n_states)
-        model, trace, converged = self, [], False
-        for _ in range(max_iter):
+
+        def step(model, groups, X, basis):
             total, resp, xi = model._expectations(groups)
-            trace.append(total)
-            if len(trace) > 1 and abs(trace[-1] - trace[-2]) <= tol * abs(trace[-1]):
-                converged = True
-                break
-            model = model._maximize(X, basis, resp, xi, mask, reg_covar)
+            return total, model._maximize(X, basis, resp, xi, mask, reg_covar)
+
+        model, trace, converged = expectation_maximization(self, sequences, step, tol, max_iter)
         model.fit_report = HmmFitReport(trace, converged)
         return model
 

@@ -32,8 +32,8 @@ import numpy as np
 from scipy import stats
 
 from drake_lfd.learning.gaussian import exp_normal, log_sum_exp
-from drake_lfd.learning.gmm import fit_gmm, scatter_basis
-from drake_lfd.learning.gmm_emissions import LOG_FLOOR, GmmEmissions
+from drake_lfd.learning.gmm import fit_gmm
+from drake_lfd.learning.gmm_emissions import LOG_FLOOR, GmmEmissions, WithGmmEmissions, expectation_maximization
 
 # The least duration spread a Gaussian duration model may have, samples.
 MIN_DURATION_STD = 1.0
@@ -87,7 +87,7 @@ class HsmmFitReport:
     converged: bool
 
 
-class GmmHsmm:
+class GmmHsmm(WithGmmEmissions):
     """startprob (K,); next_state (K, K) the hand-over at a segment's end (zero diagonal except
     absorbing rows, zero below the diagonal); hazard (K, D) per state and elapsed samples;
     weights (K, M), means (K, M, Dx), covariances (K, M, Dx, Dx) the emissions."""
@@ -106,12 +106,6 @@ class GmmHsmm:
         self.handover = np.where(self.absorbing[:, None], 0.0, self.next_state)   # at a segment's end
         self._log_next = _log(self.handover)
 
-    weights = property(lambda self: self.emissions.weights)
-    means = property(lambda self: self.emissions.means)
-    covariances = property(lambda self: self.emissions.covariances)
-    n_states = property(lambda self: self.emissions.n_states)
-    n_mixtures = property(lambda self: self.emissions.n_mixtures)
-    dim = property(lambda self: self.emissions.dim)
     max_duration = property(lambda self: self.hazard.shape[1])
 
     def duration_pmf(self):
@@ -335,21 +329,11 @@ class GmmHsmm:
         """EM from the current parameters over all sequences jointly; returns a new fitted
         GmmHsmm (with .fit_report). update_durations=False holds the duration models (and the
         hazard table) as they are."""
-        sequences = [np.asarray(s, dtype=float) for s in sequences]
-        by_length = {}
-        for s in sequences:
-            by_length.setdefault(len(s), []).append(s)
-        groups = [np.stack(g) for g in by_length.values()]
-        X = np.concatenate([g.reshape(-1, g.shape[-1]) for g in groups])
-        basis = scatter_basis(X)
-        model, trace, converged = self, [], False
-        for _ in range(max_iter):
+        def step(model, groups, X, basis):
             total, resp, hand_overs, ends = model._expectations(groups)
-            trace.append(total)
-            if len(trace) > 1 and abs(trace[-1] - trace[-2]) <= tol * abs(trace[-1]):
-                converged = True
-                break
-            model = model._maximize(X, basis, resp, hand_overs, ends, reg_covar, update_durations)
+            return total, model._maximize(X, basis, resp, hand_overs, ends, reg_covar, update_durations)
+
+        model, trace, converged = expectation_maximization(self, sequences, step, tol, max_iter)
         model.fit_report = HsmmFitReport(trace, converged)
         return model
 
