@@ -1,10 +1,12 @@
-"""Per-tick cost of the controller's two queries vs the reference libraries, in one run:
-one HMM filter_step vs hmmlearn GMMHMM.score on one sample, and one GMR query (mean and
-covariance) vs gmr's GMM.predict on one query.
+"""Per-tick cost of the controller's queries vs references, in one run: one ordinary HMM
+filter_step vs hmmlearn GMMHMM.score on one sample; one explicit-duration HMM (the default
+switcher) filter_step and decision step vs that HMM step; one GMR query (mean and covariance)
+vs gmr's GMM.predict on one query.
 
     /work/venv/bin/python benchmarks/online_tick.py
 """
 
+import dataclasses
 import sys
 import timeit
 import warnings
@@ -27,6 +29,7 @@ def main():
 
     from drake_lfd.learning.gmm import fit_gmm
     from drake_lfd.learning.gmr import gmr
+    from drake_lfd.learning.switch_thresholds import DecisionState, decision_step
     from drake_lfd.learning.training import TrainingConfig, train_switcher, training_mask
     from synthetic_scoop_dataset import make_dataset
 
@@ -35,7 +38,7 @@ def main():
     rows = []
     with threadpool_limits(1):
         for n_features, n_mixtures in ((2, 2), (6, 3)):
-            config = TrainingConfig(n_features=n_features, n_mixtures=n_mixtures)
+            config = TrainingConfig(n_features=n_features, n_mixtures=n_mixtures, hmm_variant="joint")
             hmm, features = train_switcher(dataset, training_mask(dataset, config), config)
             x = features(dataset.wrench[-1, 200])
             belief = hmm.filter_step(None, x)
@@ -47,6 +50,16 @@ def main():
             theirs = best_time(lambda: reference.score(sample), 2000)
             rows.append((f"HMM filter_step ({n_features} features x {n_mixtures} mixtures)", ours, theirs,
                          "hmmlearn score(1 sample)"))
+            hsmm_config = dataclasses.replace(config, hmm_variant="explicit-duration")
+            hsmm, _ = train_switcher(dataset, training_mask(dataset, hsmm_config), hsmm_config)
+            log_alpha = hsmm.filter_step(None, x)
+            hsmm_step = best_time(lambda: hsmm.filter_step(log_alpha, x), 5000)
+            rows.append((f"HSMM filter_step ({n_features} x {n_mixtures}, D = {hsmm.max_duration})", hsmm_step, ours,
+                         "our HMM filter_step"))
+            thresholds = np.array([0.5, 0.65])
+            state = DecisionState(log_alpha, 2)
+            decision = best_time(lambda: decision_step(hsmm, thresholds, state, x), 5000)
+            rows.append((f"HSMM decision_step ({n_features} x {n_mixtures})", decision, ours, "our HMM filter_step"))
         t = np.linspace(0, 8.8, 2000)
         rng = np.random.default_rng(0)
         data = np.column_stack([t] + [np.sin((d + 1) * t / 3) for d in range(6)]) + 0.01 * rng.normal(size=(2000, 7))

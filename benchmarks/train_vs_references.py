@@ -73,7 +73,8 @@ def main(argv=None):
     else:
         from synthetic_scoop_dataset import make_dataset
         dataset = make_dataset(n_demos=14, n_test=3, seed=1)          # 11 train x 440
-    config = TrainingConfig(candidates=tuple(range(3, 9 if args.quick else 36)))
+    # The ordinary HMM (hmm_variant "joint"): the one hmmlearn is the reference of.
+    config = TrainingConfig(candidates=tuple(range(3, 9 if args.quick else 36)), hmm_variant="joint")
     warnings.filterwarnings("ignore")
     with threadpool_limits(1):
         start = time.perf_counter()

@@ -46,3 +46,25 @@ def test_summary_and_report(tmp_path):
     paths = write_campaign_report(tmp_path, results, rows, COLUMNS, header={"episodes": 3})
     assert "| book | 2 | 1 |" in paths[0].read_text()
     assert paths[-1].read_bytes().startswith(b"\x89PNG")
+
+
+def test_campaigns_side_by_side(tmp_path):
+    import json
+
+    from drake_lfd.analysis.campaign_report import ablation_campaigns, comparison_table
+
+    def write(name, outcomes):
+        folder = tmp_path / name
+        folder.mkdir()
+        episodes = [{"object": obj, "success": ok, "reason": "lifted on the scoop" if ok else "object not on the scoop",
+                     "attempts": 1} for obj, ok in outcomes]
+        (folder / "episodes.json").write_text(json.dumps({"header": {}, "episodes": episodes}))
+
+    write("slide-timer", [("book", True), ("plate", False)])
+    write("full", [("book", True), ("plate", True)])
+    write("zz-other", [("book", False), ("plate", True)])
+    campaigns = ablation_campaigns(tmp_path)
+    assert [name for name, _ in campaigns] == ["full", "slide-timer", "zz-other"]
+    table = comparison_table(campaigns)
+    assert "| full | 1/1 (21–100 %) | 1/1 (21–100 %) | 2/2 (34–100 %) | - |" in table
+    assert "| slide-timer | 1/1 (21–100 %) | 0/1 (0–79 %) | 1/2 (9–91 %) | object not on the scoop (1) |" in table

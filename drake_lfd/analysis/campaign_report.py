@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 from drake_lfd.analysis.figures import pyplot, save_figure
+from drake_lfd.app.ablations import ABLATIONS
 from drake_lfd.app.campaign import draw_episodes, run_campaign, summarize
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.io.tables import markdown_table, write_csv
@@ -61,3 +62,31 @@ def plot_success(path, rows):
     ax.set_ylim(0, 1.05)
     ax.set_ylabel("success rate (Wilson 95 %)")
     return save_figure(fig, path, dpi=120)
+
+
+def _cell(row):
+    """'k/n (lo–hi %)' of a summary row: successes and the Wilson 95 % interval."""
+    return f"{row['successes']}/{row['episodes']} ({100 * row['wilson_lo']:.0f}–{100 * row['wilson_hi']:.0f} %)"
+
+
+def comparison_table(campaigns):
+    """Markdown table of campaigns side by side: one row per (label, episodes.json path), one
+    column per object and one for all, each cell successes/episodes with the Wilson 95 %
+    interval, and the failure reasons over all."""
+    rows, objects = [], None
+    for label, path in campaigns:
+        results = json.loads(Path(path).read_text())["episodes"]
+        summary = {row["object"]: row for row in summarize(results)}
+        objects = objects or [name for name in summary if name != "all"]
+        rows.append({"campaign": label, **{name: _cell(summary[name]) for name in objects + ["all"]},
+                     "failures": summary["all"]["failures"]})
+    return markdown_table(rows, [("campaign", "controller")] + [(name, name) for name in objects] +
+                          [("all", "all"), ("failures", "failure reasons (count)")])
+
+
+def ablation_campaigns(folder):
+    """[(name, NAME/episodes.json)] of the campaigns under `folder`: the ablations in
+    app.ablations.ABLATIONS' order, then any other folders by name."""
+    found = {p.parent.name: p for p in sorted(Path(folder).glob("*/episodes.json"))}
+    order = [name for name in ABLATIONS if name in found] + sorted(set(found) - set(ABLATIONS))
+    return [(name, found[name]) for name in order]

@@ -14,7 +14,7 @@ from drake_lfd.learning import evaluation
 from drake_lfd.learning.pose_model import (boundary_jumps, primitive_index_ranges, primitive_training_data,
                                           split_merged)
 
-_SWITCHER_COLUMNS = [("force_components", "Force Components"), ("gaussians", "Gaussians"),
+_SWITCHER_COLUMNS = [("against", "Against"), ("force_components", "Force Components"), ("gaussians", "Gaussians"),
                      ("accuracy", "Accuracy"), ("precision", "Precision"), ("recall", "Recall"),
                      ("f1", "F1 Score")]
 
@@ -43,15 +43,17 @@ def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
     runs = evaluation.integrated_runs(skill, dataset)
     integrated = evaluation.integrated_rows(runs, dataset)
     decisions = evaluation.decision_rows(skill, dataset)
+    events = evaluation.event_error_rows(dataset)
     naive, merged = boundary_jumps(split_merged(skill.pose_gmm, skill.primitive_components), skill.pose_gmm,
                                    skill.time, skill.primitive_lengths)
-    for name, rows in (("switcher_metrics", switcher), ("gmr_metrics", regression),
-                       ("integrated_metrics", integrated), ("switch_decisions", decisions)):
-        write_csv(out / f"{name}.csv", rows)
+    tables = {"switcher_metrics": switcher, "gmr_metrics": regression, "integrated_metrics": integrated,
+              "switch_decisions": decisions, "event_errors": events}
+    for name, rows in tables.items():
+        if rows:
+            write_csv(out / f"{name}.csv", rows)
     figures = _plots(out, skill, dataset, runs)
     report = out / "report.md"
-    _write_report(report, title, skill, dataset, switcher, regression, integrated, decisions, (naive, merged),
-                  figures)
+    _write_report(report, title, skill, dataset, tables, (naive, merged), figures)
     return report, figures
 
 
@@ -68,7 +70,10 @@ def _switcher_text(skill):
     return text
 
 
-def _write_report(path, title, skill, dataset, switcher, regression, integrated, decisions, jumps, figures):
+def _write_report(path, title, skill, dataset, tables, jumps, figures):
+    switcher, regression, integrated, decisions, events = (
+        tables[name] for name in ("switcher_metrics", "gmr_metrics", "integrated_metrics", "switch_decisions",
+                                  "event_errors"))
     orientation = "Euler" if skill.preprocessing.orientation_representation == "euler" else "Rotvec"
     pose_columns = _pose_columns(orientation)
     parts = [f"# {title}",
@@ -76,7 +81,15 @@ def _write_report(path, title, skill, dataset, switcher, regression, integrated,
              f"{', '.join(map(str, skill.primitive_components))}. Demos: "
              f"{int(np.sum(dataset.split == 'train'))} train, {int(np.sum(dataset.split == 'test'))} test. "
              "Errors in normalized units unless marked mm/deg; orientation as "
-             f"{skill.preprocessing.orientation_representation}."]
+             f"{skill.preprocessing.orientation_representation}. Primitives are scored against the "
+             "segmentation's labels (what the models were trained on) and, where the recordings' "
+             "sidecars have them, against the teacher's true phases (`truth`)."]
+    if events:
+        parts += ["## Segmentation events vs the teacher's phases",
+                  "Detected impact (end of approach) and lift (end of slide) minus the sidecar's "
+                  "approach_end and sliding_end, ms.",
+                  markdown_table(events, [("demo", "Demo"), ("split", "Set"), ("impact_error_ms", "Impact (ms)"),
+                                          ("lift_error_ms", "Lift (ms)")])]
     for number, split in (("5.1", "train"), ("5.2", "test")):
         for decoder in ("online", "viterbi"):
             rows = [r for r in switcher if r["split"] == split and r["decoder"] == decoder]
@@ -91,13 +104,14 @@ def _write_report(path, title, skill, dataset, switcher, regression, integrated,
                       markdown_table(rows, [("gaussians", "Number of Gaussians")] + pose_columns)]
     parts += ["## Integrated HMM + GMR (skill's models, online)",
               markdown_table(integrated, [("split", "Set"), ("demo", "Demo"),
-                                          ("primitive_accuracy", "Primitive accuracy")] + pose_columns)]
+                                          ("primitive_accuracy", "Primitive accuracy"),
+                                          ("primitive_accuracy_truth", "Primitive accuracy (truth)")] + pose_columns)]
     parts += ["## Switch decisions (skill's model and learned thresholds, online)",
               "Primitive j+1 starts once the belief of having reached it is at least the threshold "
               "(learned on the training demos: least mean absolute error against the labelled "
               "boundaries). A commanded switch (the lift) is decided from the duration model while the "
               "slide is held. Error: decision vs labelled boundary.",
-              markdown_table(decisions, [("split", "Set"), ("boundary", "Boundary"), ("commanded", "Commanded"),
+              markdown_table(decisions, [("split", "Set"), ("against", "Against"), ("boundary", "Boundary"), ("commanded", "Commanded"),
                                          ("threshold", "Threshold"), ("mean_error_ms", "Mean |error| (ms)"),
                                          ("max_error_ms", "Max |error| (ms)"), ("undecided", "Undecided")])]
     naive, merged = jumps

@@ -2,25 +2,22 @@
 put back), by name, for campaigns that measure what each rule contributes.
 
 `ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
-controller as it ships (the switcher's learned decisions, the trajectory's low-pass and
-monotone slide, the press, the retry's hop and the guard descent).
+controller as it ships (the switcher's learned decisions with the contact force guard, the
+trajectory's low-pass and monotone slide, the press, the retry's hop and the guard descent).
+"slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
+demonstrated sliding force; it also wanted the contact for 30 ms).
 """
 
 import dataclasses as dc
 
 from drake_lfd.errors import ConfigError
 
-# The first version's force gate: contact counts while the blade feels 1/4 of the demonstrated
-# sliding force, for 30 ms.
-FIRST_VERSION_GATE = dict(contact_force_fraction=0.25, contact_confirm_s=0.03)
-
 ABLATIONS = {
     "full": ("the controller as it ships", {}, {}),
-    "force-gate": ("+ the first version's force gate on the contact decision", FIRST_VERSION_GATE, {}),
-    "slide-timer": ("+ the first version's slide timer: the lift after the learned slide duration", 
+    "no-force-guard": ("- the contact force guard: contact decided by the model alone",
+                       dict(contact_force_fraction=None), {}),
+    "slide-timer": ("+ the first version's slide timer: the lift after the learned slide duration",
                     dict(slide_timer=True), {}),
-    "scripted": ("the first version's decisions: force gate and slide timer",
-                 dict(FIRST_VERSION_GATE, slide_timer=True), {}),
     "no-low-pass": ("- the trajectory's low-pass (and monotone slide): the exact GMR", {},
                     dict(trajectory_cutoff_hz=None)),
     "no-monotone": ("- the monotone slide and lift (the low-pass kept)", {}, dict(monotone_slide=False)),

@@ -12,6 +12,7 @@ Output ports:
   primitive_sensed (1): the switcher's decided primitive (the executed one follows it, unless
     an ablation's hand rule holds it back).
   belief (K): the switcher's belief.
+  contact_guard (1): 1 while the contact force guard holds the switcher's contact decision back.
   wrench_T (6): the tared, low-passed wrench about the tool frame T, in T (N, N*m).
   X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
   supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
@@ -146,6 +147,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
     builder.ExportOutput(switcher.GetOutputPort("primitive"), "primitive_sensed")
     builder.ExportOutput(switcher.GetOutputPort("belief"), "belief")
+    builder.ExportOutput(switcher.GetOutputPort("contact_guard"), "contact_guard")
     builder.ExportOutput(switcher.GetOutputPort("wrench_T"), "wrench_T")
     builder.ExportOutput(pose_source.GetOutputPort("X_WT_desired"), "X_WT_desired")
     builder.ExportOutput(mode, "supervisor.mode")

@@ -72,7 +72,8 @@ def add_loggers(builder, station, controller, wrench_period, period):
     ports = {"wrench": (station.GetOutputPort("ft_sensor.wrench"), wrench_period),
              "state": (station.GetOutputPort("panda.state_estimated"), period)}
     for name, port in (("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
-                       ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T")):
+                       ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T"),
+                       ("contact_guard", "contact_guard")):
         ports[name] = (controller.GetOutputPort(port), period)
     return {name: LogVectorOutput(port, builder, publish_period) for name, (port, publish_period) in ports.items()}
 
@@ -146,15 +147,19 @@ def run_skill(driver, skill, X_WTc_nominal, options=ControllerOptions(), duratio
 
 
 def run_summary(run):
-    """The run as plain JSON values: outcome, attempts, events, times and, when judged, the
-    ground truth (success, reason, lift_height)."""
+    """The run as plain JSON values: outcome, attempts, events, times, how long the contact
+    force guard held the contact decision back (s) and, when judged, the ground truth
+    (success, reason, lift_height)."""
     r = run.result
+    t_guard, guard = run.logs.get("contact_guard", (np.zeros(1), np.zeros((1, 1))))
+    period = float(np.median(np.diff(t_guard))) if len(t_guard) > 1 else 0.0
     return {"outcome": run.outcome, "success": None if r is None else bool(r.success),
             "reason": None if r is None else r.reason,
             "lift_height": None if r is None else float(r.lift_height),
             "retries": run.retries, "attempts": run.attempts, "stopped": run.stopped,
             "highest_primitive": run.highest_primitive, "stale": dict(run.stale),
             "time": run.time, "wall_time": run.wall_time,
+            "contact_guard_s": float(np.count_nonzero(guard[:, 0] > 0.5) * period),
             "events": [[float(t), decision, reason] for t, decision, reason in run.events]}
 
 

@@ -7,10 +7,8 @@ The skill's poses are relative to the contact tool frame Tc: position offsets al
 the nominal contact pose until contact, then the measured tool pose at contact.
 
 Every `period` seconds, `pose_command_step`:
-1. Sensed contact (primitive >= 2) counts only while the blade feels at least
-   `contact_force_fraction` of the demonstrated sliding normal force (the median of the
-   skill's profile); STOP is final, whatever the mode says afterwards.
-2. The sequencer steps (execution.sequencer.sequence_step).
+1. STOP is final, whatever the mode says afterwards.
+2. The sequencer steps on the switcher's decisions (execution.sequencer.sequence_step).
 3. Anchor: a retry (back to primitive 1 from a later one) aims at the nominal contact again
    and starts a new attempt; the step that enters primitive 2 anchors at the measured tool
    pose, once per attempt.
@@ -85,8 +83,7 @@ class PoseCommandTables(NamedTuple):
     [orientation]*3 (rad); representation: the orientation coordinates'; durations (K,) s:
     each primitive's learned duration; phase_span: K (first, last) merged times of each
     primitive's reference samples (floats); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
-    force; normal_index: the wrench component of the normal force; contact_force (N): the
-    least that counts as contact; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
+    force; normal_index: the wrench component of the normal force; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
     nominal contact pose.
     """
     mean: Callable
@@ -98,7 +95,6 @@ class PoseCommandTables(NamedTuple):
     time: np.ndarray
     force_profile: Optional[np.ndarray]
     normal_index: int
-    contact_force: float
     p_WTc_nominal: np.ndarray
     quat_WTc_nominal: np.ndarray
 
@@ -115,7 +111,7 @@ class StartBlend(NamedTuple):
     span: float = 0.0
 
 
-STATE_SIZE = 27
+STATE_SIZE = 26
 
 
 class PoseCommandState(NamedTuple):
@@ -123,7 +119,7 @@ class PoseCommandState(NamedTuple):
     STOP came (final); updated_at (s): the last step's time; attempt: 0 = the first; blend:
     the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor.
 
-    As a vector (STATE_SIZE,): [sequence (6), anchored, stopped, updated_at, attempt,
+    As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
     started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4)].
     """
     sequence: SequencerState = SequencerState()
@@ -146,9 +142,9 @@ class PoseCommandState(NamedTuple):
     @classmethod
     def from_vector(cls, v):
         v = np.array(v, dtype=float)  # a copy: the arrays below are views of it
-        return cls(SequencerState.from_vector(v[0:6]), bool(v[6]), bool(v[7]), float(v[8]), int(round(v[9])),
-                   StartBlend(bool(v[10]), float(v[11]), v[12:15], v[15:18], float(v[18])), float(v[19]),
-                   v[20:23], v[23:27])
+        return cls(SequencerState.from_vector(v[0:5]), bool(v[5]), bool(v[6]), float(v[7]), int(round(v[8])),
+                   StartBlend(bool(v[9]), float(v[10]), v[11:14], v[14:17], float(v[17])), float(v[18]),
+                   v[19:22], v[22:26])
 
 
 class PoseCommandInputs(NamedTuple):
@@ -195,15 +191,14 @@ def rotation_from_quaternion(q):
 
 
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
-                        contact_force_fraction, cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
+                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
 
     scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
     preprocessing. cutoff_hz: the pose trajectory's low-pass (learning/trajectory.py; the slide
     through the lift only advances, so the lift never pulls the blade back out); None = the
     exact GMR at every query; monotone_slide: the smoothed slide and lift only advance along
-    their main direction (learning/trajectory.py). contact_force = contact_force_fraction x the profile's median
-    while sliding (0 without a profile or without a fraction: no gate)."""
+    their main direction (learning/trajectory.py)."""
     if cutoff_hz is None:
         trajectory, mean = skill.pose_regressor.predict, skill.pose_regressor.predict_mean
     else:
@@ -216,13 +211,8 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     phase_span = tuple((float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
                        for k in range(len(durations)))
     profile = None if force_profile is None else np.asarray(force_profile, dtype=float)
-    if profile is None or contact_force_fraction is None:
-        contact_force = 0.0
-    else:
-        sliding = (skill.time >= skill.primitive_offsets[1]) & (skill.time < skill.primitive_offsets[2])
-        contact_force = contact_force_fraction * float(np.median(profile[sliding]))
     return PoseCommandTables(mean, trajectory, np.asarray(scales, dtype=float), representation, durations,
-                             phase_span, skill.time, profile, int(normal_index), contact_force,
+                             phase_span, skill.time, profile, int(normal_index),
                              np.array(X_WTc_nominal.p, dtype=float), quaternion_from_rotation(X_WTc_nominal.R))
 
 
@@ -264,10 +254,6 @@ def start_pose(rules, tables, state, X_WT):
     return state._replace(blend=_start_blend(state.sequence, X_WT, 0.0))
 
 
-def _feels_contact(tables, wrench_T):
-    return wrench_T is None or float(wrench_T[tables.normal_index]) >= tables.contact_force
-
-
 def _next_press(rules, tables, press, sequence, wrench_T):
     if tables.force_profile is None or wrench_T is None or \
             sequence.last_mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
@@ -281,8 +267,6 @@ def pose_command_step(rules, tables, state, inputs):
     """One step of `rules.period` at inputs.time: the next PoseCommandState (module doc, 1-5)."""
     before = state.sequence
     sensed, mode = inputs.sensed, inputs.mode
-    if sensed >= 2 and before.primitive == 1 and not _feels_contact(tables, inputs.wrench_T):
-        sensed = 1  # the force gate: the switcher says contact, but the blade is not pushed up
     if state.stopped:
         mode = SupervisorMode.STOP
     after = sequence_step(rules.sequencer, tables.durations, before, sensed, mode, rules.period, inputs.closing)

@@ -11,11 +11,10 @@ model and its learned thresholds):
 Past the end of the learned approach without contact (a stack lower than believed), the
 pose keeps descending slowly, at most `guard_depth`.
 
-Hand rules kept as named options, for ablations (off by default): `contact_force_fraction`,
-the force gate of the first version (contact only counts while the blade feels that fraction
-of the demonstrated sliding force, for `contact_confirm_s`); `slide_timer`, its timer (the
+The first version's slide timer stays as an option, for the ablation (`slide_timer`, off: the
 lift starts when the slide has run its learned duration, the fingers close `close_lead_s`
-before, and the switcher's lift decision is ignored).
+before, and the switcher's lift decision is ignored). `contact_force_fraction` is the
+switcher's contact force guard (execution/switcher.py), kept with the other rules of a run.
 """
 
 import dataclasses as dc
@@ -55,12 +54,11 @@ class SequencerRules:
     # The fingers close this long before the expected end of the slide, s (the switcher's
     # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5
-    # The first version's force gate (an ablation; None = off): sensed contact counts only while
-    # the blade feels at least this fraction of the demonstrated sliding normal force (the
-    # median of the skill's profile) ...
-    contact_force_fraction: Optional[float] = None
-    # ... for this long without a break, s (its debounce).
-    contact_confirm_s: float = 0.0
+    # The switcher's contact force guard (None = off): contact is decided only while the blade
+    # is pushed up by at least this fraction of the demonstrated sliding normal force (the
+    # median of the skill's profile): the approach's inertial wrench can fool the model, but it
+    # does not push the blade up with newtons.
+    contact_force_fraction: Optional[float] = 0.25
     # The first version's slide timer (an ablation): the lift starts when the slide has run its
     # learned duration, whatever the switcher decides.
     slide_timer: bool = False
@@ -76,17 +74,15 @@ class SequencerState(NamedTuple):  # a tuple: updated every 10 ms, _replace is c
     primitive: int = 1       # executed primitive 1, 2, 3
     elapsed: float = 0.0     # s since it started
     last_mode: int = SupervisorMode.RUN
-    contact_for: float = 0.0  # s the switcher has decided contact without a break (the force gate's)
     lead: float = 0.0        # s the lift's phase starts early (the slide's remaining time)
     closing: bool = False    # the fingers close
 
     def as_vector(self):
-        return [float(self.primitive), self.elapsed, float(self.last_mode), self.contact_for, self.lead,
-                float(self.closing)]
+        return [float(self.primitive), self.elapsed, float(self.last_mode), self.lead, float(self.closing)]
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(round(v[0])), float(v[1]), int(round(v[2])), float(v[3]), float(v[4]), bool(v[5]))
+        return cls(int(round(v[0])), float(v[1]), int(round(v[2])), float(v[3]), bool(v[4]))
 
 
 def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
@@ -98,11 +94,8 @@ def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
         return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0), mode)
     elapsed = state.elapsed + dt
-    contact_for = state.contact_for + dt if sensed >= 2 else 0.0
     if state.primitive == 1:
-        if sensed >= 2 and contact_for >= rules.contact_confirm_s - 1e-9:
-            return SequencerState(2, 0.0, mode)
-        return SequencerState(1, elapsed, mode, contact_for)
+        return SequencerState(2, 0.0, mode) if sensed >= 2 else SequencerState(1, elapsed, mode)
     if state.primitive == 2:
         lift = elapsed >= durations[1] if rules.slide_timer else sensed >= 3
         if lift:

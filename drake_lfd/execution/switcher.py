@@ -16,9 +16,13 @@ Every filter tick, `switcher_step`:
    step (learning.switch_thresholds.decision_step): a forward step of the model on the
    filtered wrench's features, then the decided primitive moves up by one once the belief of
    having reached the next one is at least the skill's learned threshold (the lift's, a
-   commanded switch, from the duration model while the slide is held). The fingers close
-   (`closing`, latched) once the model expects the commanded switch within
-   `close_lead_steps` with at least that threshold's probability, or it is decided.
+   commanded switch, from the duration model while the slide is held). The contact force
+   guard (a named safety guard, `contact_force` N, 0 = off) holds the contact decision back
+   while the blade is not pushed up by that much (`guarding` says so): the approach's end
+   decelerates the tool, and its inertial wrench, in the pitch torque the demos teach tight
+   (std 0.04 N*m), can look like the slide's. The fingers close (`closing`, latched) once the
+   model expects the commanded switch within `close_lead_steps` with at least that
+   threshold's probability, or it is decided.
 5. Retry: on the step where the supervisor's mode turns to RETRY, and for `lockout_steps`
    steps after it (the scoop backs off and blends back onto the approach: what it touches
    then is not the contact), the model restarts in primitive 1 at the approach's phase the
@@ -56,12 +60,15 @@ class SwitcherModel(NamedTuple):
     """What the rules read from the skill (`switcher_model` makes it): the online wrench
     pipeline, the model (GmmHsmm or GmmHmm: n_states, filter_state_shape, filter_step,
     state_belief, starting_at, ends_within), R_TS (3, 3) the sensor's orientation in T, the
-    learned thresholds (K-1,) and which boundaries are commanded (K-1,)."""
+    learned thresholds (K-1,), which boundaries are commanded (K-1,), the contact force guard's
+    least normal force (N, 0 = no guard) and the normal force's wrench index."""
     wrench: OnlineWrenchFeatures
     hmm: object
     R_TS: np.ndarray
     thresholds: np.ndarray
     commanded: tuple = COMMANDED
+    contact_force: float = 0.0
+    normal_index: int = 2
 
 
 class SwitcherState(NamedTuple):
@@ -69,10 +76,11 @@ class SwitcherState(NamedTuple):
     the last filtered tool wrench, N and N*m; model_state: the model's filter state, flat
     (meaningless before the first step, tick 0); decided: primitive 1..K; closing: the fingers
     close; tick: filter ticks read so far; last_mode: the SupervisorMode at the last step;
-    since_retry: steps since the last retry began (-1: none pending).
+    since_retry: steps since the last retry began (-1: none pending); guarding: the contact
+    force guard held the contact decision back at the last step.
 
     As Drake discrete state groups (`as_groups`, `from_groups`): filter_state, wrench_T,
-    model_state, [decided, closing, tick, last_mode, since_retry].
+    model_state, [decided, closing, tick, last_mode, since_retry, guarding].
     """
     filter_state: np.ndarray
     wrench_T: np.ndarray
@@ -82,16 +90,19 @@ class SwitcherState(NamedTuple):
     tick: int = 0
     last_mode: int = SupervisorMode.RUN
     since_retry: int = -1
+    guarding: bool = False
 
     def as_groups(self):
         return (self.filter_state, self.wrench_T, self.model_state,
-                np.array([self.decided, self.closing, self.tick, self.last_mode, self.since_retry], dtype=float))
+                np.array([self.decided, self.closing, self.tick, self.last_mode, self.since_retry, self.guarding],
+                         dtype=float))
 
     @classmethod
     def from_groups(cls, filter_state, wrench_T, model_state, counters):
-        decided, closing, tick, last_mode, since_retry = (int(c) for c in counters)
+        decided, closing, tick, last_mode, since_retry, guarding = (int(c) for c in counters)
         return cls(np.array(filter_state, dtype=float), np.array(wrench_T, dtype=float),
-                   np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry)
+                   np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry,
+                   bool(guarding))
 
 
 class SwitcherInputs(NamedTuple):
@@ -106,11 +117,13 @@ class SwitcherInputs(NamedTuple):
 
 class SwitcherOutputs(NamedTuple):
     """primitive: the decided primitive 1, 2, 3; belief (K,) p(primitive | wrench so far);
-    closing: the fingers close; wrench_T (6,) the tared, filtered wrench about T in T, N and N*m."""
+    closing: the fingers close; wrench_T (6,) the tared, filtered wrench about T in T, N and N*m;
+    guarding: the contact force guard holds the contact decision back."""
     primitive: int
     belief: np.ndarray
     closing: bool
     wrench_T: np.ndarray
+    guarding: bool = False
 
 
 def filter_ticks(period, filter_rate_hz):
@@ -123,12 +136,24 @@ def filter_ticks(period, filter_rate_hz):
     return int(ticks)
 
 
-def switcher_model(skill, filter_rate_hz, tare_tool_weight=True):
+def sliding_force(skill):
+    """The median demonstrated normal force while sliding, N (the skill's profile over the
+    slide's samples)."""
+    profile = np.asarray(skill.preprocessing.normal_force_profile, dtype=float)
+    time = np.asarray(skill.time)
+    sliding = (time >= skill.primitive_offsets[1]) & (time < skill.primitive_offsets[2])
+    return float(np.median(profile[sliding]))
+
+
+def switcher_model(skill, filter_rate_hz, tare_tool_weight=True, contact_force_fraction=None):
     """The SwitcherModel of a Skill (hmm, switch_thresholds, X_ST, features, preprocessing) with
-    its low-pass designed for `filter_rate_hz`."""
+    its low-pass designed for `filter_rate_hz`; contact_force_fraction: the contact force guard's
+    least normal force as a fraction of `sliding_force` (None: no guard)."""
+    contact_force = 0.0 if contact_force_fraction is None else contact_force_fraction * sliding_force(skill)
     return SwitcherModel(OnlineWrenchFeatures(skill, filter_rate_hz, tare_tool_weight), skill.hmm,
                          np.asarray(skill.X_ST, dtype=float)[:3, :3].T,
-                         np.asarray(skill.switch_thresholds, dtype=float))
+                         np.asarray(skill.switch_thresholds, dtype=float), COMMANDED, float(contact_force),
+                         int(skill.preprocessing.normal_force_index))
 
 
 def initial_state(model):
@@ -145,7 +170,7 @@ def switcher_outputs(model, state):
     """The SwitcherOutputs of a state (what the LeafSystem's output ports read)."""
     model_state = _model_state(model, state)
     belief = np.eye(model.hmm.n_states)[0] if model_state is None else model.hmm.state_belief(model_state)
-    return SwitcherOutputs(state.decided, belief, state.closing, state.wrench_T)
+    return SwitcherOutputs(state.decided, belief, state.closing, state.wrench_T, state.guarding)
 
 
 def _closing(model, rules, decided, model_state):
@@ -181,9 +206,11 @@ def switcher_step(rules, model, state, inputs):
         state = SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,
                               since_retry + 1 if since_retry < rules.lockout_steps else -1)
         return state, switcher_outputs(model, state)
+    held = state.decided == 1 and float(filtered[model.normal_index]) < model.contact_force
     decision = decision_step(model.hmm, model.thresholds, DecisionState(_model_state(model, state), state.decided),
-                             model.wrench(filtered), model.commanded)
+                             model.wrench(filtered), model.commanded, may_decide=not held)
+    guarding = held and decision.pending >= model.thresholds[0]
     closing = state.closing or _closing(model, rules, decision.decided, decision.filter_state)
     state = SwitcherState(filter_state, filtered, np.asarray(decision.filter_state).reshape(-1), decision.decided,
-                          closing, tick + 1, mode, -1)
+                          closing, tick + 1, mode, -1, guarding)
     return state, switcher_outputs(model, state)

@@ -41,7 +41,7 @@ def _shape_checks(a, N, S):
             "labels": ((N, S), "iu"), "split": ((N,), "U"), "outlier_score": ((N,), "f"),
             "outlier": ((N,), "b"), "contact_pose": ((N, 7), "f"), "primitive_lengths": ((3,), "iu"),
             "demo_names": ((N,), "U"), "event_times": ((N, 2), "f"), "true_event_times": ((N, 2), "f"),
-            "segment_durations": ((N, 3), "f"),
+            "segment_durations": ((N, 3), "f"), "true_labels": ((N, S), "iu"),
             "X_FT": ((4, 4), "f"), "X_ST": ((4, 4), "f"),
             **{k: ((), "f") for k in _FLOATS}, **{k: ((), "iu") for k in _INTS},
             **{k: ((), "U") for k in _STRINGS}}
@@ -76,6 +76,10 @@ def load_dataset(path):
         fail("labels", "values in {1, 2, 3}")
     if np.any(np.diff(labels, axis=1) < 0):
         fail("labels", "labels non-decreasing along time in every demo")
+    truth = arrays["true_labels"]
+    if truth.size and (truth.min() < 0 or truth.max() > 3 or np.any(np.diff(truth, axis=1) < 0)
+                       or np.any((truth.min(axis=1) == 0) & (truth.max(axis=1) != 0))):
+        fail("true_labels", "per demo all 0 (no truth) or non-decreasing values in {1, 2, 3}")
     if not set(arrays["split"].tolist()) <= {"train", "test"}:
         fail("split", "'train' or 'test' per demo")
     if not 0 <= int(arrays["reference_index"]) < N:

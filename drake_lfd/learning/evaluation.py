@@ -21,9 +21,20 @@ def _split_mask(dataset, split):
     return np.asarray(dataset.split) == split
 
 
+def references(dataset, chosen):
+    """{name: (n, S) labels} to score the chosen demos against: the segmentation's "labels",
+    and the teacher's "truth" (the sidecars' phases) when every chosen demo has it."""
+    out = {"labels": np.asarray(dataset.labels)[chosen]}
+    truth = np.asarray(dataset.true_labels)[chosen]
+    if truth.size and np.all(truth.min(axis=1) > 0):
+        out["truth"] = truth
+    return out
+
+
 def switcher_rows(dataset, config, grid=SWITCHER_GRID, progress=None):
-    """Tables 5.1/5.2: per (features, mixtures), split and decoder (online filter, Viterbi):
-    accuracy and macro precision, recall, F1 of the primitive over all samples of the split."""
+    """Tables 5.1/5.2: per (features, mixtures), split, decoder (online filter, Viterbi) and
+    reference (the segmentation's labels, the teacher's true phases): accuracy and macro
+    precision, recall, F1 of the primitive over all samples of the split."""
     mask = training_mask(dataset, config)
     classes = list(range(1, 4))
     rows = []
@@ -35,13 +46,13 @@ def switcher_rows(dataset, config, grid=SWITCHER_GRID, progress=None):
             if not chosen.any():
                 continue
             sequences = [features(w) for w in dataset.wrench[chosen]]
-            truth = dataset.labels[chosen]
             decoded = {"online": [hmm.filter(x).argmax(axis=1) + 1 for x in sequences],
                        "viterbi": [hmm.viterbi(x)[0] + 1 for x in sequences]}
-            for decoder, predicted in decoded.items():
-                scores = classification_scores(truth, np.array(predicted), classes)
-                rows.append({"split": split, "decoder": decoder, "force_components": n_features,
-                             "gaussians": n_mixtures, **scores})
+            for against, truth in references(dataset, chosen).items():
+                for decoder, predicted in decoded.items():
+                    scores = classification_scores(truth, np.array(predicted), classes)
+                    rows.append({"split": split, "decoder": decoder, "against": against,
+                                 "force_components": n_features, "gaussians": n_mixtures, **scores})
     return rows
 
 
@@ -78,9 +89,9 @@ def gmr_rows(dataset, config, components=GMR_COMPONENTS, progress=None):
 
 
 def decision_rows(skill, dataset):
-    """The switcher's decisions (learning/switch_thresholds.py) per split and boundary: the
-    skill's threshold and the decision's error against the labelled boundary, ms (mean and
-    largest absolute), with how many demos never decided."""
+    """The switcher's decisions (learning/switch_thresholds.py) per split, reference (labels,
+    truth) and boundary: the skill's threshold and the decision's error against the boundary,
+    ms (mean and largest absolute), with how many demos never decided."""
     ms = 1e3 * skill.sample_period
     rows = []
     for split in SPLITS:
@@ -88,14 +99,15 @@ def decision_rows(skill, dataset):
         if not chosen.any():
             continue
         sequences = [skill.features(w) for w in dataset.wrench[chosen]]
-        labels = np.asarray(dataset.labels)[chosen]
-        errors = decision_errors(skill.hmm, skill.switch_thresholds, sequences, labels)
-        for b in range(errors.shape[1]):
-            decided = [np.any(decisions(skill.hmm, skill.switch_thresholds, x)[0] >= b + 2) for x in sequences]
-            rows.append({"split": split, "boundary": f"{b + 1}->{b + 2}",
-                         "commanded": bool(COMMANDED[b]), "threshold": float(skill.switch_thresholds[b]),
-                         "mean_error_ms": float(errors[:, b].mean() * ms), "max_error_ms": float(errors[:, b].max() * ms),
-                         "undecided": int(len(decided) - sum(decided))})
+        decided = [decisions(skill.hmm, skill.switch_thresholds, x)[0] for x in sequences]
+        for against, labels in references(dataset, chosen).items():
+            errors = decision_errors(skill.hmm, skill.switch_thresholds, sequences, labels)
+            for b in range(errors.shape[1]):
+                rows.append({"split": split, "against": against, "boundary": f"{b + 1}->{b + 2}",
+                             "commanded": bool(COMMANDED[b]), "threshold": float(skill.switch_thresholds[b]),
+                             "mean_error_ms": float(errors[:, b].mean() * ms),
+                             "max_error_ms": float(errors[:, b].max() * ms),
+                             "undecided": int(sum(not np.any(d >= b + 2) for d in decided))})
     return rows
 
 
@@ -122,7 +134,32 @@ def integrated_rows(runs, dataset):
             demos = chosen if n is None else [n]
             primitives = np.array([runs[i][0] for i in demos])
             poses = np.array([runs[i][2] for i in demos])
+            against = references(dataset, demos)
+            truth = against.get("truth")
             rows.append({"split": split, "demo": "all" if n is None else names[n],
-                         "primitive_accuracy": float(np.mean(primitives == dataset.labels[demos])),
+                         "primitive_accuracy": float(np.mean(primitives == against["labels"])),
+                         "primitive_accuracy_truth": float("nan") if truth is None else float(np.mean(primitives == truth)),
                          **pose_scores(dataset.pose[demos], poses, *scales)})
+    return rows
+
+
+def event_error_rows(dataset):
+    """The segmentation's events against the teacher's (sidecar) phases, ms: per demo with
+    truth the impact's and the lift's error (detected - true), then per split the mean
+    absolute and the largest absolute error."""
+    detected = np.asarray(dataset.event_times, dtype=float)
+    true = np.asarray(dataset.true_event_times, dtype=float)
+    errors = (detected - true) * 1e3
+    names = [str(n) for n in np.asarray(dataset.demo_names)]
+    has_truth = np.all(np.isfinite(true), axis=1)
+    rows = [{"demo": names[n], "split": str(dataset.split[n]), "impact_error_ms": float(errors[n, 0]),
+             "lift_error_ms": float(errors[n, 1])} for n in np.flatnonzero(has_truth)]
+    for split in SPLITS:
+        chosen = has_truth & _split_mask(dataset, split)
+        if chosen.any():
+            absolute = np.abs(errors[chosen])
+            rows += [{"demo": f"mean |error| ({split})", "split": split, "impact_error_ms": float(absolute[:, 0].mean()),
+                      "lift_error_ms": float(absolute[:, 1].mean())},
+                     {"demo": f"max |error| ({split})", "split": split, "impact_error_ms": float(absolute[:, 0].max()),
+                      "lift_error_ms": float(absolute[:, 1].max())}]
     return rows

@@ -150,6 +150,12 @@ class GmmHmm(WithGmmEmissions):
         """The filter state certainly in `state` (0-based); `elapsed` is not tracked here."""
         return np.eye(self.n_states)[state]
 
+    def restricted(self, belief, first):
+        """The belief conditioned on the state being `first` (0-based) or later."""
+        belief = np.where(np.arange(self.n_states) >= first, belief, 0.0)
+        total = belief.sum()
+        return belief / total if total > 0 else np.eye(self.n_states)[first]
+
     def ends_within(self, belief, state, steps):
         """P(state k's segment ends within the next `steps` samples | evidence so far):
         belief_k (1 - a_kk^steps), the geometric duration's closed form."""

@@ -253,6 +253,12 @@ class GmmHsmm(WithGmmEmissions):
         """p(s_t = k | x_..t) (K,) of a normalized log α."""
         return np.exp(log_alpha).sum(axis=-1)
 
+    def restricted(self, log_alpha, first):
+        """The normalized log α conditioned on the state being `first` (0-based) or later."""
+        log_alpha = np.where((np.arange(self.n_states) >= first)[:, None], log_alpha, -np.inf)
+        total = log_sum_exp(log_alpha.reshape(-1))
+        return log_alpha - total if np.isfinite(total) else self.starting_at(first, 1)
+
     def ends_within(self, log_alpha, state, steps):
         """P(state k's segment ends within the next `steps` samples, given the evidence so far
         and no more), (0..1): Σ_d α(k, d) (1 - S_k(d + steps) / S_k(d)) with the hazards'

@@ -4,7 +4,10 @@ training demos.
 The rule (`decision_step`, run by execution/switcher.py every HMM step): one forward step of
 the skill's model (GmmHsmm or GmmHmm), then primitive j+1 starts (the decision latches upwards,
 one primitive per step) once the belief of having reached it, P(state >= j | wrench so far), is
-at least thresholds[j-1].
+at least thresholds[j-1] (and the caller allows it: the controller's contact force guard). The
+model is then conditioned on the decision (the states before the decided primitive get no
+mass): the controller executes that primitive now, and a belief drifting back into the
+approach would leave the pending decision to a state that can no longer be.
 
 Two kinds of boundary (`COMMANDED`): contact comes by itself (the approach runs into the stack
 whatever the controller decides), so its evidence is the wrench; the lift does not: the
@@ -30,9 +33,12 @@ COMMANDED = (False, True)
 
 
 class DecisionState(NamedTuple):
-    """filter_state: the model's (None before the first sample); decided: primitive 1..K."""
+    """filter_state: the model's (None before the first sample); decided: primitive 1..K;
+    pending: the belief the last step compared with the pending threshold (0 once all are
+    decided)."""
     filter_state: Optional[np.ndarray] = None
     decided: int = 1
+    pending: float = 0.0
 
 
 class ThresholdChoice(NamedTuple):
@@ -53,26 +59,29 @@ def emission_map(n_states, decided, commanded=COMMANDED):
     return states
 
 
-def decision_step(model, thresholds, state, x, commanded=COMMANDED):
-    """One sample x (Dx,) of features: the next DecisionState (module doc)."""
+def decision_step(model, thresholds, state, x, commanded=COMMANDED, may_decide=True):
+    """One sample x (Dx,) of features: the next DecisionState (module doc). may_decide=False
+    holds the decided primitive where it is (the filter still steps)."""
     n_states = model.n_states
     filter_state = model.filter_step(state.filter_state, x, emission_map(n_states, state.decided, commanded))
     decided = state.decided
-    if decided < n_states and model.state_belief(filter_state)[decided:].sum() >= thresholds[decided - 1]:
+    pending = float(model.state_belief(filter_state)[decided:].sum()) if decided < n_states else 0.0
+    if may_decide and decided < n_states and pending >= thresholds[decided - 1]:
         decided += 1
-    return DecisionState(filter_state, decided)
+    if decided > 1:
+        filter_state = model.restricted(filter_state, decided - 1)
+    return DecisionState(filter_state, decided, pending)
 
 
 def decisions(model, thresholds, X, commanded=COMMANDED):
     """(T,) decided primitive after each sample of X (T, Dx), and (T,) the belief of reaching
-    the primitive after the decided one (evaluated before it is decided; 0 once all are)."""
+    the primitive after the one decided before the sample (the value its threshold is compared
+    with; 0 once all are decided)."""
     state, decided, pending = DecisionState(), [], []
     for x in X:
-        before = state.decided
         state = decision_step(model, thresholds, state, x, commanded)
-        belief = model.state_belief(state.filter_state)
         decided.append(state.decided)
-        pending.append(belief[before:].sum() if before < model.n_states else 0.0)
+        pending.append(state.pending)
     return np.array(decided), np.array(pending)
 
 

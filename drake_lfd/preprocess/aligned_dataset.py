@@ -10,7 +10,7 @@ import numpy as np
 
 from drake_lfd.preprocess.normalize import ScaleVectors
 
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 
 
 @dataclass
@@ -24,7 +24,9 @@ class AlignedDataset(ScaleVectors):
     [impact, lift] stamps in each demo's own clock; true_event_times (N, 2) the sidecar's
     [approach_end, sliding_end] (NaN when absent); segment_durations (N, 3) s: each demo's
     approach, slide and lift in its own clock, before alignment (alignment gives every demo the
-    reference's lengths; the duration models learn from these); filter settings; rig transforms; header:
+    reference's lengths; the duration models learn from these); true_labels (N, S) the
+    sidecar's phases on the aligned time base, warped like the labels (0 where a demo has no
+    sidecar phases); filter settings; rig transforms; header:
     JSON-able provenance (config, sources, dropped demos)."""
 
     time: np.ndarray
@@ -47,6 +49,7 @@ class AlignedDataset(ScaleVectors):
     event_times: np.ndarray
     true_event_times: np.ndarray
     segment_durations: np.ndarray
+    true_labels: np.ndarray
     cutoff_hz: float
     order: int
     sample_rate_hz: float

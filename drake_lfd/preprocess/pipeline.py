@@ -124,6 +124,15 @@ def _true_event_times(sidecar):
     return [float(phases.get(key, np.nan)) for key in ("approach_end", "sliding_end")]
 
 
+def true_labels(t, sidecar):
+    """(len(t),) the teacher's phases 1, 2, 3 at the stamps t (from the sidecar's approach_end
+    and sliding_end), or zeros when the sidecar does not have them."""
+    ends = _true_event_times(sidecar)
+    if not np.all(np.isfinite(ends)):
+        return np.zeros(len(t), dtype=np.int64)
+    return labels_from_events(len(t), *(int(np.searchsorted(t, end)) for end in ends))
+
+
 def segment_durations(t, events):
     """[approach, slide, lift] durations (s) of one demo from its stamps t and its events."""
     return [t[events.impact] - t[0], t[events.lift] - t[events.impact], t[-1] - t[events.lift]]
@@ -176,7 +185,7 @@ def run_pipeline(demos, config=None, progress=False):
 
     ref = _reference_index(kept_names, split, features, config)
     n_ref = len(kept[ref].t)
-    aligned_pose, aligned_wrench, aligned_labels = [], [], []
+    aligned_pose, aligned_wrench, aligned_labels, aligned_truth = [], [], [], []
     for i, d in enumerate(tqdm(kept, desc="aligning", disable=not progress)):
         _, path = dtw_path(features[ref], features[i])
         j_of_i = warping_function(path, n_ref)
@@ -184,6 +193,7 @@ def run_pipeline(demos, config=None, progress=False):
         aligned_pose.append(warp(poses[i], j_of_i))
         aligned_wrench.append(warp(wrenches[i], j_of_i))
         aligned_labels.append(labels[np.floor(j_of_i + 0.5).astype(int)])
+        aligned_truth.append(true_labels(d.t, d.sidecar)[np.floor(j_of_i + 0.5).astype(int)])
 
     dataset = AlignedDataset(
         time=kept[ref].t - kept[ref].t[0],
@@ -198,6 +208,7 @@ def run_pipeline(demos, config=None, progress=False):
         event_times=np.array([[d.t[e.impact], d.t[e.lift]] for d, e in zip(kept, events)]),
         true_event_times=np.array([_true_event_times(d.sidecar) for d in kept]),
         segment_durations=np.array([segment_durations(d.t, e) for d, e in zip(kept, events)]),
+        true_labels=np.stack(aligned_truth),
         cutoff_hz=config.filter_cutoff_hz, order=config.filter_order,
         sample_rate_hz=float(np.median([d.wrench_rate_hz for d in kept])),
         normal_force_index=config.normal_force_index, pitch_torque_index=config.pitch_torque_index,

@@ -24,7 +24,8 @@ class PrimitiveSwitcher(LeafSystem):
     rate) and every update is a step at `period`; the tare then follows the filter (the tool's
     weight changes with the orientation, far slower than the 50 Hz filter, so the order does
     not matter). `rules` (SequencerRules): where a retry restarts the approach
-    (retry_backoff_s before its learned end), its lockout and the fingers' close_lead_s. For
+    (retry_backoff_s before its learned end), its lockout, the fingers' close_lead_s and the
+    contact force guard's contact_force_fraction. For
     the first `settle_s` seconds the inputs are ignored and the state kept: before its first
     sample a sensor driver (and the simulated plant, before its first step) reports zeros.
 
@@ -36,9 +37,10 @@ class PrimitiveSwitcher(LeafSystem):
       primitive (1): the decided primitive 1, 2 or 3.
       belief (K): p(primitive | wrench so far).
       closing (1): 1 once the fingers should close (the lift is expected), else 0.
+      contact_guard (1): 1 while the contact force guard holds the contact decision back.
       wrench_T (6): the tared, filtered wrench about T in T, N and N*m.
     Discrete state: SwitcherState.as_groups() (filter state, filtered wrench, the model's
-    filter state, [decided, closing, tick count, last mode, steps since a retry]). Forced
+    filter state, [decided, closing, tick count, last mode, steps since a retry, guarding]). Forced
     discrete updates run one tick (for tests and stepping by hand).
     """
 
@@ -56,7 +58,7 @@ class PrimitiveSwitcher(LeafSystem):
                                    restart_elapsed_steps=max(int(round(restart_s / self.period)), 1),
                                    lockout_steps=int(round(rules.retry_lockout_s / self.period)),
                                    close_lead_steps=int(round(rules.close_lead_s / self.period)))
-        self.model = switcher_model(skill, 1.0 / self.filter_period, tare_tool_weight)
+        self.model = switcher_model(skill, 1.0 / self.filter_period, tare_tool_weight, rules.contact_force_fraction)
         self._core = self.model.wrench
 
         self._wrench = self.DeclareVectorInputPort("ft_sensor.wrench", 6)
@@ -72,6 +74,9 @@ class PrimitiveSwitcher(LeafSystem):
         self.DeclareVectorOutputPort("belief", self.model.hmm.n_states,
                                      lambda c, o: o.SetFromVector(self._outputs(c).belief), prerequisites_of_calc=state)
         self.DeclareVectorOutputPort("closing", 1, lambda c, o: o.SetAtIndex(0, float(self._outputs(c).closing)),
+                                     prerequisites_of_calc=state)
+        self.DeclareVectorOutputPort("contact_guard", 1,
+                                     lambda c, o: o.SetAtIndex(0, float(self._outputs(c).guarding)),
                                      prerequisites_of_calc=state)
         self.DeclareStateOutputPort("wrench_T", self._groups[1])
 

@@ -51,9 +51,9 @@ def test_the_learned_skill_picks_the_book(shipped_skill):
 
 def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     options = ControllerOptions()
-    assert options.sequencer.contact_force_fraction is None and not options.sequencer.slide_timer
-    scripted = ablated_options("scripted", options)
-    assert scripted.sequencer.contact_force_fraction == 0.25 and scripted.sequencer.slide_timer
+    assert options.sequencer.contact_force_fraction == 0.25 and not options.sequencer.slide_timer
+    assert ablated_options("no-force-guard", options).sequencer.contact_force_fraction is None
+    assert ablated_options("slide-timer", options).sequencer.slide_timer
     assert ablated_options("no-low-pass", options).trajectory_cutoff_hz is None
     assert not ablated_options("no-monotone", options).monotone_slide
     assert ablated_options("no-press", options).sequencer.press_gain == 0.0

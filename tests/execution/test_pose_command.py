@@ -50,12 +50,10 @@ def merged_time(k, elapsed):
 SKILL = SimpleNamespace(time=TIME, primitive_offsets=OFFSETS, primitive_durations=LENGTHS * DT,
                         merged_time=merged_time,
                         pose_regressor=SimpleNamespace(predict=lambda t: (mean(t), covariance(t)), predict_mean=mean))
-TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, contact_force_fraction=0.25,
-                             cutoff_hz=None)
-# With the force gate (contact counts at the first decided step where the blade feels 0.25 of
-# the profile's median); a retry backs 0.4 s off the approach's end and
+TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None)
+# Contact at the first decided step; a retry backs 0.4 s off the approach's end and
 # blends within 0.3 s (both shorter than the hand-made approach).
-SEQUENCER = SequencerRules(contact_force_fraction=0.25, retry_backoff_s=0.4, retry_blend_s=0.3)
+SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3)
 RULES = PoseCommandRules(SEQUENCER, DT)
 
 
@@ -87,8 +85,6 @@ def assert_pose(X, Y, atol=1e-12):
 
 
 def test_tables_from_the_skill():
-    # The contact threshold is the fraction of the demonstrated sliding force (the median).
-    assert TABLES.contact_force == pytest.approx(0.25 * SLIDE_FORCE, abs=0)
     assert TABLES.phase_span[1] == (OFFSETS[1], OFFSETS[1] + 39 * DT)
     np.testing.assert_array_equal(TABLES.durations, [1.0, 0.8, 0.6])
     np.testing.assert_allclose(rotation_from_quaternion(TABLES.quat_WTc_nominal), X_NOMINAL.R, atol=1e-15)
@@ -105,7 +101,7 @@ def test_quaternions_round_trip_with_w_nonnegative():
 
 
 def test_state_vector_round_trip():
-    state = PoseCommandState(SequencerState(2, 0.3, SupervisorMode.RETRY, 0.04, 0.07, True), True, False, 1.25, 2,
+    state = PoseCommandState(SequencerState(2, 0.3, SupervisorMode.RETRY, 0.07, True), True, False, 1.25, 2,
                              StartBlend(True, 0.4, np.array([0.1, -0.2, 0.3]), np.array([0.01, 0.02, -0.03]), 0.6),
                              0.004, np.array([0.5, 0.1, 0.2]), np.array([0.9, 0.1, -0.3, 0.2]))
     back = PoseCommandState.from_vector(state.as_vector())
@@ -130,7 +126,7 @@ def test_the_approach_follows_the_skill_at_the_nominal_contact():
 
 
 def test_contact_anchors_at_the_measured_pose_once():
-    state = step(initial_state(TABLES), 2, force=0.2 * SLIDE_FORCE, X=X_MEASURED)  # the blade feels nothing
+    state = step(initial_state(TABLES), 1, X=X_MEASURED)
     assert state.sequence.primitive == 1 and not state.anchored
     state = step(state, 2, X=X_MEASURED)
     assert state.sequence.primitive == 2 and state.anchored and state.attempt == 0

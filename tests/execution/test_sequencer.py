@@ -1,6 +1,6 @@
 """The primitive sequencer: the switcher's decisions start the slide and the lift, the lift
-starts where the slide's phase is, a retry backs off; the first version's force gate and slide
-timer as options."""
+starts where the slide's phase is, a retry backs off; the first version's slide timer as an
+option."""
 
 import pytest
 
@@ -76,14 +76,3 @@ def test_the_slide_timer_ablation_lifts_on_time_only():
     assert finger_closure(rules, DURATIONS, state) == 1.0          # close_lead_s before the end
     state = advance(state, sensed=2, steps=46, rules=rules)
     assert state.primitive == 3
-
-
-def test_the_force_gate_debounce_ignores_one_spurious_step():
-    rules = SequencerRules(contact_force_fraction=0.25, contact_confirm_s=0.03)
-    state = SequencerState()
-    for sensed in (2, 1, 2, 2, 1):
-        state = sequence_step(rules, DURATIONS, state, sensed, SupervisorMode.RUN, DT)
-    assert state.primitive == 1
-    for _ in range(3):
-        state = sequence_step(rules, DURATIONS, state, 2, SupervisorMode.RUN, DT)
-    assert state.primitive == 2

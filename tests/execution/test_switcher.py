@@ -38,7 +38,7 @@ HMM = GmmHmm(startprob=[1.0, 0.0, 0.0],
 THRESHOLDS = np.array([0.5, 0.6])
 SKILL = SimpleNamespace(
     hmm=HMM, switch_thresholds=THRESHOLDS, X_ST=rig.X_ST, features=ForceFeatures(np.array([2, 4]), np.array([0.1, 0.0]), np.array([0.5, 0.1])),
-    preprocessing=SimpleNamespace(cutoff_hz=5.0, order=4, wrench_scale_vector=SCALES))
+    preprocessing=SimpleNamespace(cutoff_hz=5.0, order=4, wrench_scale_vector=SCALES, normal_force_index=2))
 MODEL = switcher_model(SKILL, RATE)
 R_WT = Rotation.from_euler("xyz", [0.1, -0.3, 0.2]).as_matrix()
 SLIDE_T = np.array([0.5, 0.1, 12.0, 0.05, -0.9, 0.0])     # a contact wrench about T in T
@@ -139,8 +139,9 @@ def test_a_retry_restarts_the_model_in_primitive_one_through_the_lockout():
     assert state.since_retry == -1
     restarted = model_state(state)
     state, _ = step(rules, state, next(times), wrench_T=SLIDE_T, mode=SupervisorMode.RETRY)   # decisions again
-    np.testing.assert_array_equal(model_state(state), HMM.filter_step(restarted, features(state.wrench_T)))
-    assert state.decided == 2
+    again = decision_step(HMM, THRESHOLDS, DecisionState(restarted, 1), features(state.wrench_T))
+    np.testing.assert_array_equal(model_state(state), again.filter_state)
+    assert state.decided == again.decided == 2
     state, _ = step(rules, state, next(times), wrench_T=SLIDE_T)       # RUN, then RETRY again: a new restart
     state, outputs = step(rules, state, next(times), wrench_T=SLIDE_T, mode=SupervisorMode.RETRY)
     assert outputs.primitive == 1 and state.since_retry == 1
@@ -183,25 +184,24 @@ def test_the_tool_wrench_is_tared_at_R_WS_and_shifted_to_T(euler):
 
 def test_prefiltered_steps_every_tick_and_keeps_the_filter_state():
     rules = SwitcherRules(ticks_per_step=4, prefiltered=True)   # ticks_per_step does not apply
-    state, belief = initial_state(MODEL), None
+    state, decision = initial_state(MODEL), DecisionState()
     wrench_T = MODEL.wrench.tool_wrench(sensor_reading(SLIDE_T, R_WT), R_WT @ MODEL.R_TS)
     for k in range(3):
-        before = state.decided
         state, _ = step(rules, state, k * 0.02)
         np.testing.assert_array_equal(state.wrench_T, wrench_T)
-        belief = HMM.filter_step(belief, features(wrench_T), emission_map(3, before))
-        np.testing.assert_array_equal(model_state(state), belief)
+        decision = decision_step(HMM, THRESHOLDS, decision, features(wrench_T))
+        np.testing.assert_array_equal(model_state(state), decision.filter_state)
     assert state.tick == 3 and not state.filter_state.any()
 
 
 def test_state_groups_round_trip():
     state = SwitcherState(np.arange(48.0), np.arange(6.0), np.array([0.2, 0.5, 0.3]), 2, True, 17,
-                          SupervisorMode.RETRY, 4)
+                          SupervisorMode.RETRY, 4, True)
     groups = state.as_groups()
-    assert [len(g) for g in groups] == [48, 6, 3, 5]
+    assert [len(g) for g in groups] == [48, 6, 3, 6]
     again = SwitcherState.from_groups(*groups)
-    assert (again.decided, again.closing, again.tick, again.last_mode, again.since_retry) == \
-        (2, True, 17, SupervisorMode.RETRY, 4)
+    assert (again.decided, again.closing, again.tick, again.last_mode, again.since_retry, again.guarding) == \
+        (2, True, 17, SupervisorMode.RETRY, 4, True)
     for a, b in zip(again.as_groups(), groups):
         np.testing.assert_array_equal(a, b)
     assert again.model_state is not state.model_state          # copies: the context's arrays stay its own
@@ -216,3 +216,29 @@ def test_filter_ticks_must_be_whole():
         filter_ticks(0.013, 200.0)
     with pytest.raises(ConfigError, match="whole number of filter ticks"):
         filter_ticks(0.001, 200.0)
+
+
+def test_the_contact_force_guard_holds_the_contact_decision_until_the_blade_is_pushed_up():
+    # The skill's slide pushes up with 12 N (its profile's median); the guard wants a quarter.
+    skill = SimpleNamespace(**{**vars(SKILL), "time": np.arange(30) * 0.01,
+                               "primitive_offsets": np.array([0.0, 0.1, 0.2]),
+                               "preprocessing": SimpleNamespace(**{**vars(SKILL.preprocessing),
+                                                                   "normal_force_profile": np.full(30, 12.0),
+                                                                   "normal_force_index": 2})})
+    guarded = switcher_model(skill, RATE, contact_force_fraction=0.25)
+    assert guarded.contact_force == pytest.approx(3.0)
+    rules = SwitcherRules(prefiltered=True)
+    # An inertial pitch torque with the blade hardly pushed (1 N): the model alone says contact ...
+    inertial = np.array([0.0, 0.0, 1.0, 0.0, -0.9, 0.0])
+    plain, outputs = initial_state(MODEL), None
+    guard_state = initial_state(guarded)
+    for k in range(5):
+        plain, outputs = step(rules, plain, 0.02 * k, wrench_T=inertial)
+        guard_state, guarded_outputs = switcher_step(rules, guarded, guard_state, SwitcherInputs(
+            0.02 * k, sensor_reading(inertial, R_WT), R_WT))
+    assert outputs.primitive == 2 and not outputs.guarding
+    # ... the guard holds it back, and says so; 12 N decides at once.
+    assert guarded_outputs.primitive == 1 and guarded_outputs.guarding
+    guard_state, guarded_outputs = switcher_step(rules, guarded, guard_state, SwitcherInputs(
+        0.1, sensor_reading(SLIDE_T, R_WT), R_WT))
+    assert guarded_outputs.primitive == 2 and not guarded_outputs.guarding

@@ -34,6 +34,7 @@ class SyntheticDataset:
     X_FT: np.ndarray
     X_ST: np.ndarray
     segment_durations: np.ndarray
+    true_labels: np.ndarray
 
 
 # Per phase: mean of the 6 wrench components [drag, lateral, normal, roll, pitch, yaw].
@@ -85,7 +86,8 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
         orientation_representation="euler", demo_names=[f"synthetic_{n:02d}" for n in range(n_demos)],
         cutoff_hz=10.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
         X_FT=np.eye(4), X_ST=np.eye(4),
-        segment_durations=np.array([[np.sum(l == k) / rate for k in (1, 2, 3)] for l in labels]))
+        segment_durations=np.array([[np.sum(l == k) / rate for k in (1, 2, 3)] for l in labels]),
+        true_labels=labels.copy())
 
 
 def save_as_dataset_file(dataset, path):

@@ -25,8 +25,9 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
         assert title in report
     with open(out / "switcher_metrics.csv") as stream:
         rows = list(csv.DictReader(stream))
-    assert len(rows) == 9 * 2 * 2
+    assert len(rows) == 9 * 2 * 2 * 2                        # grid x splits x decoders x (labels, truth)
     best = [r for r in rows if r["force_components"] == "2" and r["gaussians"] == "2" and r["split"] == "test"]
+    assert {r["against"] for r in best} == {"labels", "truth"}
     assert all(float(r["accuracy"]) >= 0.99 for r in best)
     with open(out / "integrated_metrics.csv") as stream:
         integrated = {(r["split"], r["demo"]): r for r in csv.DictReader(stream)}
@@ -37,3 +38,21 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
     assert float(integrated["test", "all"]["position_rmse_mm"]) == pytest.approx(rmse * 0.25 * 1e3)
     for png in ("bic_curves.png", "gmm_ellipses.png", "trajectories.png", "hmm_states.png"):
         assert (out / png).stat().st_size > 1000
+
+
+def test_event_errors_against_the_teachers_phases():
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from drake_lfd.learning.evaluation import event_error_rows
+
+    dataset = SimpleNamespace(
+        demo_names=np.array(["a", "b", "c"]), split=np.array(["train", "test", "test"]),
+        event_times=np.array([[10.00, 12.0], [20.0, 22.030], [30.0, 32.0]]),
+        true_event_times=np.array([[10.01, 12.0], [20.0, 22.0], [np.nan, np.nan]]))
+    rows = {r["demo"]: r for r in event_error_rows(dataset)}
+    assert rows["a"]["impact_error_ms"] == pytest.approx(-10.0) and rows["b"]["lift_error_ms"] == pytest.approx(30.0)
+    assert "c" not in rows                                     # no sidecar phases: not scored
+    assert rows["mean |error| (test)"]["lift_error_ms"] == pytest.approx(30.0)
+    assert rows["max |error| (train)"]["impact_error_ms"] == pytest.approx(10.0)
