@@ -68,3 +68,10 @@ def test_campaigns_side_by_side(tmp_path):
     table = comparison_table(campaigns)
     assert "| full | 1/1 (21–100 %) | 1/1 (21–100 %) | 2/2 (34–100 %) | - |" in table
     assert "| slide-timer | 1/1 (21–100 %) | 0/1 (0–79 %) | 1/2 (9–91 %) | object not on the scoop (1) |" in table
+
+
+def test_failure_kinds_drop_the_measured_figure():
+    from drake_lfd.analysis.campaign_report import failure_kind
+
+    assert failure_kind("lifted only 0.3 cm") == failure_kind("lifted only -0.0 cm") == "lifted < 5 cm"
+    assert failure_kind("object not on the scoop") == "object not on the scoop"

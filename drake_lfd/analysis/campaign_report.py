@@ -1,6 +1,7 @@
 """A campaign's report: campaign.md (table + settings), campaign.csv, episodes.json, a plot."""
 
 import json
+import re
 from pathlib import Path
 
 from drake_lfd.analysis.figures import pyplot, save_figure
@@ -69,13 +70,18 @@ def _cell(row):
     return f"{row['successes']}/{row['episodes']} ({100 * row['wilson_lo']:.0f}–{100 * row['wilson_hi']:.0f} %)"
 
 
+def failure_kind(reason):
+    """A failure reason without its measured figure ("lifted only 0.3 cm" -> "lifted < 5 cm")."""
+    return re.sub(r"lifted only -?[0-9.]+ cm", "lifted < 5 cm", reason)
+
+
 def comparison_table(campaigns):
     """Markdown table of campaigns side by side: one row per (label, episodes.json path), one
     column per object and one for all, each cell successes/episodes with the Wilson 95 %
-    interval, and the failure reasons over all."""
+    interval, and the kinds of failure over all (`failure_kind`) with their counts."""
     rows, objects = [], None
     for label, path in campaigns:
-        results = json.loads(Path(path).read_text())["episodes"]
+        results = [dict(r, reason=failure_kind(r["reason"])) for r in json.loads(Path(path).read_text())["episodes"]]
         summary = {row["object"]: row for row in summarize(results)}
         objects = objects or [name for name in summary if name != "all"]
         rows.append({"campaign": label, **{name: _cell(summary[name]) for name in objects + ["all"]},
