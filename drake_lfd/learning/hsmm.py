@@ -10,12 +10,14 @@ GmmHmm whose self-transition is a_kk. Parametric durations as in pbdlib's HSMM: 
 d (truncated to d >= 1) per state, `gaussian_hazard`.
 
 The recursions run over the pairs (state k, elapsed d). The online step (`filter_step`, the
-switcher's) is in log space: log α_t(k, d) = log p(s_t = k, in it for d+1 samples | x_1..t),
-normalized per sample:
-    leave_k  = logsumexp_d α(k, d) + log h(k, d)
-    α'(j, 0) = logsumexp_k leave_k + log next_state[k, j]        (a new segment starts)
-    α'(k, d+1) = α(k, d) + log(1 - h(k, d)), the last bin also keeping its own mass
-    α' += log p(x_t | k), renormalized.
+switcher's) carries α_t(k, d) = p(s_t = k, in it for d+1 samples | x_1..t), normalized per
+sample, in the linear domain (as the ordinary GmmHmm carries its belief):
+    leave_k  = Σ_d α(k, d) h(k, d)
+    α'(j, 0) = Σ_k leave_k next_state[k, j]                       (a new segment starts)
+    α'(k, d+1) = α(k, d) (1 - h(k, d)), the last bin also keeping its own mass
+    α' *= p(x_t | k) / max_k p(x_t | k), renormalized.
+The prediction conserves mass and the densities are floored at e^-700 of their peak, so the
+normalizer stays a normal float; bins below 1e-308 underflow to 0, which no sum can notice.
 The batch forward-backward (offline filtering, posteriors, EM) is the same recursion in the
 scaled linear domain (Rabiner's scaling: no exp or log per step); `viterbi` is the max-product
 in log space over the same lattice; `baum_welch` (EM over all sequences):
@@ -105,6 +107,7 @@ class GmmHsmm(WithGmmEmissions):
         self.stay = 1.0 - self.hazard
         self.handover = np.where(self.absorbing[:, None], 0.0, self.next_state)   # at a segment's end
         self._log_next = _log(self.handover)
+        self._ending_cache = {}
 
     max_duration = property(lambda self: self.hazard.shape[1])
 
@@ -141,28 +144,20 @@ class GmmHsmm(WithGmmEmissions):
         return cls(startprob, next_state, hazard, weights, means, covariances)
 
     # --- the lattice ----------------------------------------------------------------------
-    def initial_log_alpha(self):
-        """log α before any sample: every state at elapsed 0 with its start probability
-        (the first `filter_step` adds the first sample's evidence only)."""
-        log_alpha = np.full((self.n_states, self.max_duration), -np.inf)
-        log_alpha[:, 0] = self._log_start
-        return log_alpha
+    def initial_alpha(self):
+        """α before any sample: every state at elapsed 0 with its start probability (the first
+        `filter_step` adds the first sample's evidence only)."""
+        alpha = np.zeros((self.n_states, self.max_duration))
+        alpha[:, 0] = self.startprob
+        return alpha
 
-    def _predict(self, log_alpha):
-        """log p(s_t, d_t | x_..t-1) from the normalized log α_{t-1} (K, D) (or a stack (..., K, D))."""
-        leave = log_sum_exp(log_alpha + self._log_end, axis=-1)
-        out = np.full(log_alpha.shape, -np.inf)
-        out[..., 0] = log_sum_exp(leave[..., :, None] + self._log_next, axis=-2)
-        stay = log_alpha + self._log_stay
-        out[..., 1:] = stay[..., :-1]
-        out[..., -1] = np.logaddexp(out[..., -1], stay[..., -1])
+    def _predict(self, alpha):
+        """p(s_t, d_t | x_..t-1) (K, D) from the normalized α_{t-1} (K, D)."""
+        out = np.empty_like(alpha)
+        out[:, 0] = (alpha * self.hazard).sum(axis=-1) @ self.handover
+        out[:, 1:] = alpha[:, :-1] * self.stay[:, :-1]
+        out[:, -1] += alpha[:, -1] * self.stay[:, -1]
         return out
-
-    def _evidence(self, predicted, log_e):
-        """(normalized log α_t, log c_t): the prediction times the sample's densities log_e (.., K)."""
-        joint = predicted + log_e[..., :, None]
-        log_c = log_sum_exp(joint.reshape(*joint.shape[:-2], -1), axis=-1)
-        return joint - log_c[..., None, None], log_c
 
     # Batch recursions (EM, offline filtering) in the scaled linear domain (Rabiner): the
     # emissions divided by their per-sample maximum, α renormalized per sample, β scaled by the
@@ -235,47 +230,51 @@ class GmmHsmm(WithGmmEmissions):
         gamma = (alpha * self._backward(e, scale))[0].sum(axis=-1)
         return gamma / gamma.sum(axis=1, keepdims=True)
 
-    def filter_step(self, log_alpha, x, emission_of=None):
-        """One online forward step: normalized log α (K, D) of the samples so far, or None before
-        the first -> log α after x (Dx,). Equal to log(filter_joint(X)[t]) fed sample by sample.
+    def filter_step(self, alpha, x, emission_of=None):
+        """One online forward step: the normalized α (K, D) of the samples so far, or None before
+        the first -> α after x (Dx,). Equal to filter_joint(X)[t] fed sample by sample.
         emission_of (K,) ints: state k scores x with state emission_of[k]'s density (None: its own)."""
-        e, peak = self.emissions.scaled_density(np.asarray(x, dtype=float))
+        e, _ = self.emissions.scaled_density(np.asarray(x, dtype=float))
         if emission_of is not None:
             e = e[emission_of]
-        predicted = self.initial_log_alpha() if log_alpha is None else self._predict(np.asarray(log_alpha))
-        return self._evidence(predicted, np.log(e) + peak)[0]
+        joint = (self.initial_alpha() if alpha is None else self._predict(np.asarray(alpha))) * e[:, None]
+        return joint / joint.sum()
 
     @property
     def filter_state_shape(self):
         return (self.n_states, self.max_duration)
 
-    def state_belief(self, log_alpha):
-        """p(s_t = k | x_..t) (K,) of a normalized log α."""
-        return np.exp(log_alpha).sum(axis=-1)
+    def state_belief(self, alpha):
+        """p(s_t = k | x_..t) (K,) of a normalized α."""
+        return np.asarray(alpha).sum(axis=-1)
 
-    def restricted(self, log_alpha, first):
-        """The normalized log α conditioned on the state being `first` (0-based) or later."""
-        log_alpha = np.where((np.arange(self.n_states) >= first)[:, None], log_alpha, -np.inf)
-        total = log_sum_exp(log_alpha.reshape(-1))
-        return log_alpha - total if np.isfinite(total) else self.starting_at(first, 1)
+    def restricted(self, alpha, first):
+        """The normalized α conditioned on the state being `first` (0-based) or later."""
+        alpha = np.where((np.arange(self.n_states) >= first)[:, None], alpha, 0.0)
+        total = alpha.sum()
+        return alpha / total if total > 0 else self.starting_at(first, 1)
 
-    def ends_within(self, log_alpha, state, steps):
+    def ends_within(self, alpha, state, steps):
         """P(state k's segment ends within the next `steps` samples, given the evidence so far
         and no more), (0..1): Σ_d α(k, d) (1 - S_k(d + steps) / S_k(d)) with the hazards'
         survival products; 0 when state k is not current."""
-        log_stay = self._log_stay[state]
-        # log survival from elapsed index d over the next `steps` samples, the last bin held.
-        d = np.arange(self.max_duration)
-        index = np.minimum(d[:, None] + np.arange(steps)[None, :], self.max_duration - 1)
-        log_survive = log_stay[index].sum(axis=1)
-        alpha = np.exp(log_alpha[state])
-        return float(np.sum(alpha * -np.expm1(log_survive)))
+        return float(np.asarray(alpha)[state] @ self._ending_within(state, steps))
+
+    def _ending_within(self, state, steps):
+        """(D,) 1 - S_k(d + steps) / S_k(d) for every elapsed index d, the last bin held (memoized:
+        the switcher asks for the same `steps` every tick)."""
+        key = (state, steps)
+        if key not in self._ending_cache:
+            d = np.arange(self.max_duration)
+            index = np.minimum(d[:, None] + np.arange(steps)[None, :], self.max_duration - 1)
+            self._ending_cache[key] = -np.expm1(self._log_stay[state][index].sum(axis=1))
+        return self._ending_cache[key]
 
     def starting_at(self, state, elapsed):
-        """A normalized log α: certainly in `state` (0-based), in it for `elapsed` samples (>= 1)."""
-        log_alpha = np.full((self.n_states, self.max_duration), -np.inf)
-        log_alpha[state, min(max(int(elapsed), 1), self.max_duration) - 1] = 0.0
-        return log_alpha
+        """A normalized α: certainly in `state` (0-based), in it for `elapsed` samples (>= 1)."""
+        alpha = np.zeros((self.n_states, self.max_duration))
+        alpha[state, min(max(int(elapsed), 1), self.max_duration) - 1] = 1.0
+        return alpha
 
     def viterbi(self, X):
         """Most probable state path (T,) (0-based) and its log-probability."""

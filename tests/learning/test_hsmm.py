@@ -104,10 +104,10 @@ def test_with_geometric_durations_the_hsmm_is_the_ordinary_hmm():
 def test_the_online_step_repeated_equals_the_batch_filter(model_and_data):
     model, data = model_and_data
     X = data[0][0]
-    log_alpha, online = None, []
+    alpha, online = None, []
     for x in X:
-        log_alpha = model.filter_step(log_alpha, x)
-        online.append(model.state_belief(log_alpha))
+        alpha = model.filter_step(alpha, x)
+        online.append(model.state_belief(alpha))
     np.testing.assert_allclose(np.array(online), model.filter(X), atol=1e-10)
 
 
