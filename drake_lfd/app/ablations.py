@@ -4,7 +4,8 @@ put back), by name, for campaigns that measure what each rule contributes.
 `ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
 controller as it ships (the switcher's learned decisions with the contact force guard, the
 trajectory's low-pass and monotone slide, the press, the retry's hop and the guard descent).
-"slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
+"oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
+switcher. "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
 demonstrated sliding force; it also wanted the contact for 30 ms).
 """
 
@@ -24,6 +25,8 @@ ABLATIONS = {
     "no-press": ("- the press: the pose alone while sliding", dict(press_gain=0.0), {}),
     "no-retry-hop": ("- the retry's hop over the object", dict(retry_hop=0.0), {}),
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
+    "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
+               dict(oracle_switcher=True)),
 }
 
 

@@ -5,6 +5,8 @@
 Input ports:
   panda.state_estimated (14): the station's arm state [q, v].
   ft_sensor.wrench (6): the station's F/T reading in the sensor frame S.
+  truth.phase (2, only with the oracle ablation's `oracle_switcher`): the sim station's true
+    phase, which then switches the primitives (execution/oracle.py).
 Output ports:
   panda.position (7): joint position command (diff IK, within the Panda's limits).
   gripper.command (1): finger closure, 0 open ... 1 closed.
@@ -20,7 +22,8 @@ Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrenc
 (C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
 DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp; the Supervisor watches the wrench and the executed primitive. The
-controller reads only the contract's sensor ports: it never sees the simulator's ground truth.
+controller reads only the contract's sensor ports: it never sees the simulator's ground truth
+(but for the oracle ablation, which is its point).
 
 Rates: only C++ runs at the command rate (1 kHz: the wrench low-pass and the interpolator).
 The diff IK solves every `ik_period` (10 ms) for the pose one step ahead, and the interpolator
@@ -42,12 +45,15 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import SharedPointerSystem, ZeroOrderHold
 
+from drake_lfd.errors import ConfigError
+from drake_lfd.execution.oracle import OracleRules
 from drake_lfd.execution.sequencer import SequencerRules
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command
+from drake_lfd.systems.oracle_switcher import OracleSwitcher
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.supervision import SupervisorRules
 from drake_lfd.systems.supervisor import Supervisor
@@ -77,6 +83,10 @@ class ControllerOptions:
     trajectory_cutoff_hz: Optional[float] = DEFAULT_CUTOFF_HZ
     # ... and whether its slide and lift only advance (the monotone slide).
     monotone_slide: bool = True
+    # The oracle ablation: the primitives and the fingers' closing switched on the sim
+    # station's true phase (input port truth.phase) instead of the switcher's decisions (which
+    # still run and are logged as belief): the upper bound of any switcher. Sim only.
+    oracle_switcher: bool = False
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -131,13 +141,16 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     X_WT = tool_pose_sample.get_output_port()
     builder.Connect(X_WT, switcher.GetInputPort("X_WT_measured"))
     builder.Connect(X_WT, pose_source.GetInputPort("X_WT_measured"))
-    builder.Connect(switcher.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
+    decider = _add_oracle(builder, switcher.period, options) if options.oracle_switcher else switcher
+    builder.Connect(decider.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
     builder.Connect(switcher.GetOutputPort("wrench_T"), supervisor.GetInputPort("wrench_T"))
     builder.Connect(switcher.GetOutputPort("wrench_T"), pose_source.GetInputPort("wrench_T"))
-    builder.Connect(switcher.GetOutputPort("closing"), pose_source.GetInputPort("closing"))
+    builder.Connect(decider.GetOutputPort("closing"), pose_source.GetInputPort("closing"))
     builder.Connect(pose_source.GetOutputPort("primitive_executed"), supervisor.GetInputPort("primitive"))
     mode = supervisor.GetOutputPort("mode")
     builder.Connect(mode, switcher.GetInputPort("supervisor_mode"))
+    if options.oracle_switcher:
+        builder.Connect(mode, decider.GetInputPort("supervisor_mode"))
     builder.Connect(mode, pose_source.GetInputPort("supervisor_mode"))
     builder.Connect(pose_source.GetOutputPort("X_WT_desired"), pose_sample.get_input_port())
     builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
@@ -145,7 +158,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.ExportOutput(joint_command, "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
-    builder.ExportOutput(switcher.GetOutputPort("primitive"), "primitive_sensed")
+    builder.ExportOutput(decider.GetOutputPort("primitive"), "primitive_sensed")
     builder.ExportOutput(switcher.GetOutputPort("belief"), "belief")
     builder.ExportOutput(switcher.GetOutputPort("contact_guard"), "contact_guard")
     builder.ExportOutput(switcher.GetOutputPort("wrench_T"), "wrench_T")
@@ -154,6 +167,14 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     diagram = builder.Build()
     diagram.set_name("lfd_controller")
     return diagram
+
+
+def _add_oracle(builder, period, options):
+    """The OracleSwitcher at the switcher's rate and offset, its truth.phase exported."""
+    rules = OracleRules(close_lead_s=options.sequencer.close_lead_s, lockout_s=options.sequencer.retry_lockout_s)
+    oracle = builder.AddNamedSystem("oracle_switcher", OracleSwitcher(period, UPDATE_OFFSETS["switcher"], rules))
+    builder.ExportInput(oracle.GetInputPort("truth.phase"), "truth.phase")
+    return oracle
 
 
 def initialize_controller(controller, root_context, q_measured):
@@ -180,5 +201,9 @@ def connect(builder, station, controller):
     added to `builder`."""
     for name in CONTROLLER_INPUTS:
         builder.Connect(station.GetOutputPort(name), controller.GetInputPort(name))
+    if controller.HasInputPort("truth.phase"):
+        if not station.HasOutputPort("truth.phase"):
+            raise ConfigError(f"the oracle switcher needs the sim station's truth.phase; {station.get_name()} has none")
+        builder.Connect(station.GetOutputPort("truth.phase"), controller.GetInputPort("truth.phase"))
     for name in CONTROLLER_COMMANDS:
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))

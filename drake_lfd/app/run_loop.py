@@ -28,6 +28,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 from drake_lfd.app.controller import ControllerOptions, build_controller, connect, initialize_controller
+from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.execution.sequencer import SupervisorMode
 
 # How long the lift must have run past its learned duration before the run ends, s.
@@ -160,7 +161,25 @@ def run_summary(run):
             "highest_primitive": run.highest_primitive, "stale": dict(run.stale),
             "time": run.time, "wall_time": run.wall_time,
             "contact_guard_s": float(np.count_nonzero(guard[:, 0] > 0.5) * period),
-            "events": [[float(t), decision, reason] for t, decision, reason in run.events]}
+            "events": [[float(t), decision, reason] for t, decision, reason in run.events],
+            **true_phase_summary(run.logs)}
+
+
+def true_phase_summary(logs):
+    """From a sim run's logs (else {}): when the blade first touched the stack
+    (`true_touch_s`) and the object first rested on the blade (`true_on_blade_s`), and when the
+    executed primitive first became 2 and 3 (`executed_slide_s`, `executed_lift_s`), s (None:
+    never)."""
+    if "truth_phase" not in logs:
+        return {}
+    def first(t, condition):
+        return float(t[np.argmax(condition)]) if np.any(condition) else None
+
+    t, truth = logs["truth_phase"]
+    t_primitive, primitive = logs["primitive"]
+    return {"true_touch_s": first(t, truth[:, 0] >= TOUCH_FORCE), "true_on_blade_s": first(t, truth[:, 1] > 0.5),
+            "executed_slide_s": first(t_primitive, primitive[:, 0] >= 2),
+            "executed_lift_s": first(t_primitive, primitive[:, 0] >= 3)}
 
 
 def run_demonstration(run, t0=0.0):

@@ -34,9 +34,10 @@ class SimDriver:
         return self.scenario.q_initial or Q_SCOOP_READY
 
     def add_loggers(self, builder, station):
-        if not self.scenario.object:
-            return {}
-        return {"object": LogVectorOutput(station.GetOutputPort("truth.object_state"), builder, LOG_PERIOD_STATE)}
+        loggers = {"truth_phase": LogVectorOutput(station.GetOutputPort("truth.phase"), builder, LOG_PERIOD_STATE)}
+        if self.scenario.object:
+            loggers["object"] = LogVectorOutput(station.GetOutputPort("truth.object_state"), builder, LOG_PERIOD_STATE)
+        return loggers
 
     def configure(self, simulator):
         station = simulator.get_system().GetSubsystemByName("station")

@@ -20,6 +20,7 @@ import numpy as np
 from drake_lfd.demos.scoop_motion import ScoopMotion
 from drake_lfd.demos.scripted import run_scripted_scoop
 from drake_lfd.errors import ScenarioError
+from drake_lfd.robot.rig import BLADE_HALF_WIDTH
 from drake_lfd.station.objects import OBJECT_SPECS
 
 DURATION_FIELDS = ("approach_duration", "descend_duration", "settle_duration", "slide_duration",
@@ -32,8 +33,7 @@ PRESS_DEPTH_RANGE = (0.003, 0.005)
 # whose near edge is 20 mm behind the stack's (Scenario.object_edge_gap).
 VIA_POINT_BOUNDS = {"touch_offset": (0.002, 0.016)}
 MISS_PROBABILITY = 0.15
-# Half the blade's width (140 mm) plus a margin: a slide this far beside the object misses it.
-BLADE_HALF_WIDTH = 0.07
+# Beyond half the blade's width, a margin: a slide this far beside the object misses it.
 MISS_MARGIN = 0.01
 MAX_ATTEMPTS = 5
 

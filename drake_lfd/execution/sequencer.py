@@ -104,6 +104,15 @@ def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
     return state._replace(elapsed=elapsed, last_mode=mode)
 
 
+def executed_primitive(state):
+    """The primitive whose learned trajectory is running: 2 while a lift decided early still
+    plays the slide's remaining `lead` (the supervisor's lift checks, and the run's lift
+    timer, count from the lift's own motion), else the sequencer's primitive."""
+    if state.primitive == 3 and state.elapsed < state.lead:
+        return 2
+    return state.primitive
+
+
 def start_blend_weight(state, blend_from, durations, blend_span=None):
     """Weight (1 -> 0, minimum jerk) of the offset between the measured pose at the approach's
     (re)start and the skill's pose there: the motion starts where the robot is and meets the

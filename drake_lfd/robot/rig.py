@@ -37,6 +37,9 @@ R_ST = np.array([[0.0, 0.0, 1.0],
                  [1.0, 0.0, 0.0]])
 p_ST = np.array([-0.058, 0.0, 0.190])
 X_ST = _transform(R_ST, p_ST)
+# The blade's top face, in T: from the tip (x_T = 0) back BLADE_LENGTH, BLADE_HALF_WIDTH either side, m.
+BLADE_LENGTH = 0.16
+BLADE_HALF_WIDTH = 0.07
 X_FT = X_FS @ X_ST
 
 # Everything outboard of the sensor's measuring face (the scoop gripper): mass and centre

@@ -8,7 +8,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from drake_lfd.execution.pose_command import (Pose, PoseCommandInputs, PoseCommandRules,
                                               PoseCommandState, desired_pose, initial_state, pose_command_step,
                                               pose_command_tables, pose_covariance, start_pose)
-from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode, finger_closure
+from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode, executed_primitive, finger_closure
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 
 
@@ -44,7 +44,8 @@ class GmrPoseSource(LeafSystem):
       X_WT_desired (abstract RigidTransform): desired tool pose in W.
       pose_covariance (36): row-major 6x6 GMR covariance of [position (m), orientation
         coordinates of R_TcT in the skill's representation (rad)], de-normalized.
-      primitive_executed (1): the primitive whose trajectory is running, 1, 2, 3.
+      primitive_executed (1): the primitive whose trajectory is running, 1, 2, 3 (a lift decided
+        early runs the slide's end first: 2 until then, `execution.sequencer.executed_primitive`).
       gripper.command (1): finger closure, 0 open ... 1 closed (closes before the lift).
     Discrete state: PoseCommandState.as_vector() (STATE_SIZE). Forced discrete updates run one
     step.
@@ -80,7 +81,7 @@ class GmrPoseSource(LeafSystem):
         self.DeclareVectorOutputPort("pose_covariance", 36, self._calc_covariance,
                                      prerequisites_of_calc=state)
         self.DeclareVectorOutputPort("primitive_executed", 1,
-                                     lambda c, o: o.SetAtIndex(0, self._read(c).sequence.primitive),
+                                     lambda c, o: o.SetAtIndex(0, executed_primitive(self._read(c).sequence)),
                                      prerequisites_of_calc=state)
         self.DeclareVectorOutputPort("gripper.command", 1, self._calc_closure,
                                      prerequisites_of_calc=state)

@@ -4,11 +4,18 @@ import re
 
 import numpy as np
 import pytest
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import DiagramBuilder
 
 from drake_lfd.app.ablations import ablated_options
-from drake_lfd.app.controller import CONTROLLER_COMMANDS, CONTROLLER_INPUTS, ControllerOptions
+from drake_lfd.app.controller import (CONTROLLER_COMMANDS, CONTROLLER_INPUTS, ControllerOptions, build_controller,
+                                      connect)
 from drake_lfd.app.sim_driver import build_episode_diagram, run_episode
 from drake_lfd.errors import ConfigError
+from drake_lfd.execution.oracle import TOUCH_FORCE
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
+from drake_lfd.station.hardware.config import HardwareConfig
+from drake_lfd.station.hardware.station import build_hardware_station
 from drake_lfd.station.objects import OBJECT_SPECS
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
 
@@ -47,6 +54,42 @@ def test_the_learned_skill_picks_the_book(shipped_skill):
     lagging = executed != decided
     assert np.all(executed[lagging] == decided[np.flatnonzero(lagging) - 1])
     assert lagging.sum() <= 2 and list(np.unique(executed)) == [1, 2, 3]
+    # Against the true phase (the simulator's, which the controller never reads): contact is
+    # decided within 30 ms of the blade's touch (3 switcher steps: the low-pass's lag and the
+    # force guard's newtons), the lift once the book rests on the blade.
+    touch, rests = true_phase_times(episode)
+    assert 0.0 <= t_sensed[np.argmax(decided >= 2)] - touch <= 0.03
+    assert t_sensed[np.argmax(decided >= 3)] > rests
+
+
+def true_phase_times(episode):
+    """(the blade's first touch of the stack, the first time the object rests on the blade), s."""
+    t, truth = episode.logs["truth_phase"]
+    return t[np.argmax(truth[:, 0] >= TOUCH_FORCE)], t[np.argmax(truth[:, 1] > 0.5)]
+
+
+def test_the_oracle_switches_on_the_true_phase(shipped_skill):
+    episode = run_episode(load_scenario(default_scenario_path("book")), shipped_skill,
+                          options=ablated_options("oracle", ControllerOptions()))
+    assert episode.result.success, (episode.result, episode.events)
+    touch, rests = true_phase_times(episode)
+    t, decided = episode.logs["primitive_sensed"]
+    decided = decided[:, 0]
+    # The oracle steps every 10 ms: it decides in the cycle after the truth changed.
+    assert 0.0 <= t[np.argmax(decided >= 2)] - touch <= 0.011
+    # The lift: the closing lead after the cycle that saw the book on the blade (one more
+    # cycle when the lead's 0.5 s, summed from 10 ms steps, rounds below it).
+    lead = ControllerOptions().sequencer.close_lead_s
+    assert lead <= t[np.argmax(decided >= 3)] - rests <= lead + 0.021
+
+
+def test_the_oracle_needs_the_sim_stations_truth(shipped_skill):
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", build_hardware_station(HardwareConfig(lcm_url="memq://")))
+    controller = builder.AddNamedSystem("controller", build_controller(
+        shipped_skill, RigidTransform(), np.array(Q_SCOOP_READY), ablated_options("oracle", ControllerOptions())))
+    with pytest.raises(ConfigError, match="the oracle switcher needs the sim station's truth.phase"):
+        connect(builder, station, controller)
 
 
 def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
@@ -59,6 +102,7 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert ablated_options("no-press", options).sequencer.press_gain == 0.0
     assert ablated_options("no-retry-hop", options).sequencer.retry_hop == 0.0
     assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
+    assert ablated_options("oracle", options).oracle_switcher
     assert ablated_options("full", options) == options
     with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
         ablated_options("no-learning", options)

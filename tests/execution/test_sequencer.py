@@ -2,9 +2,10 @@
 starts where the slide's phase is, a retry backs off; the first version's slide timer as an
 option."""
 
+import numpy as np
 import pytest
 
-from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode,
+from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, executed_primitive,
                                            finger_closure, guard_descent, sequence_step)
 
 RULES = SequencerRules()
@@ -32,6 +33,16 @@ def test_the_decisions_start_the_slide_and_the_lift():
 def test_an_early_lift_starts_where_the_slide_is():
     state = advance(SequencerState(2, 1.2), sensed=3)
     assert state.primitive == 3 and state.lead == pytest.approx(DURATIONS[1] - 1.21)
+
+
+def test_an_early_lift_is_executed_once_the_slide_has_run_out():
+    # The supervisor's lift checks and the run's lift timer read the executed primitive: it is
+    # the slide's until the early lift's lead has run out.
+    state = advance(SequencerState(2, 1.2), sensed=3)
+    assert executed_primitive(state) == 2
+    state = advance(state, sensed=3, steps=int(np.ceil(state.lead / DT)))
+    assert state.primitive == 3 and executed_primitive(state) == 3
+    assert executed_primitive(SequencerState(2, 0.3)) == 2 and executed_primitive(SequencerState(1, 0.3)) == 1
 
 
 def test_the_fingers_close_when_the_switcher_says_and_stay_closed():

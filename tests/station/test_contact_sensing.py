@@ -1,6 +1,7 @@
 """Pressing the scoop onto the stack: the sensed wrench is the hydroelastic contact force."""
 
 import numpy as np
+import pytest
 
 from drake_lfd.robot.rig import TOOL_MASS
 from drake_lfd.robot.robot_model import solve_tool_pose
@@ -36,6 +37,10 @@ def test_pressing_on_the_stack_sensor_equals_contact_force():
         sign = 1.0 if body_M in gripper_bodies else -1.0
         f_tool_W += sign * info.F_Ac_W().translational()
     assert f_tool_W[2] > 2.0, "the blade should be pressed up by the stack"
+    # The true phase sees the touch: its contact force is this one (the scoop touches the stack
+    # only); no object is on the blade.
+    force, on_blade = station.GetOutputPort("truth.phase").Eval(context)
+    assert force == pytest.approx(np.linalg.norm(f_tool_W), rel=1e-9) and on_blade == 0.0
 
     R_SW = plant.CalcRelativeRotationMatrix(pc, plant.GetFrameByName("ft_sensor_frame"),
                                             plant.world_frame())

@@ -4,6 +4,8 @@ import dataclasses as dc
 
 import numpy as np
 
+from drake_lfd.robot.rig import BLADE_HALF_WIDTH, BLADE_LENGTH
+
 # A pick succeeds when the object ends at least this far above the stack top, on the scoop.
 LIFT_SUCCESS_HEIGHT = 0.05
 
@@ -27,9 +29,9 @@ def judge_lift(scenario, object_state, X_WT):
     lift = float(p_WO[2] - rest_height)
     p_TO = X_WT.inverse().multiply(p_WO)
     spec = OBJECT_SPECS[scenario.object]
-    # The blade runs from the tip (x_T = 0) back 0.16 m; the object rests on its top (z_T > 0).
-    on_scoop = bool(-0.16 - spec.depth / 2 < p_TO[0] < 0.02 + spec.depth / 2
-                    and abs(p_TO[1]) < 0.07 + spec.width / 2 and 0.0 < p_TO[2] < 0.08)
+    # The blade runs from the tip (x_T = 0) back BLADE_LENGTH; the object rests on its top (z_T > 0).
+    on_scoop = bool(-BLADE_LENGTH - spec.depth / 2 < p_TO[0] < 0.02 + spec.depth / 2
+                    and abs(p_TO[1]) < BLADE_HALF_WIDTH + spec.width / 2 and 0.0 < p_TO[2] < 0.08)
     success = lift >= LIFT_SUCCESS_HEIGHT and on_scoop
     if success:
         reason = "lifted on the scoop"

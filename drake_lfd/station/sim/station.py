@@ -11,6 +11,8 @@ Output ports:
   ft_sensor.wrench (6): [Fx Fy Fz Tx Ty Tz] in the sensor frame S, as the sensor reports.
   truth.object_state (13, sim only): the object's [quat wxyz, p_WO, w_WO, v_WO].
   truth.contact_results (sim only): the plant's ContactResults.
+  truth.phase (2, sim only): the true phase's evidence [scoop-stack contact force N, object
+    on the blade 0/1] (station/sim/true_phase.py; the oracle ablation's input).
 The arm is held by joint PD with gravity compensation from the robot's own model (what
 the Panda's controller does); the commanded positions go through a discrete derivative
 to give the desired velocities.
@@ -31,9 +33,10 @@ from pydrake.systems.primitives import (AffineSystem, ConstantVectorSource, Satu
 from drake_lfd.paths import MODELS_DIR
 from drake_lfd.robot import panda_params
 from drake_lfd.station.objects import OBJECT_SPECS
-from drake_lfd.robot.robot_model import (FINGER_CLOSED, FINGER_JOINT, FINGER_OPEN, Q_SCOOP_READY,
+from drake_lfd.robot.robot_model import (FINGER_CLOSED, FINGER_JOINT, FINGER_OPEN, Q_SCOOP_READY, TOOL_FRAME,
                                            add_robot, make_controller_plant)
 from drake_lfd.station.sim.sensor_chain import add_sensor_model
+from drake_lfd.station.sim.true_phase import TruePhaseSensor
 from drake_lfd.systems.ft_sensor import ReactionWrenchSensor
 
 # Joint PD of the arm, N*m/rad and N*m*s/rad: stiff like the Panda's own position loop
@@ -158,6 +161,17 @@ def _add_wrench_sensor(builder, plant, robot, scenario):
     return add_sensor_model(builder, reader.get_output_port(), scenario.sensor, scenario.time_step)
 
 
+def _add_true_phase(builder, plant, robot, scenario, obj):
+    """The TruePhaseSensor on the plant's contacts and poses. Returns its output port."""
+    object_body = plant.GetBodyByName(scenario.object, obj) if obj is not None else None
+    sensor = builder.AddNamedSystem("truth.phase", TruePhaseSensor(
+        plant, plant.GetBodyByName("scoop_base", robot.gripper), plant.GetBodyByName("box_stack"),
+        plant.GetFrameByName(TOOL_FRAME), object_body))
+    builder.Connect(plant.get_contact_results_output_port(), sensor.GetInputPort("contact_results"))
+    builder.Connect(plant.get_body_poses_output_port(), sensor.GetInputPort("body_poses"))
+    return sensor.get_output_port()
+
+
 def build_sim_station(scenario, meshcat=None):
     """Builds the simulated station Diagram for a (validated) Scenario; see the module doc."""
     builder = DiagramBuilder()
@@ -176,6 +190,7 @@ def build_sim_station(scenario, meshcat=None):
     if obj is not None:
         builder.ExportOutput(plant.get_state_output_port(obj), "truth.object_state")
     builder.ExportOutput(plant.get_contact_results_output_port(), "truth.contact_results")
+    builder.ExportOutput(_add_true_phase(builder, plant, robot, scenario, obj), "truth.phase")
 
     if meshcat is not None:
         from pydrake.visualization import AddDefaultVisualization

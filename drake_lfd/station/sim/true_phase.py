@@ -1,0 +1,88 @@
+"""The true phase of a pick, from the simulator's state (sim only; the oracle switcher's input).
+
+What the teacher's sidecars call the phases, measured on the plant: the approach ends when the
+blade touches the stack top (the scoop and the stack in contact, `blade_stack_force`); the
+slide has done its work once the object rests on the blade (`object_on_blade`: its centre of
+mass over the blade's top face, behind the tip). `TruePhaseSensor` is the
+LeafSystem the sim station exports as `truth.phase`; no controller reads it but the oracle
+ablation's.
+"""
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.plant import ContactResults
+from pydrake.systems.framework import LeafSystem
+
+from drake_lfd.robot.rig import BLADE_HALF_WIDTH, BLADE_LENGTH
+
+# Above the blade's top face, the object's centre is at most this high while resting on it, m.
+MAX_REST_HEIGHT = 0.08
+# The object's centre is this far inside the blade's edges (the tip included) once it rests on it, m.
+SUPPORT_MARGIN = 0.01
+
+
+def blade_stack_force(contact_results, pairs):
+    """|contact force| between the scoop and the stack, N: hydroelastic surfaces whose geometry
+    pair is in `pairs.geometries` (frozensets of two GeometryIds) and point contacts whose body
+    pair is in `pairs.bodies` (frozensets of two BodyIndex)."""
+    total = 0.0
+    for i in range(contact_results.num_hydroelastic_contacts()):
+        info = contact_results.hydroelastic_contact_info(i)
+        surface = info.contact_surface()
+        if frozenset((surface.id_M(), surface.id_N())) in pairs.geometries:
+            total += float(np.linalg.norm(info.F_Ac_W().translational()))
+    for i in range(contact_results.num_point_pair_contacts()):
+        info = contact_results.point_pair_contact_info(i)
+        if frozenset((info.bodyA_index(), info.bodyB_index())) in pairs.bodies:
+            total += float(np.linalg.norm(info.contact_force()))
+    return total
+
+
+def object_on_blade(p_TO):
+    """The object (centre of mass at p_TO in the tool frame T) rests on the blade: its centre
+    is over the blade's top face by at least SUPPORT_MARGIN (so the blade alone carries it
+    without tipping: a book wider than the blade and overhanging the tip is lifted so) and no
+    higher above it than a resting object's."""
+    x, y, z = p_TO
+    return bool(-BLADE_LENGTH + SUPPORT_MARGIN <= x <= -SUPPORT_MARGIN and abs(y) <= BLADE_HALF_WIDTH - SUPPORT_MARGIN
+                and 0.0 < z < MAX_REST_HEIGHT)
+
+
+class ContactPairs:
+    """The scoop's and the stack's collision geometries and bodies, as unordered pairs."""
+
+    def __init__(self, plant, scoop_body, stack_body):
+        scoop = plant.GetCollisionGeometriesForBody(scoop_body)
+        stack = plant.GetCollisionGeometriesForBody(stack_body)
+        self.geometries = {frozenset((a, b)) for a in scoop for b in stack}
+        self.bodies = {frozenset((scoop_body.index(), stack_body.index()))}
+
+
+class TruePhaseSensor(LeafSystem):
+    """The true phase's evidence from the plant (module doc).
+
+    Input ports:
+      contact_results (abstract ContactResults): the plant's.
+      body_poses (abstract list of RigidTransform): the plant's, by BodyIndex.
+    Output ports:
+      truth.phase (2): [the scoop-stack contact force, N; 1 if the object rests on the blade].
+    """
+
+    def __init__(self, plant, scoop_body, stack_body, tool_frame, object_body=None):
+        super().__init__()
+        self._pairs = ContactPairs(plant, scoop_body, stack_body)
+        self._tool_body = tool_frame.body().index()
+        self._X_BT = tool_frame.GetFixedPoseInBodyFrame()
+        self._object = None if object_body is None else object_body.index()
+        self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
+        self._poses = self.DeclareAbstractInputPort("body_poses", plant.get_body_poses_output_port().Allocate())
+        self.DeclareVectorOutputPort("truth.phase", 2, self._calc)
+
+    def _calc(self, context, output):
+        force = blade_stack_force(self._contacts.Eval(context), self._pairs)
+        on_blade = 0.0
+        if self._object is not None:
+            poses = self._poses.Eval(context)
+            X_WT = poses[int(self._tool_body)] @ self._X_BT
+            on_blade = float(object_on_blade(X_WT.inverse() @ poses[int(self._object)].translation()))
+        output.SetFromVector([force, on_blade])
