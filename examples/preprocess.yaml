@@ -9,6 +9,11 @@ wrench_resampling: mean
 tare_tool_weight: true
 # Gravity magnitude, m/s^2.
 gravity: 9.81
+# Also subtract the tool's inertial load m a (its centre of mass's acceleration from the recorded
+# poses, low-passed at tool_acceleration_cutoff_hz): the skill's switcher then compensates it
+# online from the measured arm too (`--compensate-tool-inertia` sets it).
+compensate_tool_inertia: false
+tool_acceleration_cutoff_hz: 10.0
 # 3. Zero-phase Butterworth low-pass on the wrench, run at the sensor's own rate.
 filter_cutoff_hz: 50.0
 # Butterworth order (applied forwards and backwards).

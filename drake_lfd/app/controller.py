@@ -43,7 +43,7 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import SharedPointerSystem, ZeroOrderHold
+from pydrake.systems.primitives import DiscreteDerivative, SharedPointerSystem, ZeroOrderHold
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import OracleRules
@@ -131,7 +131,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 
     tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
-    builder.Connect(tool_pose.get_output_port(), tool_pose_sample.get_input_port())
+    builder.Connect(tool_pose.GetOutputPort("X_WT_measured"), tool_pose_sample.get_input_port())
     builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
     builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
     builder.ExportInput(wrench_filter.get_input_port(), "ft_sensor.wrench")
@@ -140,6 +140,11 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 
     X_WT = tool_pose_sample.get_output_port()
     builder.Connect(X_WT, switcher.GetInputPort("X_WT_measured"))
+    if switcher.model.wrench.compensates_inertia:
+        # The tool's spatial acceleration, differentiated over the switcher's step in C++.
+        acceleration = builder.AddNamedSystem("tool_acceleration", DiscreteDerivative(6, switcher.period))
+        builder.Connect(tool_pose.GetOutputPort("V_WGcm_measured"), acceleration.get_input_port())
+        builder.Connect(acceleration.get_output_port(), switcher.GetInputPort("A_WGcm_measured"))
     builder.Connect(X_WT, pose_source.GetInputPort("X_WT_measured"))
     decider = _add_oracle(builder, switcher.period, options) if options.oracle_switcher else switcher
     builder.Connect(decider.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))

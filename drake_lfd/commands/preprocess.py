@@ -1,11 +1,17 @@
-"""`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]`."""
+"""`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]
+[--compensate-tool-inertia]`."""
 
 
 def run(args):
+    import dataclasses
+
     from drake_lfd.app.jobs import preprocess_bags
     from drake_lfd.io.yaml_config import load_preprocess_config
 
-    result = preprocess_bags(args.demos, load_preprocess_config(args.config), args.output)
+    config = load_preprocess_config(args.config)
+    if args.compensate_tool_inertia:
+        config = dataclasses.replace(config, compensate_tool_inertia=True)
+    result = preprocess_bags(args.demos, config, args.output)
     print(f"wrote {args.output}: {result.dataset.summary()}")
     if args.plots:
         from drake_lfd.analysis.preprocess_plots import save_figures
@@ -23,4 +29,7 @@ def register(subparsers):
     parser.add_argument("-o", "--output", required=True, help="dataset file to write (.npz)")
     parser.add_argument("--config", help="preprocess YAML (see examples/preprocess.yaml)")
     parser.add_argument("--plots", metavar="DIR", help="write the preprocessing figures (PNG) here")
+    parser.add_argument("--compensate-tool-inertia", action="store_true",
+                        help="also remove the tool's inertial load from the wrench (the config's "
+                             "compensate_tool_inertia); the skill's switcher then does so online")
     parser.set_defaults(func=run)

@@ -7,7 +7,8 @@ Every filter tick, `switcher_step`:
 1. Settle: before `settle_s` seconds the inputs are ignored and the state is kept (before its
    first sample a sensor driver, and the simulated plant before its first step, reports zeros).
 2. Tare and shift: the sensor wrench F_S_S is tared of the tool's weight at the sensor's
-   orientation R_WS = R_WT R_TS (R_WT of the measured tool pose, W's z up) and shifted to T
+   orientation R_WS = R_WT R_TS (R_WT of the measured tool pose, W's z up), and of its
+   inertial load (m a_WGcm, I alpha) when the skill's was, and shifted to T
    (OnlineWrenchFeatures.tool_wrench).
 3. Low-pass: one causal Butterworth step with the carried filter state
    (OnlineWrenchFeatures.filter_step); with `prefiltered` the input was low-passed upstream
@@ -32,7 +33,7 @@ The outputs are functions of the state alone (`switcher_outputs`): the decided p
 belief p(primitive | wrench so far), closing and the filtered tool wrench.
 """
 
-from typing import NamedTuple
+from typing import NamedTuple, Optional
 
 import numpy as np
 
@@ -108,11 +109,14 @@ class SwitcherState(NamedTuple):
 class SwitcherInputs(NamedTuple):
     """One tick's inputs: time (s); F_S_S (6,) the sensor wrench [Fx Fy Fz Tx Ty Tz] in S, N
     and N*m (low-passed if the rules say prefiltered); R_WT (3, 3) the measured tool
-    orientation; mode: SupervisorMode."""
+    orientation; mode: SupervisorMode; A_WGcm_W (6,): the tool's spatial acceleration at its
+    centre of mass in W, [alpha rad/s^2, a m/s^2] (read only when the skill's wrench is free of
+    the tool's inertial load)."""
     time: float
     F_S_S: np.ndarray
     R_WT: np.ndarray
     mode: int = SupervisorMode.RUN
+    A_WGcm_W: Optional[np.ndarray] = None
 
 
 class SwitcherOutputs(NamedTuple):
@@ -188,7 +192,7 @@ def switcher_step(rules, model, state, inputs):
     """One filter tick (module doc, 1-5): (new SwitcherState, its SwitcherOutputs)."""
     if inputs.time < rules.settle_s:
         return state, switcher_outputs(model, state)
-    wrench_T = model.wrench.tool_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS)
+    wrench_T = model.wrench.tool_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS, inputs.A_WGcm_W)
     if rules.prefiltered:
         filtered, filter_state = wrench_T, state.filter_state   # tared at the current pose
     else:

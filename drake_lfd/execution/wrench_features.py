@@ -25,7 +25,8 @@ class OnlineWrenchFeatures:
     skill: anything with X_ST, features (ForceFeatures) and preprocessing (a SkillPreprocessing:
     cutoff_hz, order, force_scale, torque_scale); sample_rate_hz: the rate `filter_step` is
     called at; tare_tool_weight: remove the tool's weight (rig.TOOL_MASS at rig.p_SGcm_S) as in
-    preprocessing, with W's z up.
+    preprocessing, with W's z up, and its inertial load when the skill's wrench was free of it
+    (preprocessing.tool_inertia_compensated; `compensates_inertia`).
     """
 
     def __init__(self, skill, sample_rate_hz, tare_tool_weight=True, gravity=9.81):
@@ -44,6 +45,7 @@ class OnlineWrenchFeatures:
         self.scales = pre.wrench_scale_vector
         self.features = skill.features
         self.tare_tool_weight = tare_tool_weight
+        self.compensates_inertia = bool(tare_tool_weight and pre.tool_inertia_compensated)
         self.gravity = gravity
 
     @property
@@ -53,14 +55,25 @@ class OnlineWrenchFeatures:
     def initial_filter_state(self):
         return np.zeros(self.filter_state_size)
 
-    def tool_wrench(self, F_S_S, R_WS):
-        """Tared wrench about T's origin in T (6,), N and N*m; R_WS a 3x3 matrix."""
+    def tool_wrench(self, F_S_S, R_WS, A_WGcm_W=None):
+        """Tared wrench about T's origin in T (6,), N and N*m; R_WS a 3x3 matrix; A_WGcm_W (6,)
+        the tool's spatial acceleration at its centre of mass in W [alpha rad/s^2, a m/s^2]
+        (read when `compensates_inertia`)."""
         F_S_S = np.asarray(F_S_S, dtype=float)
         if self.tare_tool_weight:
-            # tool_weight_wrench_S for one sample: f_S = R_SW m g_W, g_W = -gravity z_W.
-            fx, fy, fz = -rig.TOOL_MASS * self.gravity * np.asarray(R_WS, dtype=float)[2]
+            # tool_load_wrench_S for one sample: f_S = R_SW m (g_W - a_W), g_W = -gravity z_W,
+            # tau_S = p_SGcm_S x f_S - I_SGcm_S R_SW alpha_W.
+            R_WS = np.asarray(R_WS, dtype=float)
+            if self.compensates_inertia:
+                A = np.asarray(A_WGcm_W, dtype=float)
+                fx, fy, fz = R_WS.T @ (-rig.TOOL_MASS * (np.array([0.0, 0.0, self.gravity]) + A[3:]))
+                spin = rig.I_SGcm_S @ (R_WS.T @ A[:3])
+            else:
+                fx, fy, fz = -rig.TOOL_MASS * self.gravity * R_WS[2]
+                spin = 0.0
             px, py, pz = self._p_SGcm_S
             F_S_S = F_S_S - np.array([fx, fy, fz, py * fz - pz * fy, pz * fx - px * fz, px * fy - py * fx])
+            F_S_S[3:] += spin
         return self._shift @ F_S_S
 
     def filter_step(self, wrench_T, state):

@@ -44,7 +44,7 @@ def _shape_checks(a, N, S):
             "segment_durations": ((N, 3), "f"), "true_labels": ((N, S), "iu"),
             "X_FT": ((4, 4), "f"), "X_ST": ((4, 4), "f"),
             **{k: ((), "f") for k in _FLOATS}, **{k: ((), "iu") for k in _INTS},
-            **{k: ((), "U") for k in _STRINGS}}
+            **{k: ((), "U") for k in _STRINGS}, "tool_inertia_compensated": ((), "b")}
 
 
 def load_dataset(path):

@@ -1,4 +1,4 @@
-"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 3).
+"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 4).
 
 A skill is data: the primitive switcher (an explicit-duration GmmHsmm, arrays "hsmm_*", or an
 ordinary GmmHmm, "hmm_transmat", over standardized force features) and its learned decision
@@ -12,7 +12,8 @@ learning/skill.py); `save_skill` runs the same checks before it writes. Any defe
 one SkillFileError naming the file and the field. No pickle; writes are atomic.
 
 Version 2 made the header typed (version 1 held free-form dicts); version 3 added the
-explicit-duration switcher and the decision thresholds. Older files are refused with a request
+explicit-duration switcher and the decision thresholds; version 4 whether the wrench is free of
+the tool's inertial load (`tool_inertia_compensated`). Older files are refused with a request
 to retrain.
 """
 
@@ -32,7 +33,7 @@ from drake_lfd.learning.hmm import GmmHmm
 from drake_lfd.learning.hsmm import GmmHsmm
 
 FORMAT = "drake-lfd-skill"
-FORMAT_VERSION = 3
+FORMAT_VERSION = 4
 _HEADER_FIELDS = ("format", "format_version", "feature_names", "preprocessing", "provenance")
 _PROBABILITY_TOLERANCE = 1e-9
 # Of X_FT's and X_ST's rotation: |R^T R - I| and |det R - 1| at most this.

@@ -215,7 +215,9 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
     whose time base the skill uses (into provenance.demo_names); contact_pose_B (7,):
     [p_BT (3) m, quat_BT (4) unit, wxyz] the demos' mean contact pose; demo_stack_pose (4,):
     [x, y, z (m), yaw (deg)] of the stack frame K in B while recording; normal_force_profile
-    (S,): the demonstrated normal force, N, on the skill's time axis.
+    (S,): the demonstrated normal force, N, on the skill's time axis; tool_inertia_compensated:
+    the tool's inertial load was removed from the wrench with its weight (the switcher then
+    removes it online too, from the measured arm's motion).
     """
 
     position_scale: float
@@ -232,6 +234,7 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
     contact_pose_B: np.ndarray
     demo_stack_pose: np.ndarray
     normal_force_profile: np.ndarray
+    tool_inertia_compensated: bool
 
     @classmethod
     def from_header(cls, values):
@@ -259,6 +262,7 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
                                                      f"got norm {norm:.9g}")
         v["demo_stack_pose"] = _vector("demo_stack_pose", self.demo_stack_pose, length=4)
         v["normal_force_profile"] = _vector("normal_force_profile", self.normal_force_profile)
+        v["tool_inertia_compensated"] = _boolean("tool_inertia_compensated", self.tool_inertia_compensated)
         return v
 
 
@@ -466,7 +470,8 @@ def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
         contact_pose_B=mean_contact_pose(dataset.contact_pose[mask]),
         demo_stack_pose=np.asarray(demo_stack, dtype=float),
         normal_force_profile=normal_force_profile(dataset.wrench[mask], float(dataset.force_scale),
-                                                  int(dataset.normal_force_index)))
+                                                  int(dataset.normal_force_index)),
+        tool_inertia_compensated=bool(dataset.tool_inertia_compensated))
     names = [str(n) for n in np.asarray(dataset.demo_names)]
     provenance = SkillProvenance.of_training(
         train_demos=[n for n, used in zip(names, mask) if used], demo_names=names, config=config,

@@ -10,7 +10,7 @@ import numpy as np
 
 from drake_lfd.preprocess.normalize import ScaleVectors
 
-FORMAT_VERSION = 3
+FORMAT_VERSION = 4
 
 
 @dataclass
@@ -26,7 +26,8 @@ class AlignedDataset(ScaleVectors):
     approach, slide and lift in its own clock, before alignment (alignment gives every demo the
     reference's lengths; the duration models learn from these); true_labels (N, S) the
     sidecar's phases on the aligned time base, warped like the labels (0 where a demo has no
-    sidecar phases); filter settings; rig transforms; header:
+    sidecar phases); filter settings; tool_inertia_compensated: the wrench is also free of the
+tool's inertial load (PreprocessConfig.compensate_tool_inertia); rig transforms; header:
     JSON-able provenance (config, sources, dropped demos)."""
 
     time: np.ndarray
@@ -55,6 +56,7 @@ class AlignedDataset(ScaleVectors):
     sample_rate_hz: float
     normal_force_index: int
     pitch_torque_index: int
+    tool_inertia_compensated: bool
     X_FT: np.ndarray
     X_ST: np.ndarray
     header: dict = field(default_factory=dict)

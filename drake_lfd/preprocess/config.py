@@ -23,6 +23,12 @@ class PreprocessConfig:
     # 2. Frames and tare.
     tare_tool_weight: bool = True
     gravity: float = 9.81
+    # Also remove the tool's inertial load, m a_Gcm (its centre of mass's acceleration from the
+    # recorded poses, low-passed at tool_acceleration_cutoff_hz, Hz): the approach's
+    # accelerations then no longer put a pitch torque on the sensor that looks like contact.
+    # The skill records it; the switcher then compensates the same way from the measured arm.
+    compensate_tool_inertia: bool = False
+    tool_acceleration_cutoff_hz: float = 10.0
     # 3. Low-pass (applied at the wrench's own rate, before resampling).
     filter_cutoff_hz: float = 50.0
     filter_order: int = 4

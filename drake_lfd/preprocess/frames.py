@@ -63,15 +63,24 @@ def inverse_transform(X_AB):
     return X_BA
 
 
-def tool_weight_wrench_S(R_BS, tool_mass, p_SGcm_S, gravity=9.81):
-    """What the sensor reads from the tool's own weight at orientations R_BS (Rotation, T).
+def tool_load_wrench_S(R_BS, tool_mass, p_SGcm_S, gravity=9.81, a_BGcm_B=None, alpha_BS_B=None, I_SGcm_S=None):
+    """What the sensor reads from the tool's own weight and inertia at orientations R_BS
+    (Rotation, T), with the tool's centre of mass Gcm accelerating at a_BGcm_B (T, 3) m/s^2 and
+    the tool turning with angular acceleration alpha_BS_B (T, 3) rad/s^2, both in B (None: at
+    rest); I_SGcm_S (3, 3) the tool's rotational inertia about Gcm in S, kg m^2.
 
-    The sensor reports the load applied to its tool side; at rest with no contact that is
-    the tool's weight m g (g = -gravity z_B) acting at its centre of mass Gcm:
-    f_S = R_SB m g_B, tau_S = p_SGcm_S x f_S.
+    The sensor reports the load applied to its tool side. The tool (mass m) obeys
+    m a = F_sensor_on_tool + m g + F_contact and, about Gcm, I alpha (+ w x I w) = the moments,
+    so the load is f_S = R_SB m (g_B - a_B), g = -gravity z_B, and
+    tau_S = p_SGcm_S x f_S - I_SGcm_S R_SB alpha_B. The gyroscopic w x I w is left out: the
+    scoop's principal moments differ by 5e-4 kg m^2, under 5e-4 N*m at 1 rad/s.
     """
-    g_B = np.array([0.0, 0.0, -gravity])
-    f_S = R_BS.inv().apply(tool_mass * g_B)
-    f_S = np.atleast_2d(f_S)
+    load_B = tool_mass * np.array([0.0, 0.0, -gravity])
+    if a_BGcm_B is not None:
+        load_B = load_B - tool_mass * np.asarray(a_BGcm_B, dtype=float)
+    R_SB = R_BS.inv()
+    f_S = np.atleast_2d(R_SB.apply(load_B))
     tau_S = np.cross(np.asarray(p_SGcm_S, dtype=float), f_S)
+    if alpha_BS_B is not None:
+        tau_S = tau_S - np.atleast_2d(R_SB.apply(np.asarray(alpha_BS_B, dtype=float))) @ np.asarray(I_SGcm_S).T
     return np.concatenate([f_S, tau_S], axis=-1)

@@ -21,7 +21,7 @@ from drake_lfd.preprocess.config import PreprocessConfig
 from drake_lfd.preprocess.dtw import choose_reference, dtw_path, warp, warping_function
 from drake_lfd.preprocess.filtering import butter_lowpass, sample_rate_hz
 from drake_lfd.preprocess.frames import rotation_from_wxyz, shift_wrench, tool_pose_from_flange, \
-    tool_weight_wrench_S
+    tool_load_wrench_S
 from drake_lfd.preprocess.normalize import fit_scales, normalize
 from drake_lfd.preprocess.outliers import composite_scores, five_number_summary, flag_outliers
 from drake_lfd.preprocess.relativize import relativize_pose
@@ -29,6 +29,7 @@ from drake_lfd.preprocess.segmentation import Events, component, detect_events, 
     primitive_lengths
 from drake_lfd.preprocess.split import split_demos
 from drake_lfd.preprocess.sync import check_stamps, interpolate_pose, resample_wrench, time_base
+from drake_lfd.preprocess.tool_acceleration import tool_accelerations
 
 OUTLIER_FEATURES = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz", "x", "y", "z", "noise")
 
@@ -90,7 +91,13 @@ def condition(demo, config):
     if config.tare_tool_weight:
         _, quat_BF_w = interpolate_pose(pose_t, p_BF, quat_BF, np.clip(wrench_t, pose_t[0], pose_t[-1]))
         R_BS = rotation_from_wxyz(quat_BF_w) * Rotation.from_matrix(rig.X_FS[:3, :3])
-        W_S = W_S - tool_weight_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S, config.gravity)
+        a_BGcm = alpha_BS = None
+        if config.compensate_tool_inertia:
+            p_FGcm_F = rig.X_FS[:3, :3] @ rig.p_SGcm_S + rig.X_FS[:3, 3]
+            a_BGcm, alpha_BS = tool_accelerations(pose_t, p_BF, quat_BF, p_FGcm_F, wrench_t,
+                                                  config.tool_acceleration_cutoff_hz)
+        W_S = W_S - tool_load_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S, config.gravity, a_BGcm, alpha_BS,
+                                       rig.I_SGcm_S)
     raw = shift_wrench(W_S, rig.X_ST)
     rate = sample_rate_hz(wrench_t)
     filtered = butter_lowpass(raw, rate, config.filter_cutoff_hz, config.filter_order)
@@ -212,6 +219,7 @@ def run_pipeline(demos, config=None, progress=False):
         cutoff_hz=config.filter_cutoff_hz, order=config.filter_order,
         sample_rate_hz=float(np.median([d.wrench_rate_hz for d in kept])),
         normal_force_index=config.normal_force_index, pitch_torque_index=config.pitch_torque_index,
+        tool_inertia_compensated=bool(config.tare_tool_weight and config.compensate_tool_inertia),
         X_FT=np.array(rig.X_FT), X_ST=np.array(rig.X_ST),
         header={"format_version": FORMAT_VERSION, "config": config.to_dict(), "demo_names": kept_names,
                 "dropped": [n for n in names if n in config.drop],

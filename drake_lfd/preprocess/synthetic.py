@@ -13,7 +13,7 @@ from scipy.spatial.transform import Rotation
 
 from drake_lfd.robot import rig
 from drake_lfd.preprocess.demonstration import Demonstration
-from drake_lfd.preprocess.frames import inverse_transform, shift_wrench, tool_weight_wrench_S, \
+from drake_lfd.preprocess.frames import inverse_transform, shift_wrench, tool_load_wrench_S, \
     wxyz_from_rotation
 
 
@@ -56,7 +56,7 @@ def synthetic_demonstration(name="synthetic", seed=0, durations=(1.8, 2.4, 1.8),
     _, R_BT_w = tool_pose(wrench_t)
     R_BS = R_BT_w * Rotation.from_matrix(rig.X_ST[:3, :3].T)
     F_S = (shift_wrench(contact_wrench_T(wrench_t), inverse_transform(rig.X_ST))
-           + tool_weight_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S)
+           + tool_load_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S)
            + rng.normal(0.0, noise_std, (len(wrench_t), 6)) * np.repeat([1.0, 0.02], 3))
     return Demonstration(pose_t=pose_t + start_time, p_BF=p_BF, quat_BF=wxyz_from_rotation(R_BF),
                          wrench_t=wrench_t + start_time, F_S=F_S, source={"name": name, "synthetic": True},

@@ -46,3 +46,8 @@ X_FT = X_FS @ X_ST
 # of mass in S, used to tare the tool's own weight as a function of orientation.
 TOOL_MASS = 0.50
 p_SGcm_S = np.array([-0.0120538, 0.0, 0.0493448])  # fingers open
+# ... and its rotational inertia about that centre, in S, kg m^2 (fingers open), for the tool's
+# inertial load when the arm accelerates it.
+I_SGcm_S = np.array([[2.108128e-03, 0.0, 2.442358e-04],
+                     [0.0, 2.218677e-03, 0.0],
+                     [2.442358e-04, 0.0, 1.739549e-03]])

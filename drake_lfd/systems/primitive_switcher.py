@@ -5,6 +5,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
+from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
 from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, filter_ticks, initial_state,
                                           switcher_model, switcher_outputs, switcher_step)
@@ -33,6 +34,8 @@ class PrimitiveSwitcher(LeafSystem):
       ft_sensor.wrench (6): F_S_S [Fx Fy Fz Tx Ty Tz] in S, N and N*m.
       X_WT_measured (abstract RigidTransform): the measured tool pose (for the tare).
       supervisor_mode (1, optional): SupervisorMode; unconnected = RUN.
+      A_WGcm_measured (6, required when the skill's wrench is free of the tool's inertial load):
+        the tool's spatial acceleration at its centre of mass in W, [alpha rad/s^2, a m/s^2].
     Output ports:
       primitive (1): the decided primitive 1, 2 or 3.
       belief (K): p(primitive | wrench so far).
@@ -64,6 +67,7 @@ class PrimitiveSwitcher(LeafSystem):
         self._wrench = self.DeclareVectorInputPort("ft_sensor.wrench", 6)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
+        self._A_WGcm = self.DeclareVectorInputPort("A_WGcm_measured", 6)
         self._groups = [self.DeclareDiscreteState(value) for value in initial_state(self.model).as_groups()]
         self.DeclarePeriodicDiscreteUpdateEvent(self.period if prefiltered else self.filter_period,
                                                 float(offset), self._update)
@@ -87,11 +91,20 @@ class PrimitiveSwitcher(LeafSystem):
     def _outputs(self, context):
         return switcher_outputs(self.model, self._read(context))
 
+    def _acceleration(self, context):
+        if not self.model.wrench.compensates_inertia:
+            return None
+        if not self._A_WGcm.HasValue(context):
+            raise ConfigError("PrimitiveSwitcher: the skill's wrench is free of the tool's inertial load; "
+                              "connect A_WGcm_measured (the tool's spatial acceleration)")
+        return self._A_WGcm.Eval(context)
+
     def _update(self, context, discrete_state):
         inputs = SwitcherInputs(
             time=context.get_time(), F_S_S=self._wrench.Eval(context),
             R_WT=self._X_WT.Eval(context).rotation().matrix(),
-            mode=int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN)
+            mode=int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN,
+            A_WGcm_W=self._acceleration(context))
         state, _ = switcher_step(self.rules, self.model, self._read(context), inputs)
         for group, value in zip(self._groups, state.as_groups()):
             discrete_state.set_value(group, value)

@@ -1,10 +1,13 @@
-"""The measured tool pose X_WT from the arm's joint positions, on the controller's own model."""
+"""The measured tool pose X_WT from the arm's joint positions, and the tool's spatial velocity
+at its centre of mass from its joint velocities, on the controller's own model."""
 
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
+from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from drake_lfd.robot.robot_model import TOOL_FRAME
+from drake_lfd.robot import rig
+from drake_lfd.robot.robot_model import SENSOR_FRAME, TOOL_FRAME
 
 
 class ToolPoseFromState(LeafSystem):
@@ -17,6 +20,8 @@ class ToolPoseFromState(LeafSystem):
       panda.state_estimated (14): [q, v] of the arm.
     Output ports:
       X_WT_measured (abstract RigidTransform): the tool pose in the world (= base) frame.
+      V_WGcm_measured (6): the tool's spatial velocity at its centre of mass Gcm (rig.p_SGcm_S,
+        fixed in the sensor frame S) in W, [w_WS rad/s, v_WGcm m/s]: J(q) v.
     """
 
     def __init__(self, robot_model):
@@ -32,9 +37,17 @@ class ToolPoseFromState(LeafSystem):
             prerequisites_of_calc={self._state.ticket()})
         self.DeclareAbstractOutputPort("X_WT_measured", lambda: AbstractValue.Make(RigidTransform()),
                                        self._calc)
+        self._S = robot_model.GetFrameByName(SENSOR_FRAME)
+        self.DeclareVectorOutputPort("V_WGcm_measured", 6, self._calc_com_velocity)
 
     def _calc_plant_context(self, context, value):
         self._plant.SetPositions(value.get_mutable_value(), self._state.Eval(context)[:7])
+
+    def _calc_com_velocity(self, context, output):
+        plant = self._plant
+        J = plant.CalcJacobianSpatialVelocity(self._plant_context.Eval(context), JacobianWrtVariable.kV,
+                                              self._S, rig.p_SGcm_S, plant.world_frame(), plant.world_frame())
+        output.SetFromVector(J @ self._state.Eval(context)[7:])
 
     def _calc(self, context, output):
         plant_context = self._plant_context.Eval(context)

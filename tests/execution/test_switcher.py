@@ -38,7 +38,8 @@ HMM = GmmHmm(startprob=[1.0, 0.0, 0.0],
 THRESHOLDS = np.array([0.5, 0.6])
 SKILL = SimpleNamespace(
     hmm=HMM, switch_thresholds=THRESHOLDS, X_ST=rig.X_ST, features=ForceFeatures(np.array([2, 4]), np.array([0.1, 0.0]), np.array([0.5, 0.1])),
-    preprocessing=SimpleNamespace(cutoff_hz=5.0, order=4, wrench_scale_vector=SCALES, normal_force_index=2))
+    preprocessing=SimpleNamespace(cutoff_hz=5.0, order=4, wrench_scale_vector=SCALES, normal_force_index=2,
+                                 tool_inertia_compensated=False))
 MODEL = switcher_model(SKILL, RATE)
 R_WT = Rotation.from_euler("xyz", [0.1, -0.3, 0.2]).as_matrix()
 SLIDE_T = np.array([0.5, 0.1, 12.0, 0.05, -0.9, 0.0])     # a contact wrench about T in T

@@ -31,6 +31,7 @@ class SyntheticDataset:
     sample_rate_hz: float
     normal_force_index: int
     pitch_torque_index: int
+    tool_inertia_compensated: bool
     X_FT: np.ndarray
     X_ST: np.ndarray
     segment_durations: np.ndarray
@@ -85,6 +86,7 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
         reference_index=0, primitive_lengths=np.array(lengths),
         orientation_representation="euler", demo_names=[f"synthetic_{n:02d}" for n in range(n_demos)],
         cutoff_hz=10.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
+        tool_inertia_compensated=False,
         X_FT=np.eye(4), X_ST=np.eye(4),
         segment_durations=np.array([[np.sum(l == k) / rate for k in (1, 2, 3)] for l in labels]),
         true_labels=labels.copy())

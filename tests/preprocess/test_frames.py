@@ -6,7 +6,7 @@ from scipy.spatial.transform import Rotation
 
 from drake_lfd.robot import rig
 from drake_lfd.preprocess.frames import inverse_transform, shift_wrench, tool_pose_from_flange, \
-    tool_weight_wrench_S, wxyz_from_rotation
+    tool_load_wrench_S, wxyz_from_rotation
 
 
 def test_force_at_known_point_gives_expected_torque_in_T():
@@ -56,7 +56,7 @@ def test_tool_pose_from_flange_composes_X_FT():
 @pytest.mark.parametrize("euler", [(0, 0, 0), (np.pi, 0, 0), (0.3, -1.1, 2.0), (0, np.pi / 2, 0)])
 def test_tare_removes_tool_weight_at_any_orientation(euler):
     R_BS = Rotation.from_euler("xyz", [euler])
-    reading = tool_weight_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S)
+    reading = tool_load_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S)
     # Closed form: weight in B at the COM, moved to S's origin and expressed in S.
     p_BGcm = R_BS.apply(rig.p_SGcm_S)[0]
     f_B = np.array([0, 0, -9.81 * rig.TOOL_MASS])

@@ -22,3 +22,6 @@ def test_rig_frames_and_tool_mass_match_the_models():
     p_WScm = plant.CalcCenterOfMassPositionInWorld(context, list(set(instances)))
     X_WS = plant.CalcRelativeTransform(context, plant.world_frame(), S)
     np.testing.assert_allclose(X_WS.inverse().multiply(p_WScm), rig.p_SGcm_S, atol=1e-6)
+    M_SSo_S = plant.CalcSpatialInertia(context, S, [b.index() for b in tool])
+    I_SGcm_S = M_SSo_S.Shift(M_SSo_S.get_com()).CalcRotationalInertia().CopyToFullMatrix3()
+    np.testing.assert_allclose(I_SGcm_S, rig.I_SGcm_S, atol=1e-9)

@@ -78,8 +78,11 @@ def test_pose_follows_gmr_and_reanchors_at_contact(skill, source, forced_step):
     # starts where the slide's phase is (its remaining time is the lift's lead).
     system.GetInputPort("X_WT_measured").FixValue(context, RigidTransform([9.0, 9.0, 9.0]))
     run(system, context, forced_step, 3, 1)
-    assert executed(system, context) == 3
+    assert executed(system, context) == 2      # the slide's remaining lead runs first
     assert_same_pose(desired(system, context), expected_pose(skill, t2 + dt, X_WTc_MEASURED))
+    remaining = int(np.ceil((skill.time[skill.primitive_lengths[:2].sum()] - (t2 + dt)) / dt)) + 1
+    run(system, context, forced_step, 3, remaining)
+    assert executed(system, context) == 3
 
 
 def test_the_slide_waits_for_the_decided_lift_and_the_lift_clamps(skill, source, forced_step):

@@ -10,7 +10,7 @@ from pydrake.systems.primitives import ConstantValueSource, ConstantVectorSource
 from scipy.spatial.transform import Rotation
 
 from drake_lfd.robot import rig
-from drake_lfd.preprocess.frames import tool_weight_wrench_S
+from drake_lfd.preprocess.frames import tool_load_wrench_S
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.sequencer import SupervisorMode
@@ -21,7 +21,7 @@ from drake_lfd.systems.supervisor import Supervisor
 def test_wired_systems_simulate_without_loops(skill):
     X_WT = RigidTransform(RollPitchYaw(0.0, 0.1, 0.0), [0.5, 0.0, 0.3])
     R_WS = X_WT.rotation().matrix() @ rig.X_ST[:3, :3].T
-    at_rest = tool_weight_wrench_S(Rotation.from_matrix(R_WS), rig.TOOL_MASS, rig.p_SGcm_S)[0]
+    at_rest = tool_load_wrench_S(Rotation.from_matrix(R_WS), rig.TOOL_MASS, rig.p_SGcm_S)[0]
     builder = DiagramBuilder()
     switcher = builder.AddSystem(PrimitiveSwitcher(skill))
     source = builder.AddSystem(GmrPoseSource(skill, X_WT))
