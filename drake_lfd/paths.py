@@ -13,3 +13,4 @@ from pathlib import Path
 DATA_DIR = Path(str(files("drake_lfd") / "_data"))
 MODELS_DIR = DATA_DIR / "models"
 DEMOS_DIR = DATA_DIR / "demos"  # the shipped demonstrations, also reachable as DATA_DIR / "demos"
+FAILED_ATTEMPTS_DIR = DATA_DIR / "failed_attempts"  # the shipped failed attempts (empty lifts)

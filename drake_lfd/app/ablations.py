@@ -25,6 +25,8 @@ ABLATIONS = {
     "no-press": ("- the press: the pose alone while sliding", dict(press_gain=0.0), {}),
     "no-retry-hop": ("- the retry's hop over the object", dict(retry_hop=0.0), {}),
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
+    "hand-lift-check": ("- the learned failure model of the lift: the hand threshold (0.3 N)", {},
+                        dict(learned_lift_check=False)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
 }

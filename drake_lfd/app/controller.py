@@ -87,6 +87,9 @@ class ControllerOptions:
     # station's true phase (input port truth.phase) instead of the switcher's decisions (which
     # still run and are logged as belief): the upper bound of any switcher. Sim only.
     oracle_switcher: bool = False
+    # The supervisor judges an empty lift with the skill's failure model when it has one
+    # (learned from recorded failed attempts); False: the hand threshold (an ablation).
+    learned_lift_check: bool = True
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -125,7 +128,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     pose_sample = builder.AddNamedSystem("pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["pose_sample"]))
     supervisor = builder.AddNamedSystem("supervisor", Supervisor(
-        options.supervisor, period=switcher.period, offset=UPDATE_OFFSETS["supervisor"]))
+        supervisor_rules(skill, options), period=switcher.period, offset=UPDATE_OFFSETS["supervisor"]))
     diff_ik, joint_command = add_joint_command(builder, robot_model, q_initial, options.ik_period,
                                                options.time_step)
 
@@ -172,6 +175,14 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     diagram = builder.Build()
     diagram.set_name("lfd_controller")
     return diagram
+
+
+def supervisor_rules(skill, options):
+    """The supervisor's rules: the options', with the skill's failure model of the lift when it
+    has one and the options want it."""
+    if skill.lift_load_model is None or not options.learned_lift_check:
+        return options.supervisor
+    return dc.replace(options.supervisor, lift_load_model=tuple(skill.lift_load_model))
 
 
 def _add_oracle(builder, period, options):

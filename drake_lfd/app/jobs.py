@@ -7,9 +7,10 @@ from pathlib import Path
 from drake_lfd.errors import DatasetFileError
 
 
-def preprocess_bags(bag_paths, config, output, progress=True):
-    """Reads the demonstration bags, runs the preprocessing pipeline under `config` and writes
-    the aligned dataset to `output` -> PipelineResult (its dataset, and what the figures need)."""
+def preprocess_bags(bag_paths, config, output, progress=True, failure_paths=()):
+    """Reads the demonstration bags (and the failed attempts' recordings, `failure_paths`), runs
+    the preprocessing pipeline under `config` and writes the aligned dataset to `output` ->
+    PipelineResult (its dataset, and what the figures need)."""
     from tqdm import tqdm
 
     from drake_lfd.io.dataset_file import save_dataset
@@ -17,7 +18,8 @@ def preprocess_bags(bag_paths, config, output, progress=True):
     from drake_lfd.preprocess.pipeline import run_pipeline
 
     demos = [load_demonstration(path) for path in tqdm(bag_paths, desc="reading bags", disable=not progress)]
-    result = run_pipeline(demos, config, progress=progress)
+    failures = [load_demonstration(path) for path in failure_paths]
+    result = run_pipeline(demos, config, progress=progress, failures=failures)
     save_dataset(result.dataset, output)
     return result
 

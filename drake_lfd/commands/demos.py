@@ -66,7 +66,7 @@ def format_record_table(rows):
 def run_record(args):
     from pathlib import Path
 
-    from drake_lfd.demos.recording import record_demos
+    from drake_lfd.demos.recording import record_demos, record_misses
     from drake_lfd.station.scenario import parse_objects
 
     if args.per_object < 1:
@@ -75,8 +75,16 @@ def run_record(args):
     if compression and args.storage != "ros1":
         raise ConfigError(f"--compression {compression}: only ros1 bags are chunk-compressed "
                           f"(--storage {args.storage} writes uncompressed ROS2 bags)")
-    rows = record_demos(Path(args.out), parse_objects(args.objects), args.per_object, args.seed,
-                        args.storage, compression)
+    if args.misses_per_object < 0:
+        raise ConfigError(f"--misses-per-object {args.misses_per_object}: expected 0 or more")
+    if args.misses_per_object and not args.failures_out:
+        raise ConfigError("--misses-per-object: give --failures-out DIR for them")
+    objects = parse_objects(args.objects)
+    failures = Path(args.failures_out) if args.failures_out else None
+    rows = record_demos(Path(args.out), objects, args.per_object, args.seed, args.storage, compression,
+                        failures_dir=failures)
+    if args.misses_per_object:
+        rows += record_misses(failures, objects, args.misses_per_object, args.seed, args.storage, compression)
     print(format_record_table(rows))
     return 0
 
@@ -97,6 +105,10 @@ def register_record(commands):
                         help="bag format (default: ros1 .bag files)")
     parser.add_argument("--compression", choices=("none", "lz4", "bz2"), default="none",
                         help="chunk compression of ros1 bags (default: none)")
+    parser.add_argument("--failures-out", metavar="DIR",
+                        help="also write each demo's failed attempts here, one bag each (success false)")
+    parser.add_argument("--misses-per-object", type=int, default=0,
+                        help="and this many deliberately missed slides per object (default: 0)")
     parser.set_defaults(func=run_record)
 
 

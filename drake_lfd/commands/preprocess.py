@@ -1,5 +1,5 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]
-[--compensate-tool-inertia]`."""
+[--compensate-tool-inertia] [--failed-attempts DIR]`."""
 
 
 def run(args):
@@ -11,13 +11,30 @@ def run(args):
     config = load_preprocess_config(args.config)
     if args.compensate_tool_inertia:
         config = dataclasses.replace(config, compensate_tool_inertia=True)
-    result = preprocess_bags(args.demos, config, args.output)
+    result = preprocess_bags(args.demos, config, args.output, failure_paths=failed_attempt_paths(args.failed_attempts))
     print(f"wrote {args.output}: {result.dataset.summary()}")
     if args.plots:
         from drake_lfd.analysis.preprocess_plots import save_figures
         for path in save_figures(result, args.plots):
             print(f"wrote {path}")
     return 0
+
+
+def failed_attempt_paths(folder):
+    """The recordings in a folder of failed attempts (bag files and ROS2 bag folders), sorted."""
+    from pathlib import Path
+
+    from drake_lfd.errors import ConfigError
+
+    if folder is None:
+        return []
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise ConfigError(f"--failed-attempts {folder}: expected a folder of failed attempts' recordings")
+    paths = sorted(p for p in folder.iterdir() if p.suffix == ".bag" or (p.is_dir() and (p / "metadata.yaml").exists()))
+    if not paths:
+        raise ConfigError(f"--failed-attempts {folder}: no recordings (.bag files or ROS2 bag folders) in it")
+    return paths
 
 
 def register(subparsers):
@@ -32,4 +49,7 @@ def register(subparsers):
     parser.add_argument("--compensate-tool-inertia", action="store_true",
                         help="also remove the tool's inertial load from the wrench (the config's "
                              "compensate_tool_inertia); the skill's switcher then does so online")
+    parser.add_argument("--failed-attempts", metavar="DIR",
+                        help="recordings of failed attempts (empty lifts; sidecar success false): the "
+                             "retry's failure model learns from them (`demos record --failures-out`)")
     parser.set_defaults(func=run)

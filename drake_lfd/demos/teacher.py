@@ -70,10 +70,18 @@ class Attempt:
 
 
 @dc.dataclass
+class FailedAttempt:
+    scenario: object          # the attempt's scenario (its sensor seed)
+    run: object               # its scripted.ScoopRun (the lift was empty or dropped the object)
+    attempt: Attempt
+
+
+@dc.dataclass
 class TaughtDemo:
     scenario: object          # the scenario of the successful attempt (its sensor seed)
     run: object               # scripted.ScoopRun of the successful attempt
     attempts: list            # [Attempt], the successful one last
+    failures: list = dc.field(default_factory=list)   # [FailedAttempt], in order
 
     @property
     def motion(self):
@@ -103,6 +111,13 @@ def miss_motion(motion, object_name, rng):
     return dc.replace(motion, lateral_offset=float(rng.choice([-1.0, 1.0]) * offset))
 
 
+def teach_miss(scenario, rng, variation=STEADY):
+    """One deliberately missed slide of scenario.object (the teacher's miss, on its own) ->
+    FailedAttempt (or its run lifted the object after all: success True)."""
+    motion = miss_motion(draw_motion(rng, variation), scenario.object, rng)
+    return FailedAttempt(*_attempt(scenario, motion, "miss", rng))
+
+
 def _attempt(scenario, motion, kind, rng):
     seed = int(rng.integers(2**31))
     scenario = dc.replace(scenario, sensor=dc.replace(scenario.sensor, seed=seed))
@@ -114,17 +129,20 @@ def _attempt(scenario, motion, kind, rng):
 
 def teach_demo(scenario, rng, clumsy=False, max_attempts=MAX_ATTEMPTS):
     """Demonstrates one scoop of scenario.object; returns the TaughtDemo of the first
-    successful attempt. Raises ScenarioError when max_attempts draws all fail."""
+    successful attempt (with the failed ones before it). Raises ScenarioError when
+    max_attempts draws all fail."""
     variation = CLUMSY if clumsy else STEADY
-    attempts = []
+    attempts, failures = [], []
     if rng.random() < MISS_PROBABILITY:
         missed = miss_motion(draw_motion(rng, variation), scenario.object, rng)
-        attempts.append(_attempt(scenario, missed, "miss", rng)[2])
+        failures.append(FailedAttempt(*_attempt(scenario, missed, "miss", rng)))
+        attempts.append(failures[-1].attempt)
     for _ in range(max_attempts):
         attempt_scenario, run, attempt = _attempt(scenario, draw_motion(rng, variation), "draw", rng)
         attempts.append(attempt)
         if attempt.success:
-            return TaughtDemo(attempt_scenario, run, attempts)
+            return TaughtDemo(attempt_scenario, run, attempts, failures)
+        failures.append(FailedAttempt(attempt_scenario, run, attempt))
     reasons = "; ".join(a.reason for a in attempts)
     raise ScenarioError(f"object {scenario.object}: no successful scoop in {len(attempts)} "
                         f"attempt(s) ({reasons})")

@@ -10,9 +10,12 @@ Rules, in priority order, at every step of `period` seconds:
    simulation at rest can be, so pass None there to disable.)
 4. RETRY ends when the switcher reports primitive 2 again -> RUN.
 5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
-   wrench, load_sign * F_T[normal_force_index], must carry at least `min_load_N` (an
-   object's weight on the blade, pressing along -z_T; without an object the tare leaves ~0). Less -> RETRY (retries + 1), or
-   STOP after `max_retries` retries. Judged once per entry into primitive 3.
+   wrench, load_sign * F_T[normal_force_index], is the lift's load (an object's weight on the
+   blade, pressing along -z_T; without an object the tare leaves ~0). With the skill's failure
+   model (`lift_load_model`, learned from recorded failed attempts: learning/lift_check.py) the
+   lift is empty when that is the more likely class (posterior >= 1/2); without one, when the
+   load is under the hand threshold `min_load_N`. Empty -> RETRY (retries + 1), or STOP after
+   `max_retries` retries. Judged once per entry into primitive 3.
 """
 
 from dataclasses import dataclass
@@ -21,6 +24,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from drake_lfd.execution.sequencer import SupervisorMode
+from drake_lfd.learning.lift_check import LiftLoadModel, empty_posterior
 
 
 @dataclass(frozen=True)
@@ -35,6 +39,8 @@ class SupervisorRules:
     # load is load_sign * F_T[normal]; pushing into the stack (the slide failed and the
     # blade is still under the object's edge or on the stack) reads the other sign.
     load_sign: float = -1.0
+    # The skill's failure model (a LiftLoadModel), replacing min_load_N; None: the hand threshold.
+    lift_load_model: Optional[tuple] = None
 
 
 class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
@@ -81,13 +87,20 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
         return state, decisions
     state = state._replace(judged=True)
     load = rules.load_sign * float(wrench_T[rules.normal_force_index])
-    if load >= rules.min_load_N:
-        return state, decisions + [("RUN", f"lift carries a load: {load:.2f} N >= "
-                                           f"{rules.min_load_N} N")]
+    empty, judgement = _lift_judgement(rules, load)
+    if not empty:
+        return state, decisions + [("RUN", f"lift carries a load: {judgement}")]
     if state.retries < rules.max_retries:
         return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
-            ("RETRY", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift, "
-                      f"retry {state.retries + 1} of {rules.max_retries}")]
+            ("RETRY", f"slide failed: {judgement} at lift, retry {state.retries + 1} of {rules.max_retries}")]
     return state._replace(mode=SupervisorMode.STOP), decisions + [
-        ("STOP", f"slide failed: load {load:.2f} N < {rules.min_load_N} N at lift after "
-                 f"{state.retries} retries")]
+        ("STOP", f"slide failed: {judgement} at lift after {state.retries} retries")]
+
+
+def _lift_judgement(rules, load):
+    """(the lift is empty, the reason's words) for a lift's load, N."""
+    if rules.lift_load_model is None:
+        empty = load < rules.min_load_N
+        return empty, f"load {load:.2f} N {'<' if empty else '>='} {rules.min_load_N} N"
+    p_empty = empty_posterior(LiftLoadModel(*rules.lift_load_model), load)
+    return p_empty >= 0.5, f"load {load:.2f} N, P(empty lift) = {p_empty:.3f}"

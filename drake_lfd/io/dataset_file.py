@@ -41,7 +41,8 @@ def _shape_checks(a, N, S):
             "labels": ((N, S), "iu"), "split": ((N,), "U"), "outlier_score": ((N,), "f"),
             "outlier": ((N,), "b"), "contact_pose": ((N, 7), "f"), "primitive_lengths": ((3,), "iu"),
             "demo_names": ((N,), "U"), "event_times": ((N, 2), "f"), "true_event_times": ((N, 2), "f"),
-            "segment_durations": ((N, 3), "f"), "true_labels": ((N, S), "iu"),
+            "segment_durations": ((N, 3), "f"), "true_labels": ((N, S), "iu"), "lift_loads": ((N,), "f"),
+            "empty_lift_loads": ((a["empty_lift_loads"].size,), "f"),
             "X_FT": ((4, 4), "f"), "X_ST": ((4, 4), "f"),
             **{k: ((), "f") for k in _FLOATS}, **{k: ((), "iu") for k in _INTS},
             **{k: ((), "U") for k in _STRINGS}, "tool_inertia_compensated": ((), "b")}

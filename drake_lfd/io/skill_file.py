@@ -13,7 +13,8 @@ one SkillFileError naming the file and the field. No pickle; writes are atomic.
 
 Version 2 made the header typed (version 1 held free-form dicts); version 3 added the
 explicit-duration switcher and the decision thresholds; version 4 whether the wrench is free of
-the tool's inertial load (`tool_inertia_compensated`). Older files are refused with a request
+the tool's inertial load (`tool_inertia_compensated`) and, optional, the retry's failure model
+("lift_load_model": learning/lift_check.py). Older files are refused with a request
 to retrain.
 """
 
@@ -31,6 +32,7 @@ from drake_lfd.learning.skill import (Skill, SkillHeaderError, SkillPreprocessin
                                       read_header_fields)
 from drake_lfd.learning.hmm import GmmHmm
 from drake_lfd.learning.hsmm import GmmHsmm
+from drake_lfd.learning.lift_check import LiftLoadModel
 
 FORMAT = "drake-lfd-skill"
 FORMAT_VERSION = 4
@@ -59,6 +61,8 @@ def _arrays_of(skill):
     if skill.bic_values is not None:
         arrays["bic_n_components"] = skill.bic_n_components
         arrays["bic_values"] = skill.bic_values
+    if skill.lift_load_model is not None:
+        arrays["lift_load_model"] = skill.lift_load_model.as_array()
     return {name: np.asarray(value) for name, value in arrays.items()}
 
 
@@ -108,7 +112,9 @@ def load_skill(path):
             time=arrays["time"], primitive_lengths=arrays["primitive_lengths"],
             primitive_components=arrays["primitive_components"],
             preprocessing=preprocessing, X_FT=arrays["X_FT"], X_ST=arrays["X_ST"], provenance=provenance,
-            bic_n_components=arrays.get("bic_n_components"), bic_values=arrays.get("bic_values"))
+            bic_n_components=arrays.get("bic_n_components"), bic_values=arrays.get("bic_values"),
+            lift_load_model=(LiftLoadModel.from_array(arrays["lift_load_model"])
+                             if "lift_load_model" in arrays else None))
         skill.check_header()
     except SkillHeaderError as error:
         raise SkillFileError(f"{path}: {error}") from None
@@ -180,6 +186,12 @@ def _validate(where, arrays):
         transmat = get("hmm_transmat", 2)
         shape("hmm_transmat", transmat, (n_states, n_states))
         transition_name = "hmm_transmat"
+    if "lift_load_model" in arrays:
+        model = get("lift_load_model", 1)
+        shape("lift_load_model", model, (5,))
+        if not (model[1] > 0 and model[3] > 0 and 0 < model[4] < 1 and model[2] < model[0]):
+            fail("lift_load_model", "[loaded mean, loaded std > 0, empty mean below the loaded, empty std > 0, "
+                                    "empty prior in (0, 1)]")
     thresholds = get("switch_thresholds", 1)
     shape("switch_thresholds", thresholds, (n_states - 1,))
     if np.any((thresholds <= 0) | (thresholds >= 1)):

@@ -29,6 +29,7 @@ from drake_lfd.learning.contact_profile import mean_contact_pose, normal_force_p
 from drake_lfd.learning.features import WRENCH_POINTS, ForceFeatures
 from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
+from drake_lfd.learning.lift_check import LiftLoadModel, fit_lift_load_model
 from drake_lfd.learning.switch_thresholds import learn_thresholds
 from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, train_pose, train_switcher, training_mask
 from drake_lfd.preprocess.normalize import ScaleVectors
@@ -379,7 +380,8 @@ class Skill:
     preprocessing: scales, orientation representation, filter settings, component indices,
     contact pose and force profile; X_FT, X_ST (4, 4): scoop tool frame in flange and sensor
     frames; provenance: demos, config, versions, date; bic_n_components (n,) and bic_values
-    (K, n) when K was chosen by BIC."""
+    (K, n) when K was chosen by BIC; lift_load_model: the retry's failure model
+    (learning/lift_check.py) when the dataset held recorded failed attempts, else None."""
 
     hmm: object
     switch_thresholds: np.ndarray
@@ -394,6 +396,7 @@ class Skill:
     provenance: SkillProvenance
     bic_n_components: Optional[np.ndarray] = None
     bic_values: Optional[np.ndarray] = None
+    lift_load_model: Optional[LiftLoadModel] = None
 
     @property
     def sample_period(self) -> float:
@@ -486,9 +489,20 @@ def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
         preprocessing=preprocessing, X_FT=np.asarray(dataset.X_FT, dtype=float),
         X_ST=np.asarray(dataset.X_ST, dtype=float), provenance=provenance,
         bic_n_components=None if curves[0] is None else curves[0].n_components,
-        bic_values=None if curves[0] is None else np.stack([c.bic for c in curves]))
+        bic_values=None if curves[0] is None else np.stack([c.bic for c in curves]),
+        lift_load_model=_lift_load_model(dataset, mask))
     skill.check_header()
     return skill
+
+
+def _lift_load_model(dataset, mask):
+    """The retry's failure model from the training demos' lift loads and every recorded failed
+    attempt's (None without any: the supervisor keeps its hand threshold). ValueError when it
+    cannot be fit."""
+    empty = np.asarray(getattr(dataset, "empty_lift_loads", np.zeros(0)), dtype=float)
+    if not len(empty):
+        return None
+    return fit_lift_load_model(np.asarray(dataset.lift_loads, dtype=float)[mask], empty)
 
 
 def _scalar(value):

@@ -26,7 +26,9 @@ class AlignedDataset(ScaleVectors):
     approach, slide and lift in its own clock, before alignment (alignment gives every demo the
     reference's lengths; the duration models learn from these); true_labels (N, S) the
     sidecar's phases on the aligned time base, warped like the labels (0 where a demo has no
-    sidecar phases); filter settings; tool_inertia_compensated: the wrench is also free of the
+    sidecar phases); lift_loads (N,) N: each demo's load early in its lift, empty_lift_loads (M,):
+the same of the recorded failed attempts (preprocess/lift_loads.py; M may be 0); filter
+settings; tool_inertia_compensated: the wrench is also free of the
 tool's inertial load (PreprocessConfig.compensate_tool_inertia); rig transforms; header:
     JSON-able provenance (config, sources, dropped demos)."""
 
@@ -51,6 +53,8 @@ tool's inertial load (PreprocessConfig.compensate_tool_inertia); rig transforms;
     true_event_times: np.ndarray
     segment_durations: np.ndarray
     true_labels: np.ndarray
+    lift_loads: np.ndarray
+    empty_lift_loads: np.ndarray
     cutoff_hz: float
     order: int
     sample_rate_hz: float

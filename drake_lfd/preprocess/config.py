@@ -29,6 +29,9 @@ class PreprocessConfig:
     # The skill records it; the switcher then compensates the same way from the measured arm.
     compensate_tool_inertia: bool = False
     tool_acceleration_cutoff_hz: float = 10.0
+    # The lift's load (what the retry's failure model learns from) is read this long into each
+    # recording's lift, s: the supervisor's judge_delay_s.
+    lift_judge_delay_s: float = 0.5
     # 3. Low-pass (applied at the wrench's own rate, before resampling).
     filter_cutoff_hz: float = 50.0
     filter_order: int = 4

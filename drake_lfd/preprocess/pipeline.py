@@ -22,6 +22,7 @@ from drake_lfd.preprocess.dtw import choose_reference, dtw_path, warp, warping_f
 from drake_lfd.preprocess.filtering import butter_lowpass, sample_rate_hz
 from drake_lfd.preprocess.frames import rotation_from_wxyz, shift_wrench, tool_pose_from_flange, \
     tool_load_wrench_S
+from drake_lfd.preprocess.lift_loads import empty_lift_loads, lift_load, lift_start
 from drake_lfd.preprocess.normalize import fit_scales, normalize
 from drake_lfd.preprocess.outliers import composite_scores, five_number_summary, flag_outliers
 from drake_lfd.preprocess.relativize import relativize_pose
@@ -156,8 +157,10 @@ def _reference_index(names, split, features, config):
     return int(candidates[index])
 
 
-def run_pipeline(demos, config=None, progress=False):
-    """All steps; returns a PipelineResult (the dataset plus intermediates for plots)."""
+def run_pipeline(demos, config=None, progress=False, failures=()):
+    """All steps; returns a PipelineResult (the dataset plus intermediates for plots).
+    failures: Demonstrations of failed attempts (empty lifts), conditioned the same way for the
+    lift loads of the retry's failure model (preprocess/lift_loads.py)."""
     config = (config or PreprocessConfig()).validate()
     if len(demos) < 2:
         raise ConfigError(f"preprocess: expected at least 2 demonstrations, got {len(demos)}")
@@ -168,6 +171,7 @@ def run_pipeline(demos, config=None, progress=False):
     if unknown:
         raise ConfigError(f"preprocess config: field 'drop': unknown demo names {unknown}")
     conditioned = [condition(d, config) for d in tqdm(demos, desc="conditioning", disable=not progress)]
+    empty_loads = empty_lift_loads([condition(d, config) for d in failures], config)
     summaries = outlier_summaries(conditioned)
     scores = composite_scores(summaries)
     flagged = flag_outliers(scores, config.outlier_fence)
@@ -216,6 +220,8 @@ def run_pipeline(demos, config=None, progress=False):
         true_event_times=np.array([_true_event_times(d.sidecar) for d in kept]),
         segment_durations=np.array([segment_durations(d.t, e) for d, e in zip(kept, events)]),
         true_labels=np.stack(aligned_truth),
+        lift_loads=np.array([lift_load(d, lift_start(d, d.t[e.lift]), config) for d, e in zip(kept, events)]),
+        empty_lift_loads=empty_loads,
         cutoff_hz=config.filter_cutoff_hz, order=config.filter_order,
         sample_rate_hz=float(np.median([d.wrench_rate_hz for d in kept])),
         normal_force_index=config.normal_force_index, pitch_torque_index=config.pitch_torque_index,
@@ -228,6 +234,7 @@ def run_pipeline(demos, config=None, progress=False):
     return PipelineResult(dataset, kept, events, features, summaries, names, config)
 
 
-def preprocess_demonstrations(demos, config=None, progress=False):
-    """Demonstrations -> AlignedDataset with the given (or default) PreprocessConfig."""
-    return run_pipeline(demos, config, progress).dataset
+def preprocess_demonstrations(demos, config=None, progress=False, failures=()):
+    """Demonstrations (and failed attempts' recordings) -> AlignedDataset with the given (or
+    default) PreprocessConfig."""
+    return run_pipeline(demos, config, progress, failures).dataset

@@ -114,6 +114,22 @@ def test_record_command_writes_one_bag_per_demo_and_a_table(fake_teacher, tmp_pa
     assert fake_teacher[0] == draws[2]
 
 
+def test_a_deliberate_miss_is_recorded_as_an_empty_lift(tmp_path):
+    from drake_lfd.preprocess.config import PreprocessConfig
+    from drake_lfd.preprocess.lift_loads import lift_load, lift_start
+    from drake_lfd.preprocess.pipeline import condition
+
+    rows = recording.record_misses(tmp_path, ["book"], per_object=1, seed=0, progress=False)
+    assert [row["path"].name for row in rows] == ["miss_01_book.bag"] and not rows[0]["success"]
+    miss = load_demonstration(rows[0]["path"])
+    assert miss.sidecar["success"] is False and miss.sidecar["kind"] == "miss"
+    assert miss.sidecar["reason"] == "object not on the scoop"
+    assert miss.pose_t[0] == pytest.approx(recording.MISS_EPOCH + 100.0, abs=1e-6)
+    # The slide beside the book lifts nothing: the tared load is the scoop's inertia alone.
+    c = condition(miss, PreprocessConfig())
+    assert abs(lift_load(c, lift_start(c), PreprocessConfig())) < 0.5
+
+
 def test_record_command_writes_ros2_folders(fake_teacher, tmp_path):
     assert main(["demos", "record", "--objects", "clamp", "--per-object", "1", "--storage", "mcap",
                  "--out", str(tmp_path)]) == 0
@@ -124,6 +140,8 @@ def test_record_command_writes_ros2_folders(fake_teacher, tmp_path):
     (["--objects", "book,spoon"], "--objects 'book,spoon': expected 'all' or"),
     (["--per-object", "0"], "--per-object 0: expected 1 or more"),
     (["--storage", "sqlite3", "--compression", "lz4"], "--compression lz4: only ros1 bags are chunk-compressed"),
+    (["--misses-per-object", "2"], "--misses-per-object: give --failures-out DIR for them"),
+    (["--misses-per-object", "-1", "--failures-out", "x"], "--misses-per-object -1: expected 0 or more"),
 ])
 def test_record_command_rejects_bad_options_in_one_line(fake_teacher, tmp_path, capsys, argv, message):
     assert main(["demos", "record", "--out", str(tmp_path)] + argv) == 2

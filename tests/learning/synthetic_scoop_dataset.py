@@ -32,6 +32,8 @@ class SyntheticDataset:
     normal_force_index: int
     pitch_torque_index: int
     tool_inertia_compensated: bool
+    lift_loads: np.ndarray
+    empty_lift_loads: np.ndarray
     X_FT: np.ndarray
     X_ST: np.ndarray
     segment_durations: np.ndarray
@@ -86,7 +88,7 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
         reference_index=0, primitive_lengths=np.array(lengths),
         orientation_representation="euler", demo_names=[f"synthetic_{n:02d}" for n in range(n_demos)],
         cutoff_hz=10.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
-        tool_inertia_compensated=False,
+        tool_inertia_compensated=False, lift_loads=np.full(n_demos, 3.0), empty_lift_loads=np.zeros(0),
         X_FT=np.eye(4), X_ST=np.eye(4),
         segment_durations=np.array([[np.sum(l == k) / rate for k in (1, 2, 3)] for l in labels]),
         true_labels=labels.copy())

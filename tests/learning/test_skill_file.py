@@ -11,6 +11,7 @@ import pytest
 from drake_lfd.errors import SkillFileError
 from drake_lfd.io.skill_file import FORMAT_VERSION, load_skill, save_skill
 from drake_lfd.learning import skill as skill_module
+from drake_lfd.learning.lift_check import LiftLoadModel
 from drake_lfd.learning.skill import SkillHeaderError, SkillPreprocessing, SkillProvenance, build_skill
 from drake_lfd.learning.training import TrainingConfig
 from drake_lfd.preprocess.config import ORIENTATION_REPRESENTATIONS
@@ -50,6 +51,16 @@ def test_round_trip(skill, skill_path):
     x = np.array([0.1, -0.2])
     np.testing.assert_array_equal(loaded.hmm.filter_step(None, x), skill.hmm.filter_step(None, x))
     np.testing.assert_allclose(loaded.primitive_offsets, skill.time[[0, 89, 261]])
+
+
+def test_the_failure_model_round_trips_and_a_bad_one_is_refused(skill, tmp_path):
+    model = LiftLoadModel(1.7, 1.2, 0.29, 0.08)
+    path = save_skill(dataclasses.replace(skill, lift_load_model=model), tmp_path / "with_model.npz")
+    assert load_skill(path).lift_load_model == model
+    assert load_skill(save_skill(skill, tmp_path / "without.npz")).lift_load_model is None
+    rewrite(path, lift_load_model=np.array([1.7, 1.2, 0.29, 0.0, 0.5]))
+    with pytest.raises(SkillFileError, match="lift_load_model"):
+        load_skill(path)
 
 
 def test_merged_time_stays_inside_the_active_primitive(skill):

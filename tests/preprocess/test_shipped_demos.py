@@ -35,3 +35,21 @@ def test_segmentation_agrees_with_the_teachers_phases(shipped_dataset):
 def test_the_reference_splits_into_three_real_primitives(shipped_dataset):
     lengths = shipped_dataset.primitive_lengths
     assert np.all(lengths > 100) and lengths.sum() == shipped_dataset.pose.shape[1]
+
+
+def test_the_shipped_failed_attempts_are_empty_lifts_the_failure_model_tells_apart():
+    from drake_lfd.learning.lift_check import empty_posterior, fit_lift_load_model
+
+    failed = sorted(glob.glob(str(DATA_DIR / "failed_attempts" / "*.bag")))
+    demos = [load_demonstration(p) for p in BAGS]
+    failures = [load_demonstration(p) for p in failed]
+    # 5 of the teacher's own failed attempts before a demo (3 missed first slides, 2 plates
+    # left off the scoop) and 10 deliberate misses, 2 per object.
+    assert len(failures) == 15 and sum("miss" in p for p in failed) == 10
+    d = preprocess_demonstrations(demos, failures=failures)
+    model = fit_lift_load_model(d.lift_loads, d.empty_lift_loads)
+    assert all(empty_posterior(model, load) >= 0.5 for load in d.empty_lift_loads)
+    assert all(empty_posterior(model, load) < 0.5 for load in d.lift_loads)
+    # Without the inertia compensation an empty lift still reads the scoop's upward
+    # acceleration: the hand threshold (0.3 N) lets several through.
+    assert np.sum(d.empty_lift_loads >= 0.3) >= 3

@@ -1,11 +1,14 @@
 """Supervisor alone: retry on a failed slide (no load at lift), at most max_retries, then
 stop; a successful lift runs on; the force limit stops; a stale wrench holds."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from drake_lfd.execution.sequencer import SupervisorMode
 from drake_lfd.execution.supervision import SupervisorRules
+from drake_lfd.learning.lift_check import LiftLoadModel, empty_posterior
 from drake_lfd.systems.supervisor import Supervisor
 
 RULES = SupervisorRules(max_retries=2, force_limit_N=40.0, min_load_N=0.3, judge_delay_s=0.05,
@@ -16,8 +19,8 @@ PERIOD = 0.01
 class Feed:
     """Drives one Supervisor by forced updates with a live (always changing) raw wrench."""
 
-    def __init__(self, forced_step):
-        self.system = Supervisor(RULES, PERIOD)
+    def __init__(self, forced_step, rules=RULES):
+        self.system = Supervisor(rules, PERIOD)
         self.context = self.system.CreateDefaultContext()
         self.forced_step = forced_step
         self.rng = np.random.default_rng(0)
@@ -78,6 +81,20 @@ def test_loaded_lift_runs_on(feed):
 def test_pushing_into_the_stack_at_lift_is_no_load(feed):
     feed.run(1, 3).run(2, 5).run(3, 20, normal_force=+1.6)  # the blade still pressed up by the stack
     assert (feed.mode, feed.retries) == (SupervisorMode.RETRY, 1)
+
+
+def test_the_skills_failure_model_judges_the_lift(forced_step):
+    # Learned: empty lifts read 0.29 +- 0.08 N, loaded 1.7 +- 1.2 N (the shipped recordings'):
+    # a 0.40 N lift, over the hand threshold, is still more likely empty.
+    model = LiftLoadModel(1.7, 1.2, 0.29, 0.08)
+    feed = Feed(forced_step, dataclasses.replace(RULES, lift_load_model=tuple(model)))
+    feed.run(1, 3).run(2, 5).run(3, 20, normal_force=-0.40)
+    assert (feed.mode, feed.retries) == (SupervisorMode.RETRY, 1)
+    assert f"P(empty lift) = {empty_posterior(model, 0.40):.3f}" in feed.system.events[0][2]
+    feed.run(2, 1).run(3, 20, normal_force=+10.0)         # still pressed up by the stack: empty
+    assert (feed.mode, feed.retries) == (SupervisorMode.RETRY, 2)
+    feed.run(2, 1).run(3, 20, normal_force=-0.9)
+    assert (feed.mode, feed.retries) == (SupervisorMode.RUN, 2) and "carries a load" in feed.system.events[-1][2]
 
 
 def test_force_limit_stops(feed):
