@@ -66,3 +66,6 @@ separate_force_torque_scales: false
 power_of_two_scales: false
 # 9. DTW reference demo by name; null = the training demo with the least total DTW cost.
 reference: null
+# Sakoe-Chiba band of the DTW, as a fraction of the longer series (e.g. 0.1); null = no band
+# (exact; its back-trace takes one byte per sample pair: 140 MB for two 12,000-sample recordings).
+dtw_window_fraction: null

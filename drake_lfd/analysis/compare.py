@@ -15,7 +15,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from drake_lfd.preprocess.dtw import dtw_path, warp, warping_function
+from drake_lfd.preprocess.dtw import dtw_path, warp, warping_function, window_for
 from drake_lfd.preprocess.normalize import fit_scales, normalize
 from drake_lfd.preprocess.orientation import rotations_from
 from drake_lfd.preprocess.pipeline import dtw_features
@@ -75,7 +75,9 @@ def compare_run(run, demos, config) -> List[DemoComparison]:
     run_features = features(run, scales, config)
     rows = []
     for demo in demos:
-        cost, path = dtw_path(run_features, features(demo, scales, config))
+        demo_features = features(demo, scales, config)
+        cost, path = dtw_path(run_features, demo_features,
+                              window_for(len(run_features), len(demo_features), config.dtw_window_fraction))
         aligned = warp(demo.pose, warping_function(path, len(run.t)))
         position, angle = pose_errors(run.pose, aligned, config.orientation_representation)
         rows.append(DemoComparison(demo.name, demo.object, float(np.sqrt(cost)), 1e3 * _rms(position),

@@ -74,6 +74,9 @@ class PreprocessConfig:
     power_of_two_scales: bool = False
     # 9. DTW alignment: reference demo name, empty = automatic (least total DTW cost).
     reference: Optional[str] = None
+    # The Sakoe-Chiba band's half-width as a fraction of the longer series (None: no band; the
+    # back-trace then takes n x m bytes, refused beyond preprocess/dtw.MAX_PATH_CELLS).
+    dtw_window_fraction: Optional[float] = None
 
     def validate(self, where="preprocess config"):
         """Raises ConfigError naming the first bad field (and `where`: the file)."""
@@ -111,6 +114,8 @@ class PreprocessConfig:
                 fail(name, "a fraction of the demo's signal scale in (0, 1)")
         if set(self.train) & set(self.test):
             fail("test", "no demo listed in both 'train' and 'test'")
+        if self.dtw_window_fraction is not None and not 0.0 < self.dtw_window_fraction <= 1.0:
+            fail("dtw_window_fraction", "null (no band) or a fraction in (0, 1]")
         return self
 
     def to_dict(self):

@@ -18,7 +18,7 @@ from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError, DemoFormatError
 from drake_lfd.preprocess.aligned_dataset import FORMAT_VERSION, AlignedDataset
 from drake_lfd.preprocess.config import PreprocessConfig
-from drake_lfd.preprocess.dtw import choose_reference, dtw_path, warp, warping_function
+from drake_lfd.preprocess.dtw import choose_reference, dtw_path, warp, warping_function, window_for
 from drake_lfd.preprocess.filtering import butter_lowpass, sample_rate_hz
 from drake_lfd.preprocess.frames import rotation_from_wxyz, shift_wrench, tool_pose_from_flange, \
     tool_load_wrench_S
@@ -153,7 +153,7 @@ def _reference_index(names, split, features, config):
                               f"one of the kept demos {names}")
         return names.index(config.reference)
     candidates = np.flatnonzero(split == "train")
-    index, _ = choose_reference([features[i] for i in candidates])
+    index, _ = choose_reference([features[i] for i in candidates], window_fraction=config.dtw_window_fraction)
     return int(candidates[index])
 
 
@@ -198,7 +198,8 @@ def run_pipeline(demos, config=None, progress=False, failures=()):
     n_ref = len(kept[ref].t)
     aligned_pose, aligned_wrench, aligned_labels, aligned_truth = [], [], [], []
     for i, d in enumerate(tqdm(kept, desc="aligning", disable=not progress)):
-        _, path = dtw_path(features[ref], features[i])
+        _, path = dtw_path(features[ref], features[i],
+                           window_for(len(features[ref]), len(features[i]), config.dtw_window_fraction))
         j_of_i = warping_function(path, n_ref)
         labels = labels_from_events(len(d.t), events[i].impact, events[i].lift)
         aligned_pose.append(warp(poses[i], j_of_i))

@@ -1,10 +1,14 @@
 """DTW against dtaidistance (independent implementation) and on a known time warp."""
 
+import tracemalloc
+
 import numpy as np
 import pytest
 from dtaidistance import dtw, dtw_ndim
 
-from drake_lfd.preprocess.dtw import choose_reference, dtw_cost, dtw_path, warp, warping_function
+from drake_lfd.errors import ConfigError
+from drake_lfd.preprocess import dtw as dtw_module
+from drake_lfd.preprocess.dtw import band, choose_reference, dtw_cost, dtw_path, warp, warping_function, window_for
 
 
 @pytest.mark.parametrize("n, m, seed", [(40, 55, 0), (60, 31, 1), (25, 25, 2)])
@@ -50,3 +54,37 @@ def test_reference_has_least_total_cost_by_dtaidistance():
     np.fill_diagonal(expected, 0.0)
     assert np.allclose(costs, expected, rtol=1e-10)
     assert index == int(np.argmin(expected.sum(axis=1)))
+
+
+@pytest.mark.parametrize("n, m, window, seed", [(60, 60, 5, 5), (50, 70, 8, 6), (80, 45, 3, 7), (40, 41, 1, 8)])
+def test_the_banded_distance_and_path_match_dtaidistance_windowed(n, m, window, seed):
+    rng = np.random.default_rng(seed)
+    a, b = rng.normal(size=n).cumsum(), rng.normal(size=m).cumsum()
+    cost, path = dtw_path(a, b, window)
+    assert np.sqrt(cost) == pytest.approx(dtw.distance(a, b, window=window), rel=1e-12)
+    assert np.array_equal(path, np.array(dtw.warping_path(a, b, window=window)))
+    assert dtw_cost(a, b, window) == pytest.approx(cost, rel=1e-15)
+    lo, hi = band(n, m, window)
+    assert all(lo[i] <= j < hi[i] for i, j in path)
+
+
+def test_minute_long_recordings_align_in_bounded_memory():
+    # The sizes that ran out of memory (an n x m x 9 array: 9.7 GiB): now a byte per cell.
+    rng = np.random.default_rng(9)
+    n, m = 12_443, 11_582
+    a = np.column_stack([np.sin(np.linspace(0, 20, n)), rng.normal(0, 0.01, (n, 8))])
+    b = np.column_stack([np.sin(np.linspace(0, 20, m) ** 1.02), rng.normal(0, 0.01, (m, 8))])
+    tracemalloc.start()
+    cost, path = dtw_path(a, b)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert peak < 1.5 * n * m, f"peak {peak / 2**20:.0f} MiB for {n * m / 2**20:.0f} Mi cells"
+    assert path[0].tolist() == [0, 0] and path[-1].tolist() == [n - 1, m - 1]
+    assert np.all(np.diff(path, axis=0) >= 0)
+
+
+def test_a_lattice_beyond_the_bound_is_one_clear_error(monkeypatch):
+    monkeypatch.setattr(dtw_module, "MAX_PATH_CELLS", 1000)
+    with pytest.raises(ConfigError, match=r"DTW of 40 x 30 samples needs 1,200 lattice cells .* dtw_window_fraction"):
+        dtw_path(np.zeros(40), np.zeros(30))
+    assert dtw_path(np.zeros(40), np.zeros(30), window_for(40, 30, 0.2))[1][-1].tolist() == [39, 29]
