@@ -7,18 +7,23 @@ from pathlib import Path
 from drake_lfd.errors import DatasetFileError
 
 
-def preprocess_bags(bag_paths, config, output, progress=True, failure_paths=()):
-    """Reads the demonstration bags (and the failed attempts' recordings, `failure_paths`), runs
-    the preprocessing pipeline under `config` and writes the aligned dataset to `output` ->
-    PipelineResult (its dataset, and what the figures need)."""
+def preprocess_bags(bag_paths, config, output, progress=True, failure_paths=(), topics=None, sort_stamps=False):
+    """Reads the demonstration bags (and the failed attempts' recordings, `failure_paths`; with
+    `load_demonstration`'s topics and sort_stamps), runs the preprocessing pipeline under
+    `config` and writes the aligned dataset to `output` -> PipelineResult (its dataset, and what
+    the figures need)."""
     from tqdm import tqdm
 
     from drake_lfd.io.dataset_file import save_dataset
     from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.preprocess.pipeline import run_pipeline
 
-    demos = [load_demonstration(path) for path in tqdm(bag_paths, desc="reading bags", disable=not progress)]
-    failures = [load_demonstration(path) for path in failure_paths]
+    def read(path):
+        return load_demonstration(path, topics=topics, sort_stamps=sort_stamps)
+
+    with tqdm(bag_paths, desc="reading bags", disable=not progress) as bar:   # closed before an error prints
+        demos = [read(path) for path in bar]
+    failures = [read(path) for path in failure_paths]
     result = run_pipeline(demos, config, progress=progress, failures=failures)
     save_dataset(result.dataset, output)
     return result

@@ -9,17 +9,6 @@ import sys
 from drake_lfd.errors import ConfigError, DrakeLfdError
 
 
-def parse_topics(pairs):
-    """["pose=/a", "joints="] -> {"pose": "/a", "joints": None}: FIELD=TOPIC, empty = do not read."""
-    topics = {}
-    for pair in pairs or ():
-        name, sep, topic = pair.partition("=")
-        if not sep or not name:
-            raise ConfigError(f"--topic {pair!r}: expected FIELD=TOPIC, e.g. pose=/franka/flange_pose")
-        topics[name] = topic or None
-    return topics
-
-
 def add_topic_option(parser):
     parser.add_argument("--topic", action="append", metavar="FIELD=TOPIC", default=[],
                         help="topic of a demo field (pose, wrench, joints), instead of detecting it "
@@ -28,8 +17,9 @@ def add_topic_option(parser):
 
 def run_info(args):
     from drake_lfd.io.rosbag.info import format_summary, inspect_bag
+    from drake_lfd.io.rosbag.topics import topics_from_options
 
-    topics = parse_topics(args.topic)
+    topics = topics_from_options(args.topic)
     failed = 0
     for i, path in enumerate(args.paths):
         if i:

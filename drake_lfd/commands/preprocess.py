@@ -1,5 +1,5 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]
-[--compensate-tool-inertia] [--failed-attempts DIR]`."""
+[--compensate-tool-inertia] [--failed-attempts DIR] [--topic FIELD=TOPIC]... [--sort-stamps]`."""
 
 
 def run(args):
@@ -11,7 +11,10 @@ def run(args):
     config = load_preprocess_config(args.config)
     if args.compensate_tool_inertia:
         config = dataclasses.replace(config, compensate_tool_inertia=True)
-    result = preprocess_bags(args.demos, config, args.output, failure_paths=failed_attempt_paths(args.failed_attempts))
+    from drake_lfd.io.rosbag.topics import topics_from_options
+
+    result = preprocess_bags(args.demos, config, args.output, failure_paths=failed_attempt_paths(args.failed_attempts),
+                             topics=topics_from_options(args.topic), sort_stamps=args.sort_stamps)
     print(f"wrote {args.output}: {result.dataset.summary()}")
     if args.plots:
         from drake_lfd.analysis.preprocess_plots import save_figures
@@ -49,6 +52,11 @@ def register(subparsers):
     parser.add_argument("--compensate-tool-inertia", action="store_true",
                         help="also remove the tool's inertial load from the wrench (the config's "
                              "compensate_tool_inertia); the skill's switcher then does so online")
+    parser.add_argument("--topic", action="append", metavar="FIELD=TOPIC", default=[],
+                        help="topic of a demo field (pose, wrench, joints) in every recording, instead of "
+                             "detecting it by message type; joints= skips the joints")
+    parser.add_argument("--sort-stamps", action="store_true",
+                        help="sort messages whose stamps go backwards instead of refusing the recording")
     parser.add_argument("--failed-attempts", metavar="DIR",
                         help="recordings of failed attempts (empty lifts; sidecar success false): the "
                              "retry's failure model learns from them (`demos record --failures-out`)")

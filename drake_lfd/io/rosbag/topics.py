@@ -1,6 +1,6 @@
 """Which bag topics feed which demonstration field: defaults, accepted message types, auto-detection."""
 
-from drake_lfd.errors import DemoFormatError
+from drake_lfd.errors import ConfigError, DemoFormatError
 
 # The topics our recorder writes, and the frame ids of a real rig.
 DEFAULT_TOPICS = {
@@ -68,15 +68,33 @@ def find_topic(field, topic_types, topics=None):
     return None, f"no {field} topic (expected a {' or '.join(FIELD_TYPES[field])} topic)"
 
 
+def topics_from_options(pairs):
+    """["pose=/a", "joints="] (the CLI's --topic FIELD=TOPIC) -> {"pose": "/a", "joints": None}:
+    an empty TOPIC skips the field. ConfigError on a malformed pair or an unknown field."""
+    topics = {}
+    for pair in pairs or ():
+        name, sep, topic = pair.partition("=")
+        if not sep or not name:
+            raise ConfigError(f"--topic {pair!r}: expected FIELD=TOPIC, e.g. pose=/franka/flange_pose")
+        if name not in FIELD_TYPES:
+            raise ConfigError(f"--topic {pair!r}: unknown field {name!r}; expected one of {', '.join(FIELD_TYPES)}")
+        topics[name] = topic or None
+    return topics
+
+
 def resolve_topics(path, topic_types, topics=None, required=("pose", "wrench")):
     """{field: topic or None} for every field; raises DemoFormatError naming `path` when a
-    required field has no topic, several topics could serve a field, or a named topic is
-    absent or of a type we cannot read (see `find_topic`).
+    required field has no topic or is skipped, several topics could serve a field, or a named
+    topic is absent or of a type we cannot read (see `find_topic`).
     """
     unknown = set(topics or {}) - set(FIELD_TYPES)
     if unknown:
         raise DemoFormatError(f"{path}: unknown demonstration field(s) {sorted(unknown)} in topics; "
                               f"expected some of {sorted(FIELD_TYPES)}")
+    skipped = [field for field in required if field in (topics or {}) and (topics or {})[field] is None]
+    if skipped:
+        raise DemoFormatError(f"{path}: topics: {', '.join(skipped)} cannot be skipped (None): a demonstration "
+                              f"needs {' and '.join(required)}")
     chosen = {}
     for field in FIELD_TYPES:
         chosen[field], problem = find_topic(field, topic_types, topics)

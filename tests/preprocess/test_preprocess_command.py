@@ -1,0 +1,65 @@
+"""`drake-lfd preprocess` on recordings from another rig: named topics, backwards stamps sorted
+on request, bad options and a skipped required field as one-line errors."""
+
+import pytest
+from rosbags.typesys import Stores, get_typestore
+
+from drake_lfd.cli import main
+from drake_lfd.errors import DemoFormatError
+from drake_lfd.io.dataset_file import load_dataset
+from drake_lfd.io.rosbag import writer
+from drake_lfd.io.rosbag.demo_bags import DEFAULT_FRAME_IDS, load_demonstration, write_demo_bag
+from drake_lfd.preprocess.synthetic import synthetic_demonstrations
+
+TOPICS = {"pose": "/arm/tool_pose", "wrench": "/wrist/ft", "joints": "/arm/joints"}
+
+
+def write_with_swapped_pose_stamps(path, demo):
+    """The demo as a bag whose pose messages 20 and 21 are received in order but carry each
+    other's header stamps (a driver stamping out of order)."""
+    typestore = get_typestore(Stores.ROS1_NOETIC)
+    records = writer._records(demo, typestore, TOPICS, DEFAULT_FRAME_IDS, writer.RECEIVE_LATENCY)
+    a, b = [i for i, r in enumerate(records) if r[1] == "pose"][20:22]
+    records[a][3].header, records[b][3].header = records[b][3].header, records[a][3].header
+    writer._write(writer.Ros1Writer(path), records, typestore, typestore.serialize_ros1)
+    return path
+
+
+@pytest.fixture(scope="module")
+def recordings(tmp_path_factory):
+    """Three synthetic demos on another rig's topic names; the second stamped out of order."""
+    folder = tmp_path_factory.mktemp("rig")
+    paths = []
+    for i, demo in enumerate(synthetic_demonstrations(n=3, seed=2)):
+        path = folder / f"rig_{i}.bag"
+        paths.append(str(write_with_swapped_pose_stamps(path, demo) if i == 1
+                         else write_demo_bag(path, demo, topics=TOPICS)))
+    return paths
+
+
+def test_named_topics_and_sorted_stamps_preprocess(recordings, tmp_path, capsys):
+    out = tmp_path / "d.npz"
+    argv = ["preprocess", *recordings, "-o", str(out), "--topic", "pose=/arm/tool_pose", "--topic", "wrench=/wrist/ft"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "rig_1.bag" in err and "go backwards" in err and "--sort-stamps" in err and not out.exists()
+    assert main(argv + ["--sort-stamps"]) == 0
+    assert load_dataset(out).pose.shape[0] == 3
+
+
+@pytest.mark.parametrize("option, message", [
+    ("bogus=/x", "--topic 'bogus=/x': unknown field 'bogus'; expected one of pose, wrench, joints"),
+    ("pose", "--topic 'pose': expected FIELD=TOPIC"),
+    ("pose=/franka/flange_pose", "pose topic '/franka/flange_pose' is not in the bag"),
+])
+def test_bad_topic_options_are_one_line_errors(recordings, tmp_path, capsys, option, message):
+    assert main(["preprocess", *recordings, "-o", str(tmp_path / "d.npz"), "--topic", option, "--sort-stamps"]) == 2
+    # One error line of its own (the progress bar closes first).
+    errors = [line for line in capsys.readouterr().err.splitlines() if "error:" in line]
+    assert len(errors) == 1 and errors[0].startswith("drake-lfd preprocess: error: ") and message in errors[0]
+
+
+def test_a_required_field_cannot_be_skipped(recordings):
+    with pytest.raises(DemoFormatError, match=r"rig_0\.bag: topics: pose cannot be skipped"):
+        load_demonstration(recordings[0], topics={"pose": None})
+    assert load_demonstration(recordings[0], topics={"joints": None}).q is None
