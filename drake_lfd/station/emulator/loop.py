@@ -48,7 +48,9 @@ def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_rea
     simulator.Initialize()
     if on_ready:
         on_ready()
-    previous = signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops it like Ctrl-C
+    # `kill` stops it like Ctrl-C; SIGINT too is handled here, for a process that inherited it
+    # ignored (a child of a background job: Python then installs no KeyboardInterrupt of its own).
+    previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGTERM, signal.SIGINT)}
     try:
         if stepper is None:
             simulator.AdvanceTo(duration)
@@ -57,7 +59,8 @@ def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_rea
     except KeyboardInterrupt:
         pass
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
     context = simulator.get_context()
     return EmulatorResult(context.get_time(), simulator.get_actual_realtime_rate(),
                           dropped_commands(emulator, context), lift_result(emulator, context, scenario))

@@ -1,0 +1,49 @@
+"""When the executed switches came against the simulator's true phase, per campaign.
+
+    python benchmarks/decision_timing.py benchmarks/results/ablations/{full,oracle,full-inertia}
+
+From each campaign's episodes.json (the run summaries' true_touch_s, executed_slide_s,
+true_on_blade_s, executed_lift_s; campaigns made before these fields were logged are skipped):
+the contact decision after the blade's first touch of the stack (ms; negative: decided in the
+air), the lift after the object came to rest on the blade (s; the learned slide plays its
+remainder first), and how many episodes the contact force guard held back. First attempts only
+(a retry's switches are not compared with the first touch).
+"""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+
+def timing_row(name, episodes):
+    first = [e for e in episodes if e.get("true_touch_s") is not None and e.get("executed_slide_s") is not None
+             and e["attempts"] == 1]
+    if not first:
+        return None
+    contact = 1000.0 * np.array([e["executed_slide_s"] - e["true_touch_s"] for e in first])
+    lifts = np.array([e["executed_lift_s"] - e["true_on_blade_s"] for e in first
+                      if e.get("executed_lift_s") is not None and e.get("true_on_blade_s") is not None])
+    guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
+    in_air = int(np.sum(contact < 0))
+    lift = f"{np.median(lifts):.2f} ({lifts.min():.2f} … {lifts.max():.2f})" if len(lifts) else "-"
+    return (f"| {name} | {len(first)} | {np.median(contact):.0f} ({contact.min():.0f} … {contact.max():.0f}) | "
+            f"{in_air} | {lift} | {guarded} |")
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    lines = ["| campaign | first-attempt episodes | contact decided after the touch, ms: median (min … max) | "
+             "decided before the touch | lift after the object rests on the blade, s: median (min … max) | "
+             "episodes the contact force guard held |", "|---|---|---|---|---|---|"]
+    for folder in map(Path, argv):
+        row = timing_row(folder.name, json.loads((folder / "episodes.json").read_text())["episodes"])
+        if row:
+            lines.append(row)
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
