@@ -92,15 +92,15 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
         return state, decisions + [("RUN", f"lift carries a load: {judgement}")]
     if state.retries < rules.max_retries:
         return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
-            ("RETRY", f"slide failed: {judgement} at lift, retry {state.retries + 1} of {rules.max_retries}")]
+            ("RETRY", f"slide failed: load {judgement} at lift, retry {state.retries + 1} of {rules.max_retries}")]
     return state._replace(mode=SupervisorMode.STOP), decisions + [
-        ("STOP", f"slide failed: {judgement} at lift after {state.retries} retries")]
+        ("STOP", f"slide failed: load {judgement} at lift after {state.retries} retries")]
 
 
 def _lift_judgement(rules, load):
-    """(the lift is empty, the reason's words) for a lift's load, N."""
+    """(the lift is empty, the reason's words on the load) for a lift's load, N."""
     if rules.lift_load_model is None:
         empty = load < rules.min_load_N
-        return empty, f"load {load:.2f} N {'<' if empty else '>='} {rules.min_load_N} N"
+        return empty, f"{load:.2f} N {'<' if empty else '>='} {rules.min_load_N} N"
     p_empty = empty_posterior(LiftLoadModel(*rules.lift_load_model), load)
-    return p_empty >= 0.5, f"load {load:.2f} N, P(empty lift) = {p_empty:.3f}"
+    return p_empty >= 0.5, f"{load:.2f} N, P(empty lift) = {p_empty:.3f}"
