@@ -5,6 +5,10 @@
 time_base_rate_hz: 0.0
 # How the 1 kHz wrench goes onto the time base: "mean" (average per sample cell) or "linear".
 wrench_resampling: mean
+# A stream whose stamp intervals vary more than this (std / mean) is interpolated onto uniform
+# stamps at its mean rate first (the wrench before the low-pass, the pose as the time base when
+# time_base_rate_hz is 0); the dataset's header lists which ("resampled_to_uniform_rate").
+max_stamp_jitter: 0.05
 # 2. Subtract the tool's own weight (TOOL_MASS at p_SGcm_S, gravity -z of the base) per orientation.
 tare_tool_weight: true
 # Gravity magnitude, m/s^2.
@@ -60,6 +64,11 @@ baseline_duration_s: 0.3
 lift_hysteresis: 0.05
 # ...for this long (s) after the zero crossing.
 lift_hold_s: 0.2
+# Absolute evidence beside those relative thresholds: a signal gives events only if it leaves its
+# free-air level by at least this much (N; N*m), and the contact lasts at least this long (s).
+min_event_force_n: 1.0
+min_event_torque_nm: 0.05
+min_contact_duration_s: 0.1
 # 8. Normalization: one max-abs scale for forces and one for torques (true), or one for all (false, thesis).
 separate_force_torque_scales: false
 # Round each scale up to a power of two so normalizing and undoing it is bit-exact.

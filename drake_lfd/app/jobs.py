@@ -7,24 +7,28 @@ from pathlib import Path
 from drake_lfd.errors import DatasetFileError
 
 
-def preprocess_bags(bag_paths, config, output, progress=True, failure_paths=(), topics=None, sort_stamps=False):
+def preprocess_bags(bag_paths, config, output, progress=True, failure_paths=(), topics=None, sort_stamps=False,
+                    rig=None):
     """Reads the demonstration bags (and the failed attempts' recordings, `failure_paths`; with
-    `load_demonstration`'s topics and sort_stamps), runs the preprocessing pipeline under
-    `config` and writes the aligned dataset to `output` -> PipelineResult (its dataset, and what
-    the figures need)."""
+    `load_demonstration`'s topics and sort_stamps, checked against `rig`, a RigDescription, ours
+    when None), runs the preprocessing pipeline under `config` for that rig and writes the
+    aligned dataset to `output` -> PipelineResult (its dataset, and what the figures need)."""
     from tqdm import tqdm
 
     from drake_lfd.io.dataset_file import save_dataset
     from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.preprocess.pipeline import run_pipeline
+    from drake_lfd.robot.rig_description import DEFAULT_RIG
+
+    rig = (rig or DEFAULT_RIG).validate()
 
     def read(path):
-        return load_demonstration(path, topics=topics, sort_stamps=sort_stamps)
+        return load_demonstration(path, topics=topics, sort_stamps=sort_stamps, rig=rig)
 
     with tqdm(bag_paths, desc="reading bags", disable=not progress) as bar:   # closed before an error prints
         demos = [read(path) for path in bar]
     failures = [read(path) for path in failure_paths]
-    result = run_pipeline(demos, config, progress=progress, failures=failures)
+    result = run_pipeline(demos, config, progress=progress, failures=failures, rig=rig)
     save_dataset(result.dataset, output)
     return result
 

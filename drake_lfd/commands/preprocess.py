@@ -1,20 +1,22 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]
-[--compensate-tool-inertia] [--failed-attempts DIR] [--topic FIELD=TOPIC]... [--sort-stamps]`."""
+[--compensate-tool-inertia] [--failed-attempts DIR] [--topic FIELD=TOPIC]... [--sort-stamps]
+[--rig RIG.yaml]`."""
 
 
 def run(args):
     import dataclasses
 
     from drake_lfd.app.jobs import preprocess_bags
-    from drake_lfd.io.yaml_config import load_preprocess_config
+    from drake_lfd.io.yaml_config import load_preprocess_config, load_rig_description
 
     config = load_preprocess_config(args.config)
+    rig = load_rig_description(args.rig)
     if args.compensate_tool_inertia:
         config = dataclasses.replace(config, compensate_tool_inertia=True)
     from drake_lfd.io.rosbag.topics import topics_from_options
 
     result = preprocess_bags(args.demos, config, args.output, failure_paths=failed_attempt_paths(args.failed_attempts),
-                             topics=topics_from_options(args.topic), sort_stamps=args.sort_stamps)
+                             topics=topics_from_options(args.topic), sort_stamps=args.sort_stamps, rig=rig)
     print(f"wrote {args.output}: {result.dataset.summary()}")
     if args.plots:
         from drake_lfd.analysis.preprocess_plots import save_figures
@@ -57,6 +59,9 @@ def register(subparsers):
                              "detecting it by message type; joints= skips the joints")
     parser.add_argument("--sort-stamps", action="store_true",
                         help="sort messages whose stamps go backwards instead of refusing the recording")
+    parser.add_argument("--rig", metavar="FILE",
+                        help="the recordings' rig (YAML, see models/rigs/scoop_rig.yaml, ours and the default): "
+                             "what the pose is of, sensor and tool frames, tool load, sensor range, frame ids")
     parser.add_argument("--failed-attempts", metavar="DIR",
                         help="recordings of failed attempts (empty lifts; sidecar success false): the "
                              "retry's failure model learns from them (`demos record --failures-out`)")

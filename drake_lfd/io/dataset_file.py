@@ -25,13 +25,19 @@ _STRINGS = ("orientation_representation",)
 
 
 def save_dataset(dataset, path):
-    """Writes `dataset` to `path` (.npz) atomically."""
+    """Writes `dataset` to `path` (.npz) atomically, after reading it back with `load_dataset`:
+    a dataset that would not load raises DatasetFileError and nothing is written."""
     arrays = {f.name: np.asarray(getattr(dataset, f.name)) for f in fields(AlignedDataset)
               if f.name != "header"}
     header = dict(dataset.header, format_version=FORMAT_VERSION)
     arrays["header"] = np.array(json.dumps(header, default=str))
     with atomic_path(path) as tmp:
         np.savez(tmp, **arrays)
+        try:
+            load_dataset(tmp)
+        except DatasetFileError as error:
+            raise DatasetFileError(f"{path}: not written: it would not load back: "
+                                   f"{str(error).replace(str(tmp), 'the file')}") from None
     return Path(path)
 
 

@@ -83,6 +83,10 @@ def save_skill(skill, path):
     arrays["header"] = np.array(json.dumps(header, allow_nan=False))
     with atomic_path(path) as tmp:
         np.savez(tmp, **arrays)
+        try:
+            load_skill(tmp)  # the tool never writes what it cannot read back
+        except SkillFileError as error:
+            raise SkillFileError(f"{where}: it would not load back: {str(error).replace(str(tmp), 'the file')}") from None
     return path
 
 

@@ -30,3 +30,14 @@ def load_preprocess_config(path):
     if path is None:
         return PreprocessConfig()
     return load_typed_yaml(path, PreprocessConfig, ConfigError, what="preprocess config")
+
+
+def load_rig_description(path):
+    """RigDescription from YAML (robot/rig_description.py; fields not given keep our rig's
+    values); our rig, DEFAULT_RIG, when path is None."""
+    from drake_lfd.errors import ConfigError
+    from drake_lfd.robot.rig_description import DEFAULT_RIG, RigDescription
+
+    if path is None:
+        return DEFAULT_RIG
+    return load_typed_yaml(path, RigDescription, ConfigError, what="rig description")

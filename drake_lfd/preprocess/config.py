@@ -20,6 +20,10 @@ class PreprocessConfig:
     # 1. Synchronization: 0 = the pose stream's stamps; > 0 = a fixed rate (Hz).
     time_base_rate_hz: float = 0.0
     wrench_resampling: str = "mean"
+    # A stream whose stamp intervals vary more than this (std / mean) is first interpolated onto
+    # uniform stamps at its mean rate: the wrench before the low-pass, the pose as the time base
+    # (when time_base_rate_hz is 0). The dataset's header lists what was resampled.
+    max_stamp_jitter: float = 0.05
     # 2. Frames and tare.
     tare_tool_weight: bool = True
     gravity: float = 9.81
@@ -69,6 +73,12 @@ class PreprocessConfig:
     baseline_duration_s: float = 0.3
     lift_hysteresis: float = 0.05
     lift_hold_s: float = 0.2
+    # Absolute evidence, beside the thresholds relative to each demo's range: a signal is used for
+    # events only if it leaves its free-air level by this much (N, N*m; a Gamma's noise is ~0.05 N),
+    # and the contact must last this long from impact to lift (s). A recording without it is refused.
+    min_event_force_n: float = 1.0
+    min_event_torque_nm: float = 0.05
+    min_contact_duration_s: float = 0.1
     # 8. Normalization.
     separate_force_torque_scales: bool = False
     power_of_two_scales: bool = False
@@ -105,6 +115,8 @@ class PreprocessConfig:
             fail("filter_order", "an integer >= 1")
         if self.filter_cutoff_hz <= 0:
             fail("filter_cutoff_hz", "a positive frequency")
+        if not self.max_stamp_jitter >= 0:
+            fail("max_stamp_jitter", "a ratio std / mean of the stamp intervals >= 0")
         if self.time_base_rate_hz < 0:
             fail("time_base_rate_hz", "0 (pose stamps) or a positive rate")
         if not 0.0 <= self.test_fraction < 1.0:
@@ -112,6 +124,9 @@ class PreprocessConfig:
         for name in ("event_threshold", "onset_fraction", "lift_hysteresis"):
             if not 0.0 < getattr(self, name) < 1.0:
                 fail(name, "a fraction of the demo's signal scale in (0, 1)")
+        for name in ("min_event_force_n", "min_event_torque_nm", "min_contact_duration_s"):
+            if not getattr(self, name) >= 0:
+                fail(name, "a minimum >= 0")
         if set(self.train) & set(self.test):
             fail("test", "no demo listed in both 'train' and 'test'")
         if self.dtw_window_fraction is not None and not 0.0 < self.dtw_window_fraction <= 1.0:

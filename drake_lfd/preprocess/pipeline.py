@@ -7,14 +7,15 @@ drop/split; events and labels per demo; relativize to contact; normalize; DTW on
 reference and cubic interpolation onto its time vector.
 """
 
-from dataclasses import dataclass
+import dataclasses
+from dataclasses import dataclass, field
 from typing import List, Optional
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 from tqdm import tqdm
 
-from drake_lfd.robot import rig
+from drake_lfd.robot.rig_description import DEFAULT_RIG
 from drake_lfd.errors import ConfigError, DemoFormatError
 from drake_lfd.preprocess.aligned_dataset import FORMAT_VERSION, AlignedDataset
 from drake_lfd.preprocess.config import PreprocessConfig
@@ -29,7 +30,8 @@ from drake_lfd.preprocess.relativize import relativize_pose
 from drake_lfd.preprocess.segmentation import Events, component, detect_events, labels_from_events, \
     primitive_lengths
 from drake_lfd.preprocess.split import split_demos
-from drake_lfd.preprocess.sync import check_stamps, interpolate_pose, resample_wrench, time_base
+from drake_lfd.preprocess.sync import check_stamps, interpolate_pose, interval_stats, resample_linear, \
+    resample_wrench, time_base, uniform_stamps
 from drake_lfd.preprocess.tool_acceleration import tool_accelerations
 
 OUTLIER_FEATURES = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz", "x", "y", "z", "noise")
@@ -38,8 +40,9 @@ OUTLIER_FEATURES = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz", "x", "y", "z", "noise")
 @dataclass
 class ConditionedDemo:
     """One demo after steps 1-3, on its time base t (T,): tool pose, filtered T-frame wrench,
-    the wrench at its own rate before and after filtering (for plots), and the local noise
-    level |raw - filtered| of the force (T,)."""
+    the wrench at its own rate before and after filtering (for plots), the local noise
+    level |raw - filtered| of the force (T,), and which streams were resampled to a uniform rate
+    because their stamps were irregular ({"pose"/"wrench": their IntervalStats as a dict})."""
     name: str
     t: np.ndarray
     p_BT: np.ndarray
@@ -51,6 +54,7 @@ class ConditionedDemo:
     wrench_filtered: np.ndarray
     wrench_rate_hz: float
     sidecar: Optional[dict]
+    resampled: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -76,37 +80,56 @@ def _check_array(name, field, x, shape_tail, length):
     return x
 
 
-def condition(demo, config):
-    """Steps 1-3 on one Demonstration: time base, tool frame, tare, filter, resample."""
+def condition(demo, config, rig=DEFAULT_RIG):
+    """Steps 1-3 on one Demonstration: time base, tool frame, tare, filter, resample, with the
+    transforms, sign and tool load of the recording's `rig` (a RigDescription)."""
     name = demo.name
     pose_t = check_stamps(name, "pose_t", demo.pose_t)
     wrench_t = check_stamps(name, "wrench_t", demo.wrench_t)
-    p_BF = _check_array(name, "p_BF", demo.p_BF, (3,), len(pose_t))
-    quat_BF = _check_array(name, "quat_BF", demo.quat_BF, (4,), len(pose_t))
+    p_BP = _check_array(name, "p_BF", demo.p_BF, (3,), len(pose_t))
+    quat_BP = _check_array(name, "quat_BF", demo.quat_BF, (4,), len(pose_t))
     W_S = _check_array(name, "F_S", demo.F_S, (6,), len(wrench_t))
-    t = time_base(pose_t, wrench_t, config.time_base_rate_hz)
+    if rig.wrench_sign != 1:
+        W_S = rig.wrench_sign * W_S
+    resampled = {}
+    wrench_timing = interval_stats(wrench_t)
+    if wrench_timing.jitter > config.max_stamp_jitter:  # the Butterworth below assumes one rate
+        uniform = uniform_stamps(wrench_t)
+        wrench_t, W_S = uniform, resample_linear(wrench_t, W_S, uniform)
+        resampled["wrench"] = dataclasses.asdict(wrench_timing)
+    rate_hz = config.time_base_rate_hz
+    pose_timing = interval_stats(pose_t)
+    if rate_hz == 0 and pose_timing.jitter > config.max_stamp_jitter:  # events and DTW assume one rate
+        rate_hz = pose_timing.mean_rate_hz
+        resampled["pose"] = dataclasses.asdict(pose_timing)
+    t = time_base(pose_t, wrench_t, rate_hz)
     if len(t) < 4:
         raise DemoFormatError(f"{name}: fields 'pose_t'/'wrench_t': the streams overlap in fewer "
                               f"than 4 samples")
-    p_BT, quat_BT = tool_pose_from_flange(*interpolate_pose(pose_t, p_BF, quat_BF, t), rig.X_FT)
-    if config.tare_tool_weight:
-        _, quat_BF_w = interpolate_pose(pose_t, p_BF, quat_BF, np.clip(wrench_t, pose_t[0], pose_t[-1]))
-        R_BS = rotation_from_wxyz(quat_BF_w) * Rotation.from_matrix(rig.X_FS[:3, :3])
+    X_PS = rig.X_PS()
+    p_BT, quat_BT = tool_pose_from_flange(*interpolate_pose(pose_t, p_BP, quat_BP, t), rig.X_PT())
+    if config.tare_tool_weight and not rig.wrench_load_compensated:
+        _, quat_BP_w = interpolate_pose(pose_t, p_BP, quat_BP, np.clip(wrench_t, pose_t[0], pose_t[-1]))
+        R_BS = rotation_from_wxyz(quat_BP_w) * Rotation.from_matrix(X_PS[:3, :3])
+        p_SGcm_S = np.asarray(rig.p_SGcm_S, dtype=float)
         a_BGcm = alpha_BS = None
         if config.compensate_tool_inertia:
-            p_FGcm_F = rig.X_FS[:3, :3] @ rig.p_SGcm_S + rig.X_FS[:3, 3]
-            a_BGcm, alpha_BS = tool_accelerations(pose_t, p_BF, quat_BF, p_FGcm_F, wrench_t,
+            p_PGcm_P = X_PS[:3, :3] @ p_SGcm_S + X_PS[:3, 3]
+            a_BGcm, alpha_BS = tool_accelerations(pose_t, p_BP, quat_BP, p_PGcm_P, wrench_t,
                                                   config.tool_acceleration_cutoff_hz)
-        W_S = W_S - tool_load_wrench_S(R_BS, rig.TOOL_MASS, rig.p_SGcm_S, config.gravity, a_BGcm, alpha_BS,
-                                       rig.I_SGcm_S)
-    raw = shift_wrench(W_S, rig.X_ST)
+        W_S = W_S - tool_load_wrench_S(R_BS, rig.tool_mass_kg, p_SGcm_S, config.gravity, a_BGcm, alpha_BS,
+                                       np.asarray(rig.I_SGcm_S, dtype=float))
+    raw = shift_wrench(W_S, rig.tool_in_sensor())
     rate = sample_rate_hz(wrench_t)
-    filtered = butter_lowpass(raw, rate, config.filter_cutoff_hz, config.filter_order)
+    try:
+        filtered = butter_lowpass(raw, rate, config.filter_cutoff_hz, config.filter_order)
+    except ConfigError as error:
+        raise ConfigError(f"{name}: {error}") from None
     wrench = resample_wrench(wrench_t, filtered, t, config.wrench_resampling)
     noise = resample_wrench(wrench_t, np.linalg.norm(raw[:, :3] - filtered[:, :3], axis=1)[:, None], t,
                             config.wrench_resampling)[:, 0]
     return ConditionedDemo(name, t, p_BT, quat_BT, wrench, noise, wrench_t, raw, filtered, rate,
-                           demo.sidecar)
+                           demo.sidecar, resampled)
 
 
 def outlier_features(demo):
@@ -157,10 +180,11 @@ def _reference_index(names, split, features, config):
     return int(candidates[index])
 
 
-def run_pipeline(demos, config=None, progress=False, failures=()):
+def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RIG):
     """All steps; returns a PipelineResult (the dataset plus intermediates for plots).
     failures: Demonstrations of failed attempts (empty lifts), conditioned the same way for the
-    lift loads of the retry's failure model (preprocess/lift_loads.py)."""
+    lift loads of the retry's failure model (preprocess/lift_loads.py). rig: the recordings'
+    RigDescription (robot/rig_description.py; ours by default)."""
     config = (config or PreprocessConfig()).validate()
     if len(demos) < 2:
         raise ConfigError(f"preprocess: expected at least 2 demonstrations, got {len(demos)}")
@@ -170,8 +194,9 @@ def run_pipeline(demos, config=None, progress=False, failures=()):
     unknown = sorted(set(config.drop) - set(names))
     if unknown:
         raise ConfigError(f"preprocess config: field 'drop': unknown demo names {unknown}")
-    conditioned = [condition(d, config) for d in tqdm(demos, desc="conditioning", disable=not progress)]
-    empty_loads = empty_lift_loads([condition(d, config) for d in failures], config)
+    rig = rig.validate()
+    conditioned = [condition(d, config, rig) for d in tqdm(demos, desc="conditioning", disable=not progress)]
+    empty_loads = empty_lift_loads([condition(d, config, rig) for d in failures], config)
     summaries = outlier_summaries(conditioned)
     scores = composite_scores(summaries)
     flagged = flag_outliers(scores, config.outlier_fence)
@@ -226,16 +251,19 @@ def run_pipeline(demos, config=None, progress=False, failures=()):
         cutoff_hz=config.filter_cutoff_hz, order=config.filter_order,
         sample_rate_hz=float(np.median([d.wrench_rate_hz for d in kept])),
         normal_force_index=config.normal_force_index, pitch_torque_index=config.pitch_torque_index,
-        tool_inertia_compensated=bool(config.tare_tool_weight and config.compensate_tool_inertia),
-        X_FT=np.array(rig.X_FT), X_ST=np.array(rig.X_ST),
-        header={"format_version": FORMAT_VERSION, "config": config.to_dict(), "demo_names": kept_names,
+        tool_inertia_compensated=bool(rig.wrench_load_compensated or
+                                      (config.tare_tool_weight and config.compensate_tool_inertia)),
+        X_FT=np.array(rig.X_FT()), X_ST=np.array(rig.tool_in_sensor()),
+        header={"format_version": FORMAT_VERSION, "config": config.to_dict(), "rig": rig.to_dict(),
+                "demo_names": kept_names,
                 "dropped": [n for n in names if n in config.drop],
+                "resampled_to_uniform_rate": {d.name: d.resampled for d in kept if d.resampled},
                 "provenance": {"sources": [dict(d.source) for d, k in zip(demos, keep) if k],
                                "outlier_features": list(OUTLIER_FEATURES)}})
     return PipelineResult(dataset, kept, events, features, summaries, names, config)
 
 
-def preprocess_demonstrations(demos, config=None, progress=False, failures=()):
+def preprocess_demonstrations(demos, config=None, progress=False, failures=(), rig=DEFAULT_RIG):
     """Demonstrations (and failed attempts' recordings) -> AlignedDataset with the given (or
-    default) PreprocessConfig."""
-    return run_pipeline(demos, config, progress, failures).dataset
+    default) PreprocessConfig, for recordings of `rig`."""
+    return run_pipeline(demos, config, progress, failures, rig).dataset

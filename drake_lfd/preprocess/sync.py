@@ -1,5 +1,7 @@
 """Putting the pose (~100 Hz) and wrench (~1 kHz) streams on one time base."""
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.spatial.transform import Slerp
 
@@ -53,3 +55,31 @@ def resample_wrench(wrench_t, W, t, method="mean"):
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = sums / counts[:, None]
     return np.where(counts[:, None] > 0, mean, linear)
+
+
+@dataclass(frozen=True)
+class IntervalStats:
+    """How regular a stream's stamps are: mean and median rate (Hz), jitter = std / mean of the
+    intervals, the longest interval (s)."""
+    mean_rate_hz: float
+    median_rate_hz: float
+    jitter: float
+    max_interval_s: float
+
+
+def interval_stats(t):
+    """IntervalStats of increasing stamps t (at least two)."""
+    dt = np.diff(np.asarray(t, dtype=float))
+    return IntervalStats(float(len(dt) / (t[-1] - t[0])), float(1.0 / np.median(dt)),
+                         float(np.std(dt) / np.mean(dt)), float(dt.max()))
+
+
+def uniform_stamps(t):
+    """As many stamps as t, evenly spaced over its span (its mean rate)."""
+    return t[0] + np.arange(len(t)) * ((t[-1] - t[0]) / (len(t) - 1))
+
+
+def resample_linear(t, x, t_new):
+    """x (N, d) at stamps t, linearly interpolated at t_new."""
+    x = np.asarray(x, dtype=float)
+    return np.column_stack([np.interp(t_new, t, x[:, k]) for k in range(x.shape[1])])

@@ -26,6 +26,12 @@ def test_fifteen_demos_three_per_object(demos):
     assert all(d.name.endswith(d.sidecar["object"]) for d in demos)
 
 
+def test_every_demo_is_verified_against_its_digest(demos):
+    """The sidecars carry each topic's digest: a damaged checkout is refused, not learned from."""
+    for demo in demos:
+        assert sorted(demo.source["verified_topics"]) == sorted(demo.source["topics"].values()), demo.name
+
+
 def test_every_demo_succeeded_with_ordered_phases(demos):
     for demo in demos:
         sidecar = demo.sidecar

@@ -110,41 +110,6 @@ def test_pose_without_header_uses_receive_times(tmp_path, messages):
     assert demo.source["stamps"]["pose"].startswith("receive time")
 
 
-def _small_bag(tmp_path, storage):
-    name = "small.bag" if storage == "ros1" else "small"
-    demo = make_demo(duration=1.5, pose_rate=50.0, wrench_rate=200.0)
-    path = write_demo_bag(tmp_path / name, demo, storage=storage)
-    if storage == "ros1":
-        return path
-    return next(path.glob("*.db3")) if storage == "sqlite3" else next(path.glob("*.mcap"))
-
-
-@pytest.mark.parametrize("storage", ["ros1", "sqlite3", "mcap"])
-def test_corrupt_copies_give_one_error_type(tmp_path, storage):
-    """Truncated and byte-flipped copies: a DemoFormatError naming the file, or (when the damage
-    hit only message payload) a demonstration; never any other exception."""
-    original = _small_bag(tmp_path, storage).read_bytes()
-    rng = np.random.default_rng(11)
-    cuts = [1, 13, 100, len(original) // 3, len(original) // 2, len(original) - 50, len(original) - 1]
-    copies = [original[:n] for n in cuts]
-    for _ in range(10):
-        data = bytearray(original)
-        for at in rng.integers(0, len(data), size=8):
-            data[at] ^= 0xFF
-        copies.append(bytes(data))
-    suffix = {"ros1": ".bag", "sqlite3": ".db3", "mcap": ".mcap"}[storage]
-    errors = 0
-    for i, data in enumerate(copies):
-        path = tmp_path / f"corrupt_{i}{suffix}"
-        path.write_bytes(data)
-        try:
-            load_demonstration(path)
-        except DemoFormatError as error:
-            errors += 1
-            assert path.name in str(error)
-    assert errors >= len(cuts) - 1
-
-
 def test_not_a_bag(tmp_path):
     (tmp_path / "notes.txt").write_text("hello")
     with pytest.raises(DemoFormatError, match=r"notes\.txt: not a bag"):

@@ -102,7 +102,8 @@ def test_overwriting_a_ros2_folder_replaces_it(tmp_path, storage, name):
     write_demo_bag(tmp_path / name, make_demo(seed=1), storage=storage)
     write_demo_bag(tmp_path / name, make_demo(seed=2), storage=storage)
     np.testing.assert_array_equal(load_demonstration(tmp_path / name).p_BF, make_demo(seed=2).p_BF)
-    assert sorted(p.name for p in tmp_path.iterdir()) == [name]
+    # The folder and its sidecar (every bag we write has one: its data's digest).
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([name, sidecar_path(tmp_path / name).name])
 
 
 def test_bad_storage_or_suffix_is_a_config_error(tmp_path, demo):

@@ -73,5 +73,5 @@ def test_bad_inputs_raise_project_errors():
     with pytest.raises(DemoFormatError, match="wrench_t"):
         preprocess_demonstrations([bad, demos[1]])
     flat = replace(demos[0], F_S=np.zeros_like(demos[0].F_S))
-    with pytest.raises(DemoFormatError, match="no contact event"):
+    with pytest.raises(DemoFormatError, match="demo01: wrench: no contact: .* the normal force by at most 0 N"):
         preprocess_demonstrations([flat, demos[1]], PreprocessConfig(tare_tool_weight=False))

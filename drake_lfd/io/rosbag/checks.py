@@ -8,7 +8,8 @@ QUATERNION_NORM_TOLERANCE = 1e-3
 _SHOWN = 5
 
 
-def _where(indices, t):
+def where_in_stream(indices, t):
+    """'#i (t=... s), ...' for the first few message indices."""
     shown = ", ".join(f"#{i} (t={t[i]:.6f} s)" for i in indices[:_SHOWN])
     return shown + (", ..." if len(indices) > _SHOWN else "")
 
@@ -23,13 +24,13 @@ def stamp_order(path, stream, t, sort_stamps):
     if len(backwards) and not sort_stamps:
         raise DemoFormatError(
             f"{path}: topic {stream.topic}: {len(backwards)} timestamp(s) go backwards, at message "
-            f"{_where(backwards, t)}; pass sort_stamps=True (--sort-stamps) to sort them")
+            f"{where_in_stream(backwards, t)}; pass sort_stamps=True (--sort-stamps) to sort them")
     order = np.argsort(stamps, kind="stable")
     duplicates = np.flatnonzero(np.diff(stamps[order]) == 0) + 1
     if len(duplicates):
         raise DemoFormatError(
             f"{path}: topic {stream.topic}: {len(duplicates)} duplicate timestamp(s), at message "
-            f"{_where(order[duplicates], t)}; each message needs its own stamp")
+            f"{where_in_stream(order[duplicates], t)}; each message needs its own stamp")
     return order
 
 
@@ -40,7 +41,7 @@ def require_finite(path, stream, name, values, t):
         count = int((~np.isfinite(values)).sum())
         raise DemoFormatError(
             f"{path}: topic {stream.topic} field {name}: {count} non-finite value(s) (NaN/inf) in "
-            f"{len(bad_rows)} message(s): {_where(bad_rows, t)}")
+            f"{len(bad_rows)} message(s): {where_in_stream(bad_rows, t)}")
 
 
 def require_unit_quaternions(path, stream, quat, t):
@@ -49,7 +50,7 @@ def require_unit_quaternions(path, stream, quat, t):
     if len(off):
         raise DemoFormatError(
             f"{path}: topic {stream.topic} field orientation: {len(off)} quaternion(s) are not of unit "
-            f"norm (tolerance {QUATERNION_NORM_TOLERANCE}): {_where(off, t)}")
+            f"norm (tolerance {QUATERNION_NORM_TOLERANCE}): {where_in_stream(off, t)}")
 
 
 def require_duration(path, stream, t, min_duration):

@@ -10,10 +10,12 @@ from pathlib import Path
 import numpy as np
 
 from drake_lfd.errors import DemoFormatError
+from drake_lfd.io.rosbag.digest import SIDECAR_KEY, verify_streams
 from drake_lfd.io.rosbag.checks import (
     require_duration, require_finite, require_unit_quaternions, stamp_order)
 from drake_lfd.io.rosbag.messages import pose_arrays, seconds_from_ns
 from drake_lfd.io.rosbag.reader import open_bag, read_streams
+from drake_lfd.io.rosbag.rig_checks import check_against_rig
 from drake_lfd.io.rosbag.sidecar import read_sidecar, sidecar_path
 from drake_lfd.io.rosbag.topics import (
     DEFAULT_FRAME_IDS, DEFAULT_TOPICS, FRANKA_STATE, JOINT_NAMES, TF_MESSAGES, describe_topics,
@@ -29,7 +31,7 @@ MIN_DURATION = 1.0
 
 
 def load_demonstration(path, topics=None, sort_stamps=False, min_duration=MIN_DURATION,
-                       require_wrench=True, pose_frame=None) -> Demonstration:
+                       require_wrench=True, pose_frame=None, rig=None) -> Demonstration:
     """Reads one demonstration from a bag.
 
     topics: {"pose": ..., "wrench": ..., "joints": ...}; a field left out is found by
@@ -42,6 +44,9 @@ def load_demonstration(path, topics=None, sort_stamps=False, min_duration=MIN_DU
     sort_stamps: sort messages whose stamps go backwards instead of rejecting the bag.
     min_duration: the shortest usable recording, seconds, for pose and wrench alike.
     require_wrench: False accepts pose-only recordings (empty wrench arrays).
+    rig: a RigDescription (robot/rig_description.py) to check the recording against: its frame
+        ids, the sensor's range, the fastest plausible motion, stamp gaps (io/rosbag/rig_checks.py);
+        None checks none of these. `drake-lfd preprocess` passes one (ours by default).
     """
     path = Path(path)
     with open_bag(path) as bag:
@@ -54,11 +59,16 @@ def load_demonstration(path, topics=None, sort_stamps=False, min_duration=MIN_DU
             raise DemoFormatError(f"{path}: pose topic {chosen['pose']} is a TF topic; "
                                   f"pass pose_frame=<child frame id> to choose the transform")
         streams = read_streams(bag, chosen, pose_frame)
-        storage, notes = bag.storage, bag.notes
+        storage, notes, topics_in_bag = bag.storage, bag.notes, list(bag.topic_types)
+    sidecar = read_sidecar(path)
+    digests = (sidecar or {}).pop(SIDECAR_KEY, None)
+    verified = verify_streams(path, topics_in_bag, streams, digests) if digests else []
     t_pose, p_BF, quat_BF = _pose(path, streams["pose"], sort_stamps, min_duration, pose_frame)
     wrench_t, F_S = np.empty(0), np.empty((0, 6))
     if "wrench" in streams:
         wrench_t, F_S = _wrench(path, streams["wrench"], sort_stamps, min_duration)
+    if rig is not None:
+        check_against_rig(path, streams, (t_pose, p_BF, quat_BF), (wrench_t, F_S), rig)
     joints_t, q = None, None
     if "joints" in streams and streams["joints"].rows:
         joints_t, q = _joints(path, streams["joints"], sort_stamps)
@@ -72,11 +82,12 @@ def load_demonstration(path, topics=None, sort_stamps=False, min_duration=MIN_DU
         "stamps": {f: "header" if s.has_header else "receive time (message has no header)"
                    for f, s in streams.items()},
         "notes": notes,
+        "verified_topics": verified,
     }
     if pose_frame is not None:
         source["pose_frame"] = pose_frame
     return Demonstration(pose_t=t_pose, p_BF=p_BF, quat_BF=quat_BF, wrench_t=wrench_t, F_S=F_S,
-                         joints_t=joints_t, q=q, source=source, sidecar=read_sidecar(path))
+                         joints_t=joints_t, q=q, source=source, sidecar=sidecar or None)
 
 
 def _ordered_stamps(path, stream, sort_stamps, min_duration):

@@ -41,8 +41,8 @@ def ns_from_seconds(t):
     return sec.astype(np.int64) * NS_PER_S + np.round((t - sec) * 1e9).astype(np.int64)
 
 
-def _header(msg):
-    return stamp_ns(msg.header.stamp), msg.header.frame_id
+def _header(msg, child_frame_id=""):
+    return stamp_ns(msg.header.stamp), (msg.header.frame_id, child_frame_id)
 
 
 def _point(v):
@@ -54,7 +54,8 @@ def _xyzw(q):
 
 
 def pose_rows(msg, msgtype, pose_frame=None):
-    """[(stamp_ns or None, frame_id, row)] for each pose in `msg`.
+    """[(stamp_ns or None, (frame_id, child_frame_id), row)] for each pose in `msg` (the child
+    frame id of a transform, "" otherwise).
 
     A row is (px, py, pz, qx, qy, qz, qw) in ROS order, or FrankaState's O_T_EE (16 values,
     column-major); `pose_arrays` turns a stream of them into package arrays. A stamp of
@@ -63,11 +64,12 @@ def pose_rows(msg, msgtype, pose_frame=None):
     if msgtype == POSE_STAMPED:
         return [(*_header(msg), _point(msg.pose.position) + _xyzw(msg.pose.orientation))]
     if msgtype == POSE:
-        return [(None, "", _point(msg.position) + _xyzw(msg.orientation))]
+        return [(None, ("", ""), _point(msg.position) + _xyzw(msg.orientation))]
     if msgtype == TRANSFORM_STAMPED:
         if pose_frame is not None and msg.child_frame_id != pose_frame:
             return []
-        return [(*_header(msg), _point(msg.transform.translation) + _xyzw(msg.transform.rotation))]
+        return [(*_header(msg, msg.child_frame_id),
+                 _point(msg.transform.translation) + _xyzw(msg.transform.rotation))]
     if msgtype in TF_MESSAGES:
         return [row for transform in msg.transforms if transform.child_frame_id == pose_frame
                 for row in pose_rows(transform, TRANSFORM_STAMPED)]
@@ -86,14 +88,14 @@ def pose_arrays(msgtype, rows):
 
 
 def wrench_rows(msg, msgtype):
-    """[(stamp_ns, frame_id, [Fx, Fy, Fz, Tx, Ty, Tz])]."""
+    """[(stamp_ns, (frame_id, ""), [Fx, Fy, Fz, Tx, Ty, Tz])]."""
     if msgtype == WRENCH_STAMPED:
         return [(*_header(msg), _point(msg.wrench.force) + _point(msg.wrench.torque))]
     return [(*_header(msg), tuple(msg.K_F_ext_hat_K))]  # FRANKA_STATE
 
 
 def joint_rows(msg, msgtype):
-    """[(stamp_ns, frame_id, (names, positions))]; FrankaState's names are implied."""
+    """[(stamp_ns, (frame_id, ""), (names, positions))]; FrankaState's names are implied."""
     if msgtype == JOINT_STATE:
         return [(*_header(msg), (tuple(msg.name), tuple(msg.position)))]
     return [(*_header(msg), ((), tuple(msg.q)))]  # FRANKA_STATE

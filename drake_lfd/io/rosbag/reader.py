@@ -55,6 +55,9 @@ class Stream:
     receive_ns: list = field(default_factory=list)
     rows: list = field(default_factory=list)
     frame_id: str = ""
+    # {(frame_id, child_frame_id): index of the first message carrying it}; the child is "" but
+    # for transforms.
+    frames: dict = field(default_factory=dict)
     has_header: bool = True
 
 
@@ -122,7 +125,43 @@ def storage_paths(path):
                           f"or a .db3/.mcap storage file)")
 
 
+SQLITE_MAGIC = b"SQLite format 3\x00"
+
+
+def sqlite_size_problem(file):
+    """Why an SQLite file's size disagrees with its header (page size x page count), or None.
+
+    A .db3 cut short still opens, and rows on its lost pages read as garbage; the header's
+    page count (valid when its version-valid-for number equals the change counter) tells.
+    Skipped while a write-ahead log (-wal) sits beside the file.
+    """
+    if Path(f"{file}-wal").exists():
+        return None
+    with open(file, "rb") as stream:
+        header = stream.read(100)
+    if len(header) < 100 or not header.startswith(SQLITE_MAGIC):
+        return "not an SQLite 3 database (its 100-byte header is missing or wrong)"
+    page_size = int.from_bytes(header[16:18], "big")
+    page_size = 65536 if page_size == 1 else page_size
+    pages = int.from_bytes(header[28:32], "big")
+    size = Path(file).stat().st_size
+    if header[24:28] == header[92:96] and pages and size != page_size * pages:
+        return (f"{size} bytes, but its header says {pages} pages of {page_size} bytes ({page_size * pages}): "
+                f"truncated or damaged")
+    return None
+
+
+def _check_sqlite_files(path, paths):
+    files = [p for root in paths for p in ([root] if root.is_file() else sorted(root.iterdir()))
+             if p.suffix == ".db3"]
+    for file in files:
+        problem = sqlite_size_problem(file)
+        if problem:
+            raise DemoFormatError(f"{path}: sqlite3 storage {file.name}: {problem}")
+
+
 def _open_reader(path, paths):
+    _check_sqlite_files(path, paths)
     with reading(path):
         reader = AnyReader(paths, default_typestore=_FALLBACK_TYPESTORE)
         reader.open()
@@ -200,11 +239,12 @@ def read_streams(bag, chosen, pose_frame=None):
             except AttributeError as err:
                 raise DemoFormatError(f"{bag.path}: topic {topic} ({stream.msgtype}) cannot give the "
                                       f"{name}: its messages lack field {err.name!r}") from err
-            for stamp, frame_id, row in rows:
+            for stamp, frames, row in rows:
                 stream.has_header = stamp is not None
+                stream.frames.setdefault(frames, len(stream.rows))
+                stream.frame_id = frames[0]
                 stream.stamps_ns.append(receive_ns if stamp is None else stamp)
                 stream.receive_ns.append(receive_ns)
-                stream.frame_id = frame_id
                 stream.rows.append(row)
     for stream in streams.values():
         stream.stamps_ns = np.asarray(stream.stamps_ns, dtype=np.int64)

@@ -13,7 +13,8 @@ from rosbags.typesys import Stores, get_typestore
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.atomic import atomic_path
-from drake_lfd.io.rosbag.messages import NS_PER_S, ns_from_seconds, quat_to_ros
+from drake_lfd.io.rosbag.digest import SIDECAR_KEY, stream_digest
+from drake_lfd.io.rosbag.messages import NS_PER_S, ROWS, ns_from_seconds, quat_to_ros
 from drake_lfd.io.rosbag.sidecar import sidecar_text, write_sidecar_text
 from drake_lfd.io.rosbag.topics import (
     DEFAULT_FRAME_IDS, DEFAULT_TOPICS, JOINT_NAMES, JOINT_STATE, POSE_STAMPED, WRENCH_STAMPED)
@@ -34,8 +35,9 @@ def write_demo_bag(path, demo, storage="ros1", topics=None, frame_ids=None,
     and joints (when the demo has them) as sensor_msgs/JointState named panda_joint1..7,
     each with its header stamp and a bag receive time `receive_latency` seconds later.
     topics and frame_ids override DEFAULT_TOPICS and DEFAULT_FRAME_IDS per field.
-    compression: None, or "lz4" / "bz2" chunk compression of a ROS1 bag. When
-    demo.sidecar is set it is written beside the bag as JSON (see `sidecar_path`).
+    compression: None, or "lz4" / "bz2" chunk compression of a ROS1 bag. The JSON sidecar
+    beside the bag (see `sidecar_path`) holds demo.sidecar and each topic's digest
+    (io/rosbag/digest.py), with which the loader tells a damaged copy.
     Atomic: on failure neither the bag nor the sidecar is left behind. Returns the path.
     """
     path = Path(path)
@@ -44,7 +46,7 @@ def write_demo_bag(path, demo, storage="ros1", topics=None, frame_ids=None,
     frame_ids = {**DEFAULT_FRAME_IDS, **(frame_ids or {})}
     typestore = get_typestore(Stores.ROS1_NOETIC if storage == "ros1" else Stores.ROS2_HUMBLE)
     records = _records(demo, typestore, topics, frame_ids, receive_latency)
-    sidecar = None if demo.sidecar is None else sidecar_text(demo.sidecar)
+    sidecar = sidecar_text({**(demo.sidecar or {}), SIDECAR_KEY: record_digests(records)})
     if storage == "ros1":
         with atomic_path(path) as tmp:
             tmp.unlink()  # rosbags' writer creates the file itself
@@ -128,6 +130,18 @@ def _records(demo, typestore, topics, frame_ids, receive_latency):
 
 
 _MSGTYPES = {"pose": POSE_STAMPED, "wrench": WRENCH_STAMPED, "joints": JOINT_STATE}
+
+
+def record_digests(records):
+    """{topic: digest} of the records as the reader will see them (the reader's own row functions)."""
+    streams = {}
+    for _, field, topic, msg in records:
+        stamps, frames, rows = streams.setdefault(topic, ([], {}, []))
+        for stamp, frame, row in ROWS[field](msg, _MSGTYPES[field]):
+            frames.setdefault(frame, len(rows))
+            stamps.append(stamp)
+            rows.append(row)
+    return {topic: stream_digest(*stream) for topic, stream in streams.items()}
 
 
 def _write(writer, records, typestore, serialize):
