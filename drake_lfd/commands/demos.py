@@ -18,14 +18,16 @@ def add_topic_option(parser):
 def run_info(args):
     from drake_lfd.io.rosbag.info import format_summary, inspect_bag
     from drake_lfd.io.rosbag.topics import topics_from_options
+    from drake_lfd.io.yaml_config import load_rig_description
 
     topics = topics_from_options(args.topic)
+    rig = load_rig_description(args.rig)
     failed = 0
     for i, path in enumerate(args.paths):
         if i:
             print()
         try:
-            print(format_summary(inspect_bag(path, topics)))
+            print(format_summary(inspect_bag(path, topics, rig)))
         except DrakeLfdError as error:
             failed += 1
             print(f"drake-lfd demos info: error: {error}", file=sys.stderr)
@@ -36,11 +38,14 @@ def register_info(commands):
     parser = commands.add_parser(
         "info", help="topics, types, counts, rates, duration and demo fields of bags",
         description="Like `rosbag info`, for demonstrations: per bag its storage, topics with "
-                    "message types, counts and rates, duration, and which topic gives the pose, "
-                    "wrench and joints (or why none does).")
+                    "message types, counts and rates, duration, which topic gives the pose, "
+                    "wrench and joints (or why none does), their stamps (backwards, duplicates, gaps, "
+                    "jitter), and whether it loads against the rig (its checks and the data's digest).")
     parser.add_argument("paths", nargs="+", metavar="PATH",
                         help=".bag files, ROS2 bag folders, or .db3/.mcap files")
     add_topic_option(parser)
+    parser.add_argument("--rig", metavar="FILE",
+                        help="the recordings' rig (YAML, see models/rigs/scoop_rig.yaml; ours by default)")
     parser.set_defaults(func=run_info)
 
 

@@ -37,3 +37,36 @@ def test_bad_topic_option_is_one_line_error(tmp_path, capsys):
     path = write_demo_bag(tmp_path / "d.bag", make_demo())
     assert main(["demos", "info", str(path), "--topic", "pose"]) == 2
     assert "expected FIELD=TOPIC" in capsys.readouterr().err
+
+
+def test_info_reports_stamps_and_the_rig_check(tmp_path, capsys):
+    """Backwards stamps, a gap and the jitter per demo field; the load check against our rig and
+    against a rig file that names the recording's frames."""
+    import dataclasses
+
+    from rosbags.typesys import Stores, get_typestore
+
+    from drake_lfd.io.rosbag import writer
+    from drake_lfd.preprocess.synthetic import synthetic_demonstration
+
+    demo = synthetic_demonstration(seed=1)
+    wrench_t = demo.wrench_t.copy()
+    wrench_t[3000:] += 0.5  # a 0.5 s gap: 500 wrench periods
+    demo = dataclasses.replace(demo, wrench_t=wrench_t)
+    typestore = get_typestore(Stores.ROS1_NOETIC)
+    records = writer._records(demo, typestore, writer.DEFAULT_TOPICS, {**writer.DEFAULT_FRAME_IDS, "pose": "world"},
+                              writer.RECEIVE_LATENCY)
+    a, b = [i for i, r in enumerate(records) if r[1] == "pose"][20:22]
+    records[a][3].header, records[b][3].header = records[b][3].header, records[a][3].header
+    path = tmp_path / "other.bag"
+    writer._write(writer.Ros1Writer(path), records, typestore, typestore.serialize_ros1)
+    assert main(["demos", "info", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert re.search(r"  pose    \d+ stamps, 100\.00 Hz mean .* 1 backwards, 0 duplicate\(s\), 0 gap\(s\) > 25 intervals", out)
+    assert re.search(r"  wrench  \d+ stamps, .* longest interval 501\.0 ms; 0 backwards, 0 duplicate\(s\), 1 gap\(s\)", out)
+    assert ("check:     refused: topic /franka/flange_pose: frame id 'world', but the rig expects 'panda_link0' "
+            "(its pose_frame_id)") in out
+    rig = tmp_path / "rig.yaml"
+    rig.write_text("pose_frame_id: world\nmax_stamp_gap_periods: 1000\n")
+    assert main(["demos", "info", str(path), "--rig", str(rig)]) == 0
+    assert "check:     loads; no digest" in capsys.readouterr().out

@@ -51,3 +51,17 @@ def test_tampered_and_truncated_files_raise(pipeline_result, tmp_path):
     with pytest.raises(DatasetFileError, match="missing.npz"):
         load_dataset(tmp_path / "missing.npz")
     assert zipfile.is_zipfile(good)
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("labels", lambda d: d.labels[:, ::-1], "labels non-decreasing"),
+    ("force_scale", lambda d: np.nan, "field 'force_scale': expected finite values"),
+])
+def test_a_dataset_that_would_not_load_back_is_not_written(pipeline_result, tmp_path, field, value, message):
+    import dataclasses
+
+    bad = dataclasses.replace(pipeline_result.dataset, **{field: value(pipeline_result.dataset)})
+    path = tmp_path / "d.npz"
+    with pytest.raises(DatasetFileError, match=rf"d\.npz: not written: it would not load back: the file: .*{message}"):
+        save_dataset(bad, path)
+    assert list(tmp_path.iterdir()) == []

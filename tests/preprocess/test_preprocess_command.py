@@ -63,3 +63,13 @@ def test_a_required_field_cannot_be_skipped(recordings):
     with pytest.raises(DemoFormatError, match=r"rig_0\.bag: topics: pose cannot be skipped"):
         load_demonstration(recordings[0], topics={"pose": None})
     assert load_demonstration(recordings[0], topics={"joints": None}).q is None
+
+
+def test_a_bad_rig_file_is_one_line_error(recordings, tmp_path, capsys):
+    rig = tmp_path / "rig.yaml"
+    rig.write_text("pose_of: wrist\n")
+    for path, message in ((tmp_path / "none.yaml", "none.yaml: no such rig description file"),
+                          (rig, "rig.yaml: field 'pose_of' = 'wrist': expected one of ('flange', 'tool')")):
+        assert main(["preprocess", *recordings, "-o", str(tmp_path / "d.npz"), "--rig", str(path)]) == 2
+        errors = [line for line in capsys.readouterr().err.splitlines() if "error:" in line]
+        assert len(errors) == 1 and message in errors[0]
