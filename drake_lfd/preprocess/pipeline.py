@@ -123,8 +123,8 @@ def condition(demo, config, rig=DEFAULT_RIG):
     rate = sample_rate_hz(wrench_t)
     try:
         filtered = butter_lowpass(raw, rate, config.filter_cutoff_hz, config.filter_order)
-    except ConfigError as error:
-        raise ConfigError(f"{name}: {error}") from None
+    except (ConfigError, DemoFormatError) as error:
+        raise type(error)(f"{demo.source.get('path', name)}: {error}") from None
     wrench = resample_wrench(wrench_t, filtered, t, config.wrench_resampling)
     noise = resample_wrench(wrench_t, np.linalg.norm(raw[:, :3] - filtered[:, :3], axis=1)[:, None], t,
                             config.wrench_resampling)[:, 0]

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from drake_lfd.errors import ConfigError
+from drake_lfd.errors import ConfigError, DemoFormatError
 from drake_lfd.preprocess.filtering import butter_lowpass, sample_rate_hz
 
 
@@ -33,3 +33,22 @@ def test_removes_200hz_keeps_5hz_without_phase_lag():
 def test_cutoff_above_nyquist_is_a_config_error():
     with pytest.raises(ConfigError, match="filter_cutoff_hz"):
         butter_lowpass(np.zeros((200, 1)), 100.0, 50.0, 4)
+
+
+def test_too_short_a_stream_is_a_named_error_not_scipys():
+    with pytest.raises(DemoFormatError, match=r"wrench: 15 samples, too few for the order-4 zero-phase filter "
+                                              r"\(it needs more than 15\)"):
+        butter_lowpass(np.zeros((15, 6)), 20.0, 5.0, 4)
+    assert butter_lowpass(np.zeros((16, 6)), 20.0, 5.0, 4).shape == (16, 6)  # scipy's own bound
+
+
+def test_the_nyquist_error_names_the_file():
+    import dataclasses
+
+    from drake_lfd.preprocess.config import PreprocessConfig
+    from drake_lfd.preprocess.pipeline import condition
+    from drake_lfd.preprocess.synthetic import synthetic_demonstration
+
+    demo = dataclasses.replace(synthetic_demonstration(), source={"name": "slow_sensor", "path": "/data/slow_sensor.bag"})
+    with pytest.raises(ConfigError, match=r"^/data/slow_sensor\.bag: preprocess config: field 'filter_cutoff_hz' = 600"):
+        condition(demo, PreprocessConfig(filter_cutoff_hz=600.0))
