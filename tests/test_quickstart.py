@@ -21,3 +21,19 @@ def test_quickstart_writes_the_whole_report_and_picks_the_book(tmp_path):
     with np.load(report / "run" / "run.npz") as run:
         assert len(run.files) > 0
     assert not list(tmp_path.glob("diagrams"))  # everything under -o
+
+
+def test_a_failing_step_is_named_and_exits_non_zero(tmp_path):
+    """A bad scenario fails before any step runs; a step that fails says which it was."""
+    from drake_lfd.cli import main
+
+    (tmp_path / "bad.yaml").write_text("object: mug\n")
+    assert main(["quickstart", "-o", str(tmp_path / "r"), "--scenario", str(tmp_path / "bad.yaml")]) == 2
+    assert not (tmp_path / "r").exists()
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    done = subprocess.run([sys.executable, "-m", "drake_lfd.cli", "quickstart", "-o", str(blocker / "report")],
+                          capture_output=True, text=True, timeout=900)
+    assert done.returncode == 2
+    errors = [line for line in done.stderr.splitlines() if "error:" in line]
+    assert len(errors) == 1 and "quickstart step 'preprocess' failed: " in errors[0], done.stderr[-2000:]

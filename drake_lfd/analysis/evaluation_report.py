@@ -44,10 +44,11 @@ def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
     integrated = evaluation.integrated_rows(runs, dataset)
     decisions = evaluation.decision_rows(skill, dataset)
     events = evaluation.event_error_rows(dataset)
+    per_object = evaluation.object_rows(skill, runs, dataset)
     naive, merged = boundary_jumps(split_merged(skill.pose_gmm, skill.primitive_components), skill.pose_gmm,
                                    skill.time, skill.primitive_lengths)
     tables = {"switcher_metrics": switcher, "gmr_metrics": regression, "integrated_metrics": integrated,
-              "switch_decisions": decisions, "event_errors": events}
+              "switch_decisions": decisions, "event_errors": events, "per_object": per_object}
     for name, rows in tables.items():
         if rows:
             write_csv(out / f"{name}.csv", rows)
@@ -71,9 +72,9 @@ def _switcher_text(skill):
 
 
 def _write_report(path, title, skill, dataset, tables, jumps, figures):
-    switcher, regression, integrated, decisions, events = (
+    switcher, regression, integrated, decisions, events, per_object = (
         tables[name] for name in ("switcher_metrics", "gmr_metrics", "integrated_metrics", "switch_decisions",
-                                  "event_errors"))
+                                  "event_errors", "per_object"))
     orientation = "Euler" if skill.preprocessing.orientation_representation == "euler" else "Rotvec"
     pose_columns = _pose_columns(orientation)
     parts = [f"# {title}",
@@ -106,6 +107,15 @@ def _write_report(path, title, skill, dataset, tables, jumps, figures):
               markdown_table(integrated, [("split", "Set"), ("demo", "Demo"),
                                           ("primitive_accuracy", "Primitive accuracy"),
                                           ("primitive_accuracy_truth", "Primitive accuracy (truth)")] + pose_columns)]
+    parts += ["## Per object (skill's models)",
+              "The split's demos of each object: the switcher's most probable primitive online and its Viterbi "
+              "path, scored against the labels and the teacher's true phases, and the integrated run's pose "
+              "error. The split's objects tell what a test figure covers.",
+              markdown_table(per_object, [("split", "Set"), ("object", "Object"), ("demos", "Demos"),
+                                          ("online_labels", "Online (labels)"), ("online_truth", "Online (truth)"),
+                                          ("viterbi_labels", "Viterbi (labels)"), ("viterbi_truth", "Viterbi (truth)"),
+                                          ("position_rmse_mm", "Position RMSE (mm)"),
+                                          ("orientation_rmse_deg", "Orientation RMSE (deg)")])]
     parts += ["## Switch decisions (skill's model and learned thresholds, online)",
               "Primitive j+1 starts once the belief of having reached it is at least the threshold "
               "(learned on the training demos: least mean absolute error against the labelled "

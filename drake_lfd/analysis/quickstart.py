@@ -14,6 +14,7 @@ from drake_lfd.analysis.evaluation_report import evaluate_skill
 from drake_lfd.analysis.preprocess_plots import save_figures
 from drake_lfd.app.jobs import preprocess_bags, simulate_to_folder, train_skill_file
 from drake_lfd.app.viewer import finish_meshcat, start_meshcat
+from drake_lfd.errors import DrakeLfdError
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
 from drake_lfd.learning.training import TrainingConfig
@@ -36,14 +37,22 @@ class QuickstartResult(NamedTuple):
 def run_quickstart(out, scenario_path=None, components=15, say=print):
     """Runs every step into `out` (see the module doc) -> QuickstartResult. `components`:
     pose GMM components per primitive (an int, or "auto" for BIC). `say(text)` reports each step."""
+    from drake_lfd.station.scenario import load_scenario
+
     out = Path(out)
     demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    load_scenario(scenario_path)  # a bad scenario fails now, not after training
     steps = []
 
     def step(name, call):
         say(f"\n== {name}")
         start = time.perf_counter()
-        detail = call()
+        try:
+            detail = call()
+        except DrakeLfdError as error:
+            raise type(error)(f"quickstart step '{name}' failed: {error}") from None
+        except OSError as error:
+            raise DrakeLfdError(f"quickstart step '{name}' failed: {error}") from None
         steps.append(StepTime(name, time.perf_counter() - start, detail))
         say(f"{name}: {detail} ({steps[-1].seconds:.1f} s)")
 

@@ -46,7 +46,7 @@ def _shape_checks(a, N, S):
     return {"time": ((S,), "f"), "pose": ((N, S, 6), "f"), "wrench": ((N, S, 6), "f"),
             "labels": ((N, S), "iu"), "split": ((N,), "U"), "outlier_score": ((N,), "f"),
             "outlier": ((N,), "b"), "contact_pose": ((N, 7), "f"), "primitive_lengths": ((3,), "iu"),
-            "demo_names": ((N,), "U"), "event_times": ((N, 2), "f"), "true_event_times": ((N, 2), "f"),
+            "demo_names": ((N,), "U"), "objects": ((N,), "U"), "event_times": ((N, 2), "f"), "true_event_times": ((N, 2), "f"),
             "segment_durations": ((N, 3), "f"), "true_labels": ((N, S), "iu"), "lift_loads": ((N,), "f"),
             "empty_lift_loads": ((a["empty_lift_loads"].size,), "f"),
             "X_FT": ((4, 4), "f"), "X_ST": ((4, 4), "f"),

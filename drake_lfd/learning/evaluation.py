@@ -143,6 +143,34 @@ def integrated_rows(runs, dataset):
     return rows
 
 
+def object_rows(skill, runs, dataset):
+    """Per split and object (then all): demos, the skill's switcher online (most probable
+    primitive) and Viterbi accuracy against the labels and the truth, and the integrated run's
+    position and orientation RMSE (mm, deg)."""
+    objects = np.array([str(o) or "(unknown)" for o in np.asarray(dataset.objects)])
+    scales = float(dataset.position_scale), float(dataset.orientation_scale)
+    rows = []
+    for split in SPLITS:
+        in_split = _split_mask(dataset, split)
+        for name in sorted(set(objects[in_split])) + ["all"]:
+            demos = np.flatnonzero(in_split & ((objects == name) | (name == "all")))
+            if not len(demos):
+                continue
+            sequences = [skill.features(dataset.wrench[n]) for n in demos]
+            decoded = {"online": np.array([skill.hmm.filter(x).argmax(axis=1) + 1 for x in sequences]),
+                       "viterbi": np.array([skill.hmm.viterbi(x)[0] + 1 for x in sequences])}
+            row = {"split": split, "object": name, "demos": len(demos)}
+            against = references(dataset, demos)
+            for decoder, predicted in decoded.items():
+                for reference in ("labels", "truth"):
+                    row[f"{decoder}_{reference}"] = (float(np.mean(predicted == against[reference]))
+                                                     if reference in against else float("nan"))
+            scores = pose_scores(dataset.pose[demos], np.array([runs[n][2] for n in demos]), *scales)
+            row.update(position_rmse_mm=scores["position_rmse_mm"], orientation_rmse_deg=scores["orientation_rmse_deg"])
+            rows.append(row)
+    return rows
+
+
 def event_error_rows(dataset):
     """The segmentation's events against the teacher's (sidecar) phases, ms: per demo with
     truth the impact's and the lift's error (detected - true), then per split the mean

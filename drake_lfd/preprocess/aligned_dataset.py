@@ -10,7 +10,7 @@ import numpy as np
 
 from drake_lfd.preprocess.normalize import ScaleVectors
 
-FORMAT_VERSION = 4
+FORMAT_VERSION = 5
 
 
 @dataclass
@@ -20,7 +20,8 @@ class AlignedDataset(ScaleVectors):
     labels (N, S) in {1, 2, 3}; split (N,) "train"/"test"; outlier_score (N,); outlier (N,);
     scales to undo the normalization (pose * [position]*3 + [orientation]*3, wrench *
     [force]*3 + [torque]*3; wrench_scale == force_scale == torque_scale unless separated);
-    contact_pose (N, 7) [p_BT, quat_BT wxyz] at contact; event_times (N, 2) detected
+    contact_pose (N, 7) [p_BT, quat_BT wxyz] at contact; objects (N,) each demo's object from its
+    sidecar ("" unknown); event_times (N, 2) detected
     [impact, lift] stamps in each demo's own clock; true_event_times (N, 2) the sidecar's
     [approach_end, sliding_end] (NaN when absent); segment_durations (N, 3) s: each demo's
     approach, slide and lift in its own clock, before alignment (alignment gives every demo the
@@ -49,6 +50,7 @@ tool's inertial load (PreprocessConfig.compensate_tool_inertia); rig transforms;
     primitive_lengths: np.ndarray
     orientation_representation: str
     demo_names: np.ndarray
+    objects: np.ndarray
     event_times: np.ndarray
     true_event_times: np.ndarray
     segment_durations: np.ndarray

@@ -8,6 +8,7 @@ from dataclasses import asdict, dataclass, field
 from typing import List, Optional
 
 from drake_lfd.errors import ConfigError
+from drake_lfd.preprocess.split import SPLITS
 
 ORIENTATION_REPRESENTATIONS = ("euler", "rotvec")
 WRENCH_RESAMPLING = ("mean", "linear")
@@ -54,6 +55,12 @@ class PreprocessConfig:
     seed: int = 0
     train: List[str] = field(default_factory=list)
     test: List[str] = field(default_factory=list)
+    # How the rest are split: "seeded" (test_fraction of the demos and of the outliers, drawn with
+    # seed), "stratified" (test_fraction of each object's demos, at least one per object), or
+    # "leave-out-object" (the demos of test_object are the test set). The last two need each
+    # demo's object (its sidecar's "object").
+    split: str = "seeded"
+    test_object: str = ""
     # 6. Orientation representation.
     orientation_representation: str = "rotvec"
     # 7. Contact and segmentation events. The normal force by default: in our tool frame T
@@ -127,6 +134,10 @@ class PreprocessConfig:
         for name in ("min_event_force_n", "min_event_torque_nm", "min_contact_duration_s"):
             if not getattr(self, name) >= 0:
                 fail(name, "a minimum >= 0")
+        if self.split not in SPLITS:
+            fail("split", f"one of {SPLITS}")
+        if (self.split == "leave-out-object") != bool(self.test_object):
+            fail("test_object", "an object name with split 'leave-out-object', and only then")
         if set(self.train) & set(self.test):
             fail("test", "no demo listed in both 'train' and 'test'")
         if self.dtw_window_fraction is not None and not 0.0 < self.dtw_window_fraction <= 1.0:

@@ -203,8 +203,9 @@ def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RI
     keep = np.array([n not in config.drop for n in names])
     kept = [d for d, k in zip(conditioned, keep) if k]
     kept_names = [d.name for d in kept]
-    split = split_demos(kept_names, flagged[keep], config.test_fraction, config.seed,
-                        config.train, config.test)
+    objects = [str((d.sidecar or {}).get("object", "")) for d in kept]
+    split = split_demos(kept_names, flagged[keep], config.test_fraction, config.seed, config.train, config.test,
+                        config.split, objects, config.test_object)
 
     events, poses, contact_poses = [], [], []
     for d in kept:
@@ -241,7 +242,7 @@ def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RI
         contact_pose=np.stack(contact_poses), reference_index=ref,
         primitive_lengths=primitive_lengths(aligned_labels[ref]),
         orientation_representation=config.orientation_representation,
-        demo_names=np.array(kept_names),
+        demo_names=np.array(kept_names), objects=np.array(objects),
         event_times=np.array([[d.t[e.impact], d.t[e.lift]] for d, e in zip(kept, events)]),
         true_event_times=np.array([_true_event_times(d.sidecar) for d in kept]),
         segment_durations=np.array([segment_durations(d.t, e) for d, e in zip(kept, events)]),

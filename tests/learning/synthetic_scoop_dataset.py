@@ -94,13 +94,15 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
         true_labels=labels.copy())
 
 
-def save_as_dataset_file(dataset, path):
-    """Writes the synthetic dataset with the project's dataset writer (for CLI tests)."""
+def save_as_dataset_file(dataset, path, objects=None):
+    """Writes the synthetic dataset with the project's dataset writer (for CLI tests); objects:
+    each demo's object name (default unknown, "")."""
     from drake_lfd.io.dataset_file import save_dataset
     from drake_lfd.preprocess.aligned_dataset import AlignedDataset
 
     n = len(dataset.pose)
     values = {name: getattr(dataset, name) for name in SyntheticDataset.__dataclass_fields__}
     values["demo_names"] = np.array(dataset.demo_names)
+    values["objects"] = np.array(objects if objects is not None else [""] * n)
     values.update(event_times=np.zeros((n, 2)), true_event_times=np.full((n, 2), np.nan))
     return save_dataset(AlignedDataset(**values), path)

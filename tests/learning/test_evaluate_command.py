@@ -16,7 +16,7 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
     synthetic_dataset = make_dataset(n_demos=5, n_samples=220, lengths=(45, 86, 89), n_test=2,
                                      boundary_jitter=6)
     skill = build_skill(synthetic_dataset, TrainingConfig(candidates=(3, 4)))
-    dataset = save_as_dataset_file(synthetic_dataset, tmp_path / "dataset.npz")
+    dataset = save_as_dataset_file(synthetic_dataset, tmp_path / "dataset.npz", objects=["a", "b", "a", "a", "b"])
     skill_path = save_skill(skill, tmp_path / "skill.npz")
     out = tmp_path / "report"
     assert main(["evaluate", str(skill_path), str(dataset), "-o", str(out), "--components", "4"]) == 0
@@ -36,6 +36,14 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
     assert float(integrated["test", "all"]["primitive_accuracy"]) >= 0.96
     rmse = float(integrated["test", "all"]["position_rmse"])
     assert float(integrated["test", "all"]["position_rmse_mm"]) == pytest.approx(rmse * 0.25 * 1e3)
+    with open(out / "per_object.csv") as stream:
+        per_object = {(r["split"], r["object"]): r for r in csv.DictReader(stream)}
+    assert set(per_object) == {("train", "a"), ("train", "b"), ("train", "all"), ("test", "a"), ("test", "b"),
+                               ("test", "all")}
+    assert [int(per_object["test", o]["demos"]) for o in ("a", "b", "all")] == [1, 1, 2]
+    assert float(per_object["test", "all"]["position_rmse_mm"]) == pytest.approx(
+        float(integrated["test", "all"]["position_rmse_mm"]))
+    assert "## Per object" in report
     for png in ("bic_curves.png", "gmm_ellipses.png", "trajectories.png", "hmm_states.png"):
         assert (out / png).stat().st_size > 1000
 

@@ -1,0 +1,87 @@
+"""Benchmark: every object tested. (1) The stratified split (one demo of each object in the test
+set): the per-object offline scores. (2) Leave one object out: train on the demos of four objects,
+test on the fifth, offline (the held-out demos' switcher accuracy against the true phases, pose
+error) and in closed loop (a campaign of the held-out object only).
+
+    python benchmarks/held_out_objects.py [--episodes 20] [--seed 0] [--work /tmp/held_out]
+        [--out benchmarks/results/held_out_objects]
+
+Each skill is the quickstart's recipe (`drake-lfd train --components 15`) on its own split.
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from drake_lfd.analysis.campaign_report import run_campaign_to_folder
+from drake_lfd.app.jobs import preprocess_bags, train_skill_file
+from drake_lfd.io.tables import markdown_table
+from drake_lfd.learning.evaluation import integrated_runs, object_rows
+from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
+from drake_lfd.learning.training import TrainingConfig
+from drake_lfd.paths import DEMOS_DIR
+from drake_lfd.preprocess.config import PreprocessConfig
+from drake_lfd.station.scenario import OBJECTS
+
+OFFLINE = [("object", "object"), ("demos", "test demos"), ("online_truth", "online (truth)"),
+           ("viterbi_truth", "Viterbi (truth)"), ("online_labels", "online (labels)"),
+           ("position_rmse_mm", "position RMSE (mm)"), ("orientation_rmse_deg", "orientation RMSE (deg)")]
+
+
+def skill_for(split_config, work):
+    """Preprocesses the shipped demos with the split and trains the quickstart's skill on it ->
+    (skill, dataset)."""
+    demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    work.mkdir(parents=True, exist_ok=True)
+    result = preprocess_bags(demos, split_config, work / "dataset.npz", progress=False)
+    skill = train_skill_file(work / "dataset.npz", TrainingConfig(components=15), work / "skill.npz",
+                             DEFAULT_DEMO_STACK)
+    return skill, result.dataset
+
+
+def test_rows(skill, dataset):
+    return [r for r in object_rows(skill, integrated_runs(skill, dataset), dataset) if r["split"] == "test"]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=20)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--work", type=Path, default=Path("/tmp/held_out"), help="datasets and skills")
+    parser.add_argument("--out", type=Path, default=Path("benchmarks/results/held_out_objects"))
+    args = parser.parse_args()
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified")
+    stratified = test_rows(skill, dataset)
+    held_out = []
+    for name in OBJECTS:
+        config = PreprocessConfig(split="leave-out-object", test_object=name)
+        skill, dataset = skill_for(config, args.work / name)
+        offline = next(r for r in test_rows(skill, dataset) if r["object"] == name)
+        summary, _ = run_campaign_to_folder(args.work / name / "skill.npz", args.episodes, [name], args.seed,
+                                            args.out / f"without_{name}", workers=2)
+        closed = next(r for r in summary if r["object"] == "all")
+        held_out.append({**offline, "train_demos": int((dataset.split == "train").sum()),
+                         "episodes": closed["episodes"], "successes": closed["successes"],
+                         "success_rate": closed["success_rate"], "wilson_lo": closed["wilson_lo"],
+                         "wilson_hi": closed["wilson_hi"], "failures": closed["failures"]})
+        print(name, held_out[-1], flush=True)
+    text = ("# Every object tested\n\n## Stratified split (one test demo per object), offline\n\n"
+            + markdown_table(stratified, OFFLINE)
+            + "\n\n## Leave one object out: trained on the other four objects' demos\n\n"
+            + markdown_table(held_out, [("object", "held-out object"), ("train_demos", "train demos")] + OFFLINE[1:]
+                             + [("successes", "closed loop successes"), ("episodes", "episodes"),
+                                ("wilson_lo", "95 % lo"), ("wilson_hi", "95 % hi"), ("failures", "failures")])
+            + f"\n\nClosed loop: `drake-lfd campaign --objects OBJECT --episodes {args.episodes} --seed {args.seed}` "
+              "with the held-out skill (folders without_OBJECT/).\n")
+    (args.out / "held_out_objects.md").write_text(text)
+    (args.out / "held_out_objects.json").write_text(json.dumps({"stratified": stratified, "leave_one_out": held_out,
+                                                                "episodes": args.episodes, "seed": args.seed}, indent=1))
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
