@@ -14,3 +14,4 @@ DATA_DIR = Path(str(files("drake_lfd") / "_data"))
 MODELS_DIR = DATA_DIR / "models"
 DEMOS_DIR = DATA_DIR / "demos"  # the shipped demonstrations, also reachable as DATA_DIR / "demos"
 FAILED_ATTEMPTS_DIR = DATA_DIR / "failed_attempts"  # the shipped failed attempts (empty lifts)
+THESIS_PUBLISHED = DATA_DIR / "thesis" / "published.yaml"  # the thesis's chapter-5 numbers, by table

@@ -33,12 +33,19 @@ drag_force_sign: 1
 outlier_fence: 1.5
 # Demo names removed from the dataset (e.g. a demo too noisy to use). Flagged demos are kept.
 drop: []
+# Also drop every demo flagged as an outlier (the thesis did); by default they stay, flagged.
+drop_outliers: false
 # 5. Split: fraction of demos (and of outliers) in the test set, drawn with this seed.
 test_fraction: 0.3
 seed: 0
 # Demo names forced into the train / test set (the rest are split as above).
 train: []
 test: []
+# How the rest are split: "seeded" (above; the shipped demos' test set is then books and
+# notebooks only), "stratified" (test_fraction of each object's demos, at least one of every
+# object), or "leave-out-object" (the demos of test_object are the test set).
+split: seeded
+test_object: ""
 # 6. Orientation coordinates: "rotvec" (rotation vector, wrap-safe) or "euler" (roll-pitch-yaw).
 orientation_representation: rotvec
 # 7. Contact (pose relativization) = first peak of this signal: pitch_torque or normal_force.

@@ -30,3 +30,8 @@ def test_paths_module_points_at_the_package_data():
     assert str(paths.MODELS_DIR) == str(DATA / "models")
     assert (paths.MODELS_DIR / "panda" / "panda_arm.sdf").is_file()
     assert len(list(paths.DEMOS_DIR.glob("*.bag"))) == 15
+
+
+def test_the_thesis_numbers_and_our_rig_are_package_data():
+    assert paths.THESIS_PUBLISHED.is_file() and paths.THESIS_PUBLISHED == DATA / "thesis" / "published.yaml"
+    assert (DATA / "models" / "rigs" / "scoop_rig.yaml").is_file()

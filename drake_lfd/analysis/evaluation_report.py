@@ -6,13 +6,12 @@ from pathlib import Path
 
 import numpy as np
 
-from drake_lfd.analysis.figures import pyplot, save_figure
+from drake_lfd.analysis.evaluation_figures import save_evaluation_figures
 from drake_lfd.errors import DatasetFileError
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.io.tables import markdown_table, write_csv
 from drake_lfd.learning import evaluation
-from drake_lfd.learning.pose_model import (boundary_jumps, primitive_index_ranges, primitive_training_data,
-                                          split_merged)
+from drake_lfd.learning.pose_model import boundary_jumps, split_merged
 
 _SWITCHER_COLUMNS = [("against", "Against"), ("force_components", "Force Components"), ("gaussians", "Gaussians"),
                      ("accuracy", "Accuracy"), ("precision", "Precision"), ("recall", "Recall"),
@@ -28,8 +27,8 @@ def _pose_columns(orientation):
 
 def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
     """Writes report.md, the CSV tables and the figures of `skill` on `dataset` into `out`;
-    returns (report path, figure names). DatasetFileError if the dataset's time axis is not
-    the skill's."""
+    returns (report path, figure names, {table name: rows}). DatasetFileError if the dataset's
+    time axis is not the skill's."""
     if dataset.pose.shape[1] != len(skill.time):
         raise DatasetFileError(f"dataset field 'time': expected the skill's {len(skill.time)} "
                                f"samples, got {dataset.pose.shape[1]}")
@@ -52,10 +51,10 @@ def evaluate_skill(skill, dataset, out, title, components=None, progress=None):
     for name, rows in tables.items():
         if rows:
             write_csv(out / f"{name}.csv", rows)
-    figures = _plots(out, skill, dataset, runs)
+    figures = save_evaluation_figures(out, skill, dataset, runs)
     report = out / "report.md"
     _write_report(report, title, skill, dataset, tables, (naive, merged), figures)
-    return report, figures
+    return report, figures, tables
 
 
 def _switcher_text(skill):
@@ -134,68 +133,3 @@ def _write_report(path, title, skill, dataset, tables, jumps, figures):
     parts += ["## Figures"] + [f"![{name}]({name})" for name in figures]
     with atomic_path(path) as tmp:
         tmp.write_text("\n\n".join(parts) + "\n")
-
-
-def _plots(out, skill, dataset, runs):
-    plt = pyplot()
-    figures = []
-
-    def save(fig, name):
-        save_figure(fig, out / name)
-        figures.append(name)
-
-    if skill.bic_values is not None:
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for k, curve in enumerate(skill.bic_values, start=1):
-            ax.plot(skill.bic_n_components, curve, marker=".", label=f"primitive {k}")
-        ax.set(xlabel="number of Gaussians", ylabel="BIC", title="BIC evolution")
-        ax.legend()
-        save(fig, "bic_curves.png")
-
-    names = ["x", "y", "z", "o1", "o2", "o3"]
-    train = dataset.split == "train"
-    data = np.concatenate(primitive_training_data(dataset.time, dataset.pose[train], dataset.labels[train],
-                                                  dataset.primitive_lengths))
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-    angles = np.linspace(0, 2 * np.pi, 60)
-    for d, ax in enumerate(axes, start=1):
-        ax.plot(data[:, 0], data[:, d], ".", ms=1, color="0.6")
-        for mean, cov in zip(skill.pose_gmm.means, skill.pose_gmm.covariances):
-            block = cov[np.ix_([0, d], [0, d])]
-            values, vectors = np.linalg.eigh(block)
-            ellipse = vectors @ (2 * np.sqrt(np.maximum(values, 0))[:, None] * [np.cos(angles), np.sin(angles)])
-            ax.plot(mean[0] + ellipse[0], mean[d] + ellipse[1], lw=1)
-        ax.set(xlabel="t [s]", ylabel=names[d - 1], title=f"GMM (2σ) over {names[d - 1]}")
-    save(fig, "gmm_ellipses.png")
-
-    mean, cov = skill.pose_regressor.predict(skill.time)
-    std = np.sqrt(np.diagonal(cov, axis1=1, axis2=2))
-    fig, axes = plt.subplots(2, 3, figsize=(14, 7), sharex=True)
-    colors = ["tab:blue", "tab:orange", "tab:green"]
-    test = np.flatnonzero(dataset.split == "test")
-    for d, ax in enumerate(axes.ravel()):
-        for k, (a, b) in enumerate(primitive_index_ranges(skill.primitive_lengths)):
-            ax.axvspan(skill.time[a], skill.time[b - 1], color=colors[k], alpha=0.08)
-        for n in np.flatnonzero(train):
-            ax.plot(dataset.time, dataset.pose[n, :, d], color="0.75", lw=0.6)
-        for n in test:
-            ax.plot(dataset.time, dataset.pose[n, :, d], color="k", lw=0.9)
-            ax.plot(dataset.time, runs[n][2][:, d], "--", color="tab:red", lw=0.9)
-        ax.plot(skill.time, mean[:, d], color="tab:blue", lw=1.5)
-        ax.fill_between(skill.time, mean[:, d] - 2 * std[:, d], mean[:, d] + 2 * std[:, d], alpha=0.2)
-        ax.set(title=names[d], xlabel="t [s]")
-    fig.suptitle("GMR mean ±2σ (blue), train demos (grey), test demos (black), integrated (red dashed)")
-    save(fig, "trajectories.png")
-
-    shown = list(test) or list(np.flatnonzero(train))[:3]
-    fig, axes = plt.subplots(len(shown), 1, figsize=(9, 2.2 * len(shown)), squeeze=False)
-    for ax, n in zip(axes[:, 0], shown):
-        features = skill.features(dataset.wrench[n])
-        ax.plot(dataset.time, dataset.labels[n], "k", lw=2, label="labels")
-        ax.plot(dataset.time, runs[n][0], "tab:red", lw=1, label="online filter")
-        ax.plot(dataset.time, skill.hmm.viterbi(features)[0] + 1, "tab:blue", lw=1, ls="--", label="Viterbi")
-        ax.set(ylabel="primitive", title=str(np.asarray(dataset.demo_names)[n]), yticks=[1, 2, 3])
-    axes[0, 0].legend(loc="lower right")
-    axes[-1, 0].set_xlabel("t [s]")
-    save(fig, "hmm_states.png")
-    return figures

@@ -69,7 +69,7 @@ def run_quickstart(out, scenario_path=None, components=15, say=print):
     def evaluate():
         from drake_lfd.io.dataset_file import load_dataset
         from drake_lfd.io.skill_file import load_skill
-        report, figures = evaluate_skill(load_skill(out / "skill.npz"), load_dataset(out / "dataset.npz"),
+        report, figures, _ = evaluate_skill(load_skill(out / "skill.npz"), load_dataset(out / "dataset.npz"),
                                          out / "evaluation", "Evaluation of skill.npz on dataset.npz")
         return f"{report} ({len(figures)} figures)"
 

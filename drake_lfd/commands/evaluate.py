@@ -28,7 +28,7 @@ def run(args):
     dataset = load_dataset(args.dataset)
     title = f"Evaluation of {Path(args.skill).name} on {Path(args.dataset).name}"
     try:
-        report, figures = evaluate_skill(skill, dataset, args.output, title, args.components,
+        report, figures, _ = evaluate_skill(skill, dataset, args.output, title, args.components,
                                          progress=functools.partial(tqdm, leave=False))
     except DatasetFileError as error:
         raise DatasetFileError(f"{args.dataset}: {error}") from None

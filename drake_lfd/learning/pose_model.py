@@ -86,15 +86,21 @@ def split_merged(merged, components_per_primitive):
             for a, b in zip(edges[:-1], edges[1:])]
 
 
-def boundary_jumps(primitive_gmms, merged, time, primitive_lengths):
-    """Pose jump (Euclidean, normalized units) across each primitive boundary of the GMR
-    trajectory: (naive, merged), each (K-1,). Naive concatenates each primitive's own GMR over
-    its time slice; merged runs GMR of the merged model over the whole time vector."""
+def concatenated_and_merged(primitive_gmms, merged, time, primitive_lengths):
+    """The two GMR trajectories over the time vector (T, D-1) and the boundary indices: naive
+    concatenates each primitive's own GMR over its time slice; merged runs GMR of the merged
+    model over the whole time vector."""
     out = list(range(1, merged.dim))
     ranges = primitive_index_ranges(primitive_lengths)
     naive = np.concatenate([gmr(g, [0], out).predict_mean(time[a:b])
                             for g, (a, b) in zip(primitive_gmms, ranges)])
     smooth = gmr(merged, [0], out).predict_mean(time[:ranges[-1][1]])
-    edges = np.array([b for _, b in ranges[:-1]])
+    return naive, smooth, np.array([b for _, b in ranges[:-1]])
+
+
+def boundary_jumps(primitive_gmms, merged, time, primitive_lengths):
+    """Pose jump (Euclidean, normalized units) across each primitive boundary of the GMR
+    trajectory: (naive, merged), each (K-1,) (see `concatenated_and_merged`)."""
+    naive, smooth, edges = concatenated_and_merged(primitive_gmms, merged, time, primitive_lengths)
     step = lambda trajectory: np.linalg.norm(trajectory[edges] - trajectory[edges - 1], axis=1)
     return step(naive), step(smooth)

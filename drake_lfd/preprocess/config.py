@@ -50,6 +50,8 @@ class PreprocessConfig:
     # 4. Outliers.
     outlier_fence: float = 1.5
     drop: List[str] = field(default_factory=list)
+    # Also drop every demo flagged as an outlier (the thesis did); by default they stay, flagged.
+    drop_outliers: bool = False
     # 5. Split.
     test_fraction: float = 0.3
     seed: int = 0

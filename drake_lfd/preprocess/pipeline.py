@@ -200,7 +200,7 @@ def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RI
     summaries = outlier_summaries(conditioned)
     scores = composite_scores(summaries)
     flagged = flag_outliers(scores, config.outlier_fence)
-    keep = np.array([n not in config.drop for n in names])
+    keep = np.array([n not in config.drop and not (config.drop_outliers and f) for n, f in zip(names, flagged)])
     kept = [d for d, k in zip(conditioned, keep) if k]
     kept_names = [d.name for d in kept]
     objects = [str((d.sidecar or {}).get("object", "")) for d in kept]
@@ -257,7 +257,7 @@ def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RI
         X_FT=np.array(rig.X_FT()), X_ST=np.array(rig.tool_in_sensor()),
         header={"format_version": FORMAT_VERSION, "config": config.to_dict(), "rig": rig.to_dict(),
                 "demo_names": kept_names,
-                "dropped": [n for n in names if n in config.drop],
+                "dropped": [n for n, k in zip(names, keep) if not k],
                 "resampled_to_uniform_rate": {d.name: d.resampled for d in kept if d.resampled},
                 "provenance": {"sources": [dict(d.source) for d, k in zip(demos, keep) if k],
                                "outlier_features": list(OUTLIER_FEATURES)}})

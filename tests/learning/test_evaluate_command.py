@@ -44,7 +44,8 @@ def test_evaluate_writes_tables_and_figures(tmp_path):
     assert float(per_object["test", "all"]["position_rmse_mm"]) == pytest.approx(
         float(integrated["test", "all"]["position_rmse_mm"]))
     assert "## Per object" in report
-    for png in ("bic_curves.png", "gmm_ellipses.png", "trajectories.png", "hmm_states.png"):
+    for png in ("bic_curves.png", "gmm_ellipses.png", "trajectories.png", "hmm_states.png", "hmm_states_train.png",
+                "concatenation.png", "integrated_test_positions.png", "integrated_test_orientation.png"):
         assert (out / png).stat().st_size > 1000
 
 
