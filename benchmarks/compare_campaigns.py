@@ -1,7 +1,7 @@
-"""Per-episode comparison of two campaigns' episodes.json (same spec): outcome, attempts, lift
+"""Per-episode comparison of two campaigns' results files (results.json or episodes.json; same spec): outcome, attempts, lift
 height, end time and the supervisor's events, episode by episode.
 
-    python benchmarks/compare_campaigns.py BEFORE/episodes.json AFTER/episodes.json
+    python benchmarks/compare_campaigns.py BEFORE/results.json AFTER/results.json
 """
 import json
 import sys

@@ -2,7 +2,7 @@
 
     python benchmarks/decision_timing.py benchmarks/results/ablations/{full,oracle,full-inertia}
 
-From each campaign's episodes.json (the run summaries' true_touch_s, executed_slide_s,
+From each campaign's results file (results.json, or the older episodes.json) (the run summaries' true_touch_s, executed_slide_s,
 true_on_blade_s, executed_lift_s; campaigns made before these fields were logged are skipped):
 the contact decision after the blade's first touch of the stack (ms; negative: decided in the
 air), the lift after the object came to rest on the blade (s; the learned slide plays its
@@ -15,6 +15,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
+
+from drake_lfd.analysis.campaign_report import campaign_results_file
 
 
 def timing_row(name, episodes):
@@ -38,7 +40,7 @@ def main(argv=None):
              "decided before the touch | lift after the object rests on the blade, s: median (min … max) | "
              "episodes the contact force guard held |", "|---|---|---|---|---|---|"]
     for folder in map(Path, argv):
-        row = timing_row(folder.name, json.loads((folder / "episodes.json").read_text())["episodes"])
+        row = timing_row(folder.name, json.loads(campaign_results_file(folder).read_text())["episodes"])
         if row:
             lines.append(row)
     print("\n".join(lines))

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from drake_lfd.app.campaign import Perturbations, draw_episodes, scenario_of, summarize, wilson_interval
+from drake_lfd.app.campaign import draw_episodes, scenario_of, summarize, wilson_interval
+from drake_lfd.app.campaign_spec import CampaignSpec, Perturbations
 from drake_lfd.analysis.campaign_report import write_campaign_report
 from drake_lfd.analysis.campaign_report import COLUMNS
 from drake_lfd.station.scenario import OBJECTS
@@ -20,10 +21,10 @@ def test_wilson_interval(k, n, expected):
 
 
 def test_draws_are_balanced_reproducible_and_in_range():
-    p = Perturbations()
-    specs = draw_episodes(25, seed=4)
+    p, spec = Perturbations(), CampaignSpec(episodes=25, seed=4)
+    specs = draw_episodes(spec)
     assert [s.object for s in specs] == list(OBJECTS) * 5
-    assert specs == draw_episodes(25, seed=4)
+    assert specs == draw_episodes(spec)
     for s in specs:
         assert abs(s.stack_position[0] - 0.5) <= p.stack_xy and abs(s.stack_position[1]) <= p.stack_xy
         assert abs(s.stack_position[2] - 0.40) <= p.stack_height
@@ -31,8 +32,8 @@ def test_draws_are_balanced_reproducible_and_in_range():
         assert s.believed_stack_position[2] == 0.40          # the height is found by contact
         assert abs(s.object_yaw_deg) <= p.object_yaw_deg and s.object_edge_gap >= p.min_edge_gap
         assert s.miss_offset_y == 0.0
-        assert scenario_of(s).object == s.object
-    assert all(abs(s.miss_offset_y) > 0.14 for s in draw_episodes(5, seed=4, inject_miss=True))
+        assert scenario_of(spec, s).object == s.object
+    assert all(abs(s.miss_offset_y) > 0.14 for s in draw_episodes(CampaignSpec(episodes=5, seed=4, inject_miss=True)))
 
 
 def test_summary_and_report(tmp_path):
@@ -43,7 +44,7 @@ def test_summary_and_report(tmp_path):
     assert [r["object"] for r in rows] == ["book", "plate", "all"]
     assert rows[-1]["successes"] == 2 and rows[-1]["mean_attempts"] == 2.0
     assert rows[0]["failures"] == "object not on the scoop (1)"
-    paths = write_campaign_report(tmp_path, results, rows, COLUMNS, header={"episodes": 3})
+    paths = write_campaign_report(tmp_path, rows, COLUMNS, header={"episodes": 3})
     assert "| book | 2 | 1 |" in paths[0].read_text()
     assert paths[-1].read_bytes().startswith(b"\x89PNG")
 

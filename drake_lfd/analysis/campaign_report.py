@@ -1,4 +1,5 @@
-"""A campaign's report: campaign.md (table + settings), campaign.csv, episodes.json, a plot."""
+"""A campaign's report: campaign.md (table + settings), campaign.csv, a plot; campaigns side by
+side from their results files (results.json, or the episodes.json of campaigns made before it)."""
 
 import json
 import re
@@ -6,7 +7,7 @@ from pathlib import Path
 
 from drake_lfd.analysis.figures import pyplot, save_figure
 from drake_lfd.app.ablations import ABLATIONS
-from drake_lfd.app.campaign import draw_episodes, run_campaign, summarize
+from drake_lfd.app.campaign import summarize
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.io.tables import markdown_table, write_csv
 
@@ -15,27 +16,9 @@ COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "succes
            ("mean_attempts", "mean attempts"), ("failures", "failure reasons (count)")]
 
 
-def run_campaign_to_folder(skill_path, episodes, objects, seed, out_dir, workers=None, inject_miss=False,
-                           progress=None, ablation="full"):
-    """Draws `episodes` randomized episodes of `objects` from `seed`, runs them on `workers`
-    processes with the controller of `ablation` (app/ablations.py) and writes the report into
-    out_dir -> (summary rows, written paths)."""
-    from drake_lfd.app.ablations import ablated_options
-    from drake_lfd.app.controller import ControllerOptions
-    from drake_lfd.io.skill_file import load_skill
-
-    load_skill(skill_path)  # fail here, in one line, not in every worker
-    ablated_options(ablation, ControllerOptions())
-    specs = draw_episodes(episodes, objects, seed, inject_miss=inject_miss)
-    results = run_campaign(skill_path, specs, workers=workers, progress=progress, ablation=ablation)
-    rows = summarize(results)
-    paths = write_campaign_report(out_dir, results, rows, COLUMNS, header={
-        "skill": str(skill_path), "episodes": episodes, "objects": list(objects), "seed": seed,
-        "inject_miss": inject_miss, "ablation": ablation})
-    return rows, paths
-
-
-def write_campaign_report(out_dir, results, rows, columns, header):
+def write_campaign_report(out_dir, rows, columns, header):
+    """campaign.md (the header as JSON, the table), campaign.csv (the rows) and campaign.png
+    (success per object) in out_dir -> their paths."""
     out_dir = Path(out_dir)
     md = out_dir / "campaign.md"
     text = (f"# Campaign\n\n{json.dumps(header)}\n\n" + markdown_table(rows, columns) +
@@ -45,10 +28,7 @@ def write_campaign_report(out_dir, results, rows, columns, header):
         tmp.write_text(text)
     csv_path = out_dir / "campaign.csv"
     write_csv(csv_path, rows)
-    episodes = out_dir / "episodes.json"
-    with atomic_path(episodes) as tmp:
-        tmp.write_text(json.dumps({"header": header, "episodes": results}, indent=1))
-    return [md, csv_path, episodes, plot_success(out_dir / "campaign.png", rows)]
+    return [md, csv_path, plot_success(out_dir / "campaign.png", rows)]
 
 
 def plot_success(path, rows):
@@ -75,8 +55,17 @@ def failure_kind(reason):
     return re.sub(r"lifted only -?[0-9.]+ cm", "lifted < 5 cm", reason)
 
 
+def campaign_results_file(folder):
+    """The results file of a campaign folder: results.json, or episodes.json (before results.json);
+    None if it has neither. Both hold {"episodes": [record, ...]}."""
+    for name in ("results.json", "episodes.json"):
+        if (Path(folder) / name).is_file():
+            return Path(folder) / name
+    return None
+
+
 def comparison_table(campaigns):
-    """Markdown table of campaigns side by side: one row per (label, episodes.json path), one
+    """Markdown table of campaigns side by side: one row per (label, results file path), one
     column per object and one for all, each cell successes/episodes with the Wilson 95 %
     interval, and the kinds of failure over all (`failure_kind`) with their counts."""
     rows, objects = [], None
@@ -91,8 +80,9 @@ def comparison_table(campaigns):
 
 
 def ablation_campaigns(folder):
-    """[(name, NAME/episodes.json)] of the campaigns under `folder`: the ablations in
+    """[(name, results file of NAME/)] of the campaigns under `folder`: the ablations in
     app.ablations.ABLATIONS' order, then any other folders by name."""
-    found = {p.parent.name: p for p in sorted(Path(folder).glob("*/episodes.json"))}
+    found = {sub.name: campaign_results_file(sub) for sub in sorted(Path(folder).iterdir()) if sub.is_dir()}
+    found = {name: path for name, path in found.items() if path is not None}
     order = [name for name in ABLATIONS if name in found] + sorted(set(found) - set(ABLATIONS))
     return [(name, found[name]) for name in order]

@@ -16,7 +16,7 @@ def load_typed_yaml(path, schema, error_type, what="config"):
         raise error_type(f"{path}: no such {what} file")
     try:
         loaded = yaml_load_typed(schema=schema, filename=str(path))
-    except RuntimeError as error:
+    except (RuntimeError, ValueError) as error:  # ValueError: a string where a number belongs
         raise error_type(f"{path}: {error}") from None
     return loaded.validate(where=str(path))
 

@@ -39,6 +39,24 @@ class SensorModel:
     lowpass_time_constant: float = 0.0
     # Seed of the noise generator (the same seed gives the same noise).
     seed: int = 0
+    # Transport delay of the wrench, s: a whole number of time steps; 0 = none.
+    delay: float = 0.0
+    # Dropouts, [start, duration] pairs in s: the wrench holds its last value over each
+    # (a reader whose messages stop coming); empty = none.
+    dropouts: list[list[float]] = dc.field(default_factory=list)
+
+    def validate(self, where, time_step):
+        steps = self.delay / time_step
+        if self.delay < 0 or abs(steps - round(steps)) > 1e-6:
+            raise ScenarioError(f"{where}: sensor.delay must be a whole number of time steps "
+                                f"({time_step} s) >= 0, got {self.delay}")
+        for window in self.dropouts:
+            if len(window) != 2 or window[0] < 0 or window[1] <= 0:
+                raise ScenarioError(f"{where}: sensor.dropouts: expected [start >= 0, duration > 0] "
+                                    f"pairs, got {window}")
+        for name in ("force_noise_std", "torque_noise_std", "lowpass_time_constant"):
+            if getattr(self, name) < 0:
+                raise ScenarioError(f"{where}: sensor.{name} must be >= 0, got {getattr(self, name)}")
 
 
 @dc.dataclass
@@ -56,6 +74,13 @@ class Scenario:
     object_lateral_offset: float = 0.0
     # Rotation of the object about the vertical, relative to the stack, degrees.
     object_yaw_deg: float = 0.0
+    # The object's mass x this (its rotational inertia too: the same density).
+    object_mass_scale: float = 1.0
+    # Every collision geometry's friction coefficients x this; Drake combines a pair's as
+    # 2ab/(a+b), so every contact pair's friction is scaled by the same factor.
+    friction_scale: float = 1.0
+    # The stack's hydroelastic modulus x this (1e7 Pa in models/stack/box_stack.sdf).
+    stack_stiffness_scale: float = 1.0
     # Initial arm configuration, rad (7); empty = the station's ready pose.
     q_initial: list[float] = dc.field(default_factory=list)
     # Initial finger closure, 0 open ... 1 closed.
@@ -78,6 +103,10 @@ class Scenario:
             raise ScenarioError(f"{where}: gripper_initial must be in [0, 1], got {self.gripper_initial}")
         if not 0.0 < self.time_step <= 0.01:
             raise ScenarioError(f"{where}: time_step must be in (0, 0.01] s, got {self.time_step}")
+        for name in ("object_mass_scale", "friction_scale", "stack_stiffness_scale"):
+            if not getattr(self, name) > 0:
+                raise ScenarioError(f"{where}: {name} must be > 0, got {getattr(self, name)}")
+        self.sensor.validate(where, self.time_step)
         return self
 
 

@@ -18,8 +18,11 @@ the Panda's controller does); the commanded positions go through a discrete deri
 to give the desired velocities.
 """
 
+import xml.etree.ElementTree as ET
+
 import numpy as np
-from pydrake.geometry import CollisionFilterDeclaration
+from pydrake.geometry import CollisionFilterDeclaration, ProximityProperties, Role, RoleAssign
+from pydrake.multibody.plant import CoulombFriction
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
@@ -63,6 +66,17 @@ def X_WO_initial(scenario) -> RigidTransform:
     return X_WK_of(scenario) @ X_KO
 
 
+def scaled_mass_sdf(path, scale):
+    """The SDF text of `path` with every link's mass and rotational inertia x scale (the same
+    shape at another density)."""
+    ET.register_namespace("drake", "http://drake.mit.edu")
+    root = ET.parse(path).getroot()
+    for inertial in root.iter("inertial"):
+        for element in [inertial.find("mass"), *inertial.find("inertia")]:
+            element.text = repr(float(element.text) * scale)
+    return ET.tostring(root, encoding="unicode")
+
+
 def _add_environment(plant, scenario):
     parser = Parser(plant)
     table = parser.AddModels(str(MODELS_DIR / "table" / "table.sdf"))[0]
@@ -73,10 +87,28 @@ def _add_environment(plant, scenario):
                      X_WK_of(scenario))
     if not scenario.object:
         return None
-    obj = parser.AddModels(str(OBJECT_SPECS[scenario.object].sdf_path))[0]
+    obj = parser.AddModelsFromString(scaled_mass_sdf(OBJECT_SPECS[scenario.object].sdf_path,
+                                                     scenario.object_mass_scale), "sdf")[0]
     plant.SetDefaultFloatingBaseBodyPose(plant.GetBodyByName(scenario.object, obj),
                                          X_WO_initial(scenario))
     return obj
+
+
+def _scale_contact_properties(plant, scene_graph, scenario):
+    """Every collision geometry's friction x scenario.friction_scale, the stack's hydroelastic
+    modulus x scenario.stack_stiffness_scale (the properties the SDF files declare)."""
+    inspector = scene_graph.model_inspector()
+    stack = plant.GetBodyByName("box_stack")
+    for geometry in inspector.GetAllGeometryIds(Role.kProximity):
+        properties = ProximityProperties(inspector.GetProximityProperties(geometry))
+        mu = properties.GetProperty("material", "coulomb_friction")
+        properties.UpdateProperty("material", "coulomb_friction", CoulombFriction(
+            mu.static_friction() * scenario.friction_scale, mu.dynamic_friction() * scenario.friction_scale))
+        if plant.GetBodyFromFrameId(inspector.GetFrameId(geometry)) is stack:
+            modulus = properties.GetProperty("hydroelastic", "hydroelastic_modulus")
+            properties.UpdateProperty("hydroelastic", "hydroelastic_modulus",
+                                      modulus * scenario.stack_stiffness_scale)
+        scene_graph.AssignRole(plant.get_source_id(), geometry, properties, RoleAssign.kReplace)
 
 
 def _set_gains(plant, robot):
@@ -115,6 +147,8 @@ def _add_plant(builder, scenario):
     plant, scene_graph = AddMultibodyPlant(config, builder)
     robot = add_robot(plant)
     obj = _add_environment(plant, scenario)
+    if (scenario.friction_scale, scenario.stack_stiffness_scale) != (1.0, 1.0):
+        _scale_contact_properties(plant, scene_graph, scenario)
     _set_gains(plant, robot)
     _set_initial_state(plant, robot, scenario)
     plant.Finalize()

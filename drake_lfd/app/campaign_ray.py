@@ -1,0 +1,37 @@
+"""A campaign's episodes on Ray (the optional extra `drake-lfd[ray]`): on the cluster at an
+address, or on a local cluster started here with `workers` CPUs (default: the machine's cores)
+and shut down at the end. Each episode is one task of one CPU, retried by Ray if its worker
+is lost. The nodes of a remote cluster need drake-lfd installed and the skill file at the same
+path (a shared folder).
+"""
+
+import os
+
+from drake_lfd.app.campaign import run_spec
+from drake_lfd.errors import ConfigError
+
+
+def iter_ray_episodes(spec, episodes, workers=None, address=None):
+    """Yields the episodes' records as their tasks finish."""
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--backend ray: Ray is not installed (pip install 'drake-lfd[ray]')") from None
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    started = not ray.is_initialized()
+    if started and address:
+        ray.init(address=address, log_to_driver=False)
+    elif started:
+        ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, log_to_driver=False)
+    task = ray.remote(num_cpus=1, max_retries=3)(run_spec)
+    spec_ref = ray.put(spec)
+    pending = [task.remote(spec_ref, episode) for episode in episodes]
+    try:
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(done[0])
+    finally:
+        for ref in pending:
+            ray.cancel(ref, force=True)
+        if started:
+            ray.shutdown()
