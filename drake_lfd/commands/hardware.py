@@ -25,6 +25,13 @@ def register(subparsers):
                          help="when it stops (duration or Ctrl-C/SIGINT), write FILE (JSON): time, "
                               "real-time factor, dropped commands and the ground truth of the pick "
                               "(lifted on the scoop?)")
+    emulate.add_argument("--silent-after", type=float, metavar="T",
+                         help="with --lockstep, a fault: T s (emulator time) after the first command, "
+                              "publish no status and no wrench (a lost link) while still executing every "
+                              "command received")
+    emulate.add_argument("--command-log", type=Path, metavar="FILE",
+                         help="with --lockstep: when it stops, write FILE (.npz): every command applied, "
+                              "t (emulator time, s) and q (rad)")
     emulate.set_defaults(func=run_emulate_robot)
 
     run = subparsers.add_parser(
@@ -49,13 +56,19 @@ def register(subparsers):
 
 
 def run_emulate_robot(args):
-    from drake_lfd.station.emulator.loop import run_emulator, write_emulator_result
+    from drake_lfd.errors import ConfigError
+    from drake_lfd.station.emulator.loop import run_emulator, write_command_log, write_emulator_result
     from drake_lfd.station.hardware.config import load_hardware_config
     from drake_lfd.station.scenario import load_scenario
 
+    if args.command_log and not args.lockstep:
+        raise ConfigError("--command-log: only with --lockstep (the emulator logs the commands it steps on)")
+    if args.silent_after is not None and not args.silent_after >= 0:
+        raise ConfigError(f"--silent-after: expected a time >= 0 s, got {args.silent_after}")
     scenario = load_scenario(args.scenario)
     config = load_hardware_config(args.config)
-    result = run_emulator(scenario, config, args.duration, args.lockstep, on_ready=lambda: print(
+    result = run_emulator(scenario, config, args.duration, args.lockstep, silent_after=args.silent_after,
+                          on_ready=lambda: print(
         f"emulating the Panda on {config.lcm_url}: commands on {config.panda_command_channel}, "
         f"status on {config.panda_status_channel}, wrench on {config.ft_channel}, gripper on "
         f"{config.gripper_command_channel}{' in lockstep' if args.lockstep else ''} "
@@ -68,6 +81,8 @@ def run_emulate_robot(args):
         print(f"ground truth: {result.lift.reason} (rise {result.lift.lift_height * 100:.1f} cm)", flush=True)
     if args.result:
         print(f"wrote {write_emulator_result(result, args.result)}", flush=True)
+    if args.command_log:
+        print(f"wrote {write_command_log(result, args.command_log)}", flush=True)
     return 0
 
 

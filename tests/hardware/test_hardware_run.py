@@ -161,31 +161,57 @@ def test_two_processes_pick_the_book_over_udpm_in_lockstep(tmp_path, skill):
 
 
 @pytest.mark.slow
-def test_run_exits_non_zero_when_the_robot_goes_silent(tmp_path, skill):
+def test_no_command_reaches_the_arm_after_the_watchdog_gives_up(tmp_path, skill):
+    """The robot's link falls silent mid-approach (the emulator stops status and wrench 1 s after
+    the first command and keeps executing what it receives, logging each command with its own
+    clock). From the emulator's log, never the wall clock: once the watchdog's status_timeout
+    has passed, every command that reaches the arm is the held one (it is commanded nowhere
+    new), and none reaches it after the run's stale_abort_after, checked at the paced run's steps.
+
+    In lockstep the emulator's clock advances one control period per command that reaches it.
+    Up to the cut the run is paced on its status (one command per status: none lost). After it
+    the run, no longer paced, sends half a second of commands at a time, of which Drake's LCM
+    subscription keeps only some: the emulator's clock then runs behind the run's, never
+    ahead, so both bounds below hold for a run that obeys them, and a run that kept commanding
+    would push the emulator's clock past the second without end."""
+    from drake_lfd.app.hardware_driver import PACED_SILENCE
+
     config = loopback_config(tmp_path)
-    limit = load_hardware_config(config).stale_abort_after + load_hardware_config(config).status_timeout
+    hardware = load_hardware_config(config)
+    silent_after, log = 1.0, tmp_path / "commands.npz"
     emulator_log, run_log = tmp_path / "emulator.txt", tmp_path / "run.txt"
     with open(emulator_log, "w") as emulator_out, open(run_log, "w") as run_out:
-        # In lockstep: in real time this machine's emulator lags in bursts, and the jerks can
-        # trip the force limit before the kill (the run would then end cleanly).
+        # In lockstep, paced on status: the emulator's clock is the controller's command count.
         emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config),
-                          "--lockstep"], emulator_out)
+                          "--lockstep", "--silent-after", str(silent_after), "--command-log", str(log)], emulator_out)
         run = None
         try:
             assert wait_for_line(emulator_log, "emulating the Panda", emulator, timeout=60)
             run = start(["run", "--hardware", str(config), "--skill", str(skill), "--duration", "60",
                          "--pace-on-status"], run_out)
-            assert wait_for_line(run_log, "running from q", run, timeout=60), run_log.read_text()
-            time.sleep(1.0)  # mid-approach
-            emulator.kill()
-            killed = time.monotonic()
-            code = run.wait(timeout=limit + 30)
-            waited = time.monotonic() - killed
+            code = run.wait(timeout=300)  # a bound on a hang, not on the property
+            emulator.send_signal(signal.SIGINT)  # it writes the log at exit
+            emulator.wait(timeout=60)
         finally:
             stop(emulator)
             if run is not None:
                 stop(run)
     out = run_log.read_text()
     assert code != 0, out
-    assert waited < limit + 2.0, f"exited {waited:.2f} s after the kill"
     assert re.search(r"STALE: no new message on PANDA_STATUS for [0-9.]+ s", out), out
+    with np.load(log) as commands:
+        t, q = commands["t"], commands["q"]
+    period = hardware.control_period
+    np.testing.assert_allclose(np.diff(t), period, atol=1e-9)  # one step per command received
+    cut = t[0] + silent_after
+    assert np.max(np.abs(np.diff(q[t < cut], axis=0))) > 0  # the arm was moving before the cut
+    # The last status left at cut - 1 ms; the watchdog's update and the limiter's take a period
+    # each: from then on the command is held, exactly. (At most status_timeout / period moving
+    # commands follow the cut, each one period of the emulator's clock.)
+    held = t >= cut + hardware.status_timeout + 3 * period
+    assert np.count_nonzero(held) > 100
+    np.testing.assert_array_equal(q[held], np.repeat(q[held][:1], np.count_nonzero(held), axis=0))
+    # The run gives up after stale_abort_after of stale, checked after each PACED_SILENCE jump of
+    # its clock (the status no longer paces it): then nothing reaches the arm.
+    last = cut + hardware.status_timeout + hardware.stale_abort_after + 2 * PACED_SILENCE + 3 * period
+    assert t[-1] <= last, (t[-1], last)

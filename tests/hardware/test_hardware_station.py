@@ -259,3 +259,43 @@ def test_lockstep_applies_every_command_for_exactly_one_step():
         np.testing.assert_allclose(applied, q, atol=1e-12)
     # Each tick ends half a period past a step: 1.5 ms for the first (steps 0 and 1), then 1 ms each.
     assert simulator.get_context().get_time() == pytest.approx(1.5e-3 + 4e-3, abs=1e-9)
+    # The emulator's log: each command with the emulator time it drove from, in order.
+    np.testing.assert_allclose([t for t, _ in lockstep.command_log], [0.0, 1.5e-3, 2.5e-3, 3.5e-3, 4.5e-3], atol=1e-12)
+    np.testing.assert_array_equal([q for _, q in lockstep.command_log], targets)
+
+
+def test_a_silent_emulator_stops_status_and_wrench_but_still_executes_commands():
+    """The lost link (--silent-after): no PANDA_STATUS and no wrench after the time; commands still
+    reach the arm."""
+    from drake_lfd.station.emulator.silence import publishes
+
+    config = HardwareConfig()
+    lcm = DrakeLcm("memq://")
+    emulator = build_emulator(empty_quiet_scenario(), config, lcm, silent_after=0.0105)
+    stamps = {config.panda_status_channel: [], config.ft_channel: []}
+    lcm.Subscribe(config.panda_status_channel,
+                  lambda data: stamps[config.panda_status_channel].append(lcmt_panda_status.decode(data).utime))
+    lcm.Subscribe(config.ft_channel, lambda data: stamps[config.ft_channel].append(lcmt_force_torque.decode(data)))
+    simulator = Simulator(emulator)
+    simulator.Initialize()
+    q_target = np.array(Q_SCOOP_READY) + 0.002
+    message = lcmt_panda_command()
+    message.control_mode_expected = lcmt_panda_status.CONTROL_MODE_POSITION
+    message.num_joint_position = 7
+    message.joint_position = list(q_target)
+    for k in range(1, 41):
+        message.utime = int(time.time() * 1e6)
+        lcm.Publish(config.panda_command_channel, message.encode())
+        simulator.AdvanceTo((k + 0.5) * 1e-3)
+        lcm.HandleSubscriptions(0)
+    # Status at 0, 1, ..., 10 ms (stamped with the emulator's time), then none; the wrench alike.
+    assert stamps[config.panda_status_channel] == [1000 * k for k in range(11)]
+    assert len(stamps[config.ft_channel]) == 11
+    # The commands still reached the arm after the link fell silent, and it moved (joint PD:
+    # more than half of the 2 mrad step in 40 ms).
+    receiver = emulator.GetSubsystemByName("panda.command_receiver")
+    commanded = receiver.get_commanded_position_output_port().Eval(receiver.GetMyContextFromRoot(simulator.get_context()))
+    np.testing.assert_array_equal(commanded, q_target)
+    q = emulator.GetOutputPort("station.panda.state_estimated").Eval(simulator.get_context())[:7]
+    assert np.all(q - np.array(Q_SCOOP_READY) > 0.001), q - np.array(Q_SCOOP_READY)
+    assert publishes(0.0104, 0.0105) and not publishes(0.0105, 0.0105)

@@ -5,9 +5,12 @@ import dataclasses as dc
 import json
 import signal
 
+import numpy as np
+
 from pydrake.lcm import DrakeLcm
 from pydrake.systems.analysis import Simulator
 
+from drake_lfd.errors import ConfigError
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.station.emulator.station import CommandLockstep, build_emulator, dropped_commands, lift_result
 from drake_lfd.station.sim.station import seed_sensor_noise
@@ -19,6 +22,7 @@ class EmulatorResult:
     real_time_factor: float
     dropped_commands: dict         # reason -> count
     lift: object                   # ground-truth LiftResult of the pick, None without an object
+    commands: list = dc.field(default_factory=list)  # lockstep: [(emulator time, q (7))] applied
 
     def as_json(self):
         return {"time": self.time, "real_time_factor": self.real_time_factor,
@@ -30,19 +34,24 @@ def _interrupt(signum, frame):
     raise KeyboardInterrupt
 
 
-def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_ready=None):
+def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_ready=None, silent_after=None):
     """Emulates the robot until `duration` s of simulated time or SIGINT/SIGTERM ->
     EmulatorResult. `lockstep`: every received command drives exactly one control period
-    (`CommandLockstep`); otherwise the simulator keeps real time. `on_ready()` is called once
-    the emulator is up, just before it runs."""
+    (`CommandLockstep`, which logs them); otherwise the simulator keeps real time. `on_ready()`
+    is called once the emulator is up, just before it runs. `silent_after` (lockstep only): that
+    many s of emulator time after the first command, status and wrench stop; the commands are
+    still executed (the lost link)."""
+    if silent_after is not None and not lockstep:
+        raise ConfigError("--silent-after: only with --lockstep (it counts from the first command)")
     lcm = DrakeLcm(config.lcm_url)
-    emulator = build_emulator(scenario, config, lcm, lockstep=lockstep)
+    emulator = build_emulator(scenario, config, lcm, lockstep=lockstep,
+                              silent_after=None if silent_after is None else float("inf"))
     simulator = Simulator(emulator)
     simulator.set_target_realtime_rate(0.0 if lockstep else 1.0)
     station = emulator.GetSubsystemByName("sim_station")
     seed_sensor_noise(station, station.GetMyMutableContextFromRoot(simulator.get_mutable_context()),
                       scenario.sensor.seed)
-    stepper = CommandLockstep(lcm, config, emulator) if lockstep else None
+    stepper = CommandLockstep(lcm, config, emulator, silent_after=silent_after) if lockstep else None
     if stepper:
         stepper.hold_empty(simulator.get_mutable_context())
     simulator.Initialize()
@@ -63,7 +72,17 @@ def run_emulator(scenario, config, duration=float("inf"), lockstep=False, on_rea
             signal.signal(sig, handler)
     context = simulator.get_context()
     return EmulatorResult(context.get_time(), simulator.get_actual_realtime_rate(),
-                          dropped_commands(emulator, context), lift_result(emulator, context, scenario))
+                          dropped_commands(emulator, context), lift_result(emulator, context, scenario),
+                          stepper.command_log if stepper else [])
+
+
+def write_command_log(result, path):
+    """The commands the emulator applied, as .npz: t (N,) emulator time, s; q (N, 7) rad."""
+    t = np.array([time for time, _ in result.commands], dtype=float)
+    q = np.array([q for _, q in result.commands], dtype=float).reshape(len(t), -1)
+    with atomic_path(path) as tmp:
+        np.savez(tmp, t=t, q=q)
+    return path
 
 
 def write_emulator_result(result, path):

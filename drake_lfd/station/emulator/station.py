@@ -16,8 +16,10 @@ controller instead: every received command, in order, drives one control period 
 emulator is then built with `lockstep=True`: the commands enter through its input port
 panda.command, not a subscriber that would keep only the latest), which with a paced run
 gives the in-process episode's timing (the command of tick k drives the step k -> k+1) at
-any speed. `lift_result` judges the pick by ground truth (the emulator knows it; the controller
-never does).
+any speed, and logs every command it applied with the emulator time it drove (`command_log`).
+With `silent_after`, the status and wrench stop at that emulator time (`silence.py`: the lost
+link) while the commands are still received and executed. `lift_result` judges the pick by
+ground truth (the emulator knows it; the controller never does).
 """
 
 import collections
@@ -34,12 +36,21 @@ from pydrake.systems.primitives import ConstantVectorSource, Demultiplexer
 from drake_lfd.station.sim.ground_truth import judge_lift
 from drake_lfd.station.hardware.station import NUM_JOINTS
 from drake_lfd.station.hardware.command_gate import PandaCommandGate
+from drake_lfd.station.emulator.silence import SilencedPublisher
 from drake_lfd.station.hardware.lcm_codecs import ForceTorqueEncoder, GripperCommandDecoder, cpp_serializer
 from drake_lfd.robot.robot_model import TOOL_FRAME
 from drake_lfd.station.sim.station import build_sim_station
 
 
-def _add_arm(builder, station, config, lcm, lockstep):
+def _add_publisher(builder, name, lcm, channel, lcm_type, period, silent_after, cpp):
+    """LcmPublisherSystem of `channel`, or a SilencedPublisher when the link falls silent."""
+    publisher = (LcmPublisherSystem.Make(channel=channel, lcm_type=lcm_type, lcm=lcm, publish_period=period,
+                                         use_cpp_serializer=cpp)
+                 if silent_after is None else SilencedPublisher(lcm, channel, lcm_type, period, silent_after, cpp))
+    return builder.AddNamedSystem(name, publisher)
+
+
+def _add_arm(builder, station, config, lcm, lockstep, silent_after):
     state = builder.AddNamedSystem("panda.state_demux", Demultiplexer([NUM_JOINTS, NUM_JOINTS]))
     builder.Connect(station.GetOutputPort("panda.state_estimated"), state.get_input_port())
     gate = builder.AddNamedSystem("panda.command_gate", PandaCommandGate(
@@ -73,18 +84,16 @@ def _add_arm(builder, station, config, lcm, lockstep):
                  sender.get_torque_commanded_input_port(),
                  sender.get_torque_measured_input_port()):
         builder.Connect(zeros.get_output_port(), port)
-    publisher = builder.AddNamedSystem("panda.status_publisher", LcmPublisherSystem.Make(
-        channel=config.panda_status_channel, lcm_type=lcmt_panda_status, lcm=lcm,
-        publish_period=config.status_publish_period, use_cpp_serializer=True))
+    publisher = _add_publisher(builder, "panda.status_publisher", lcm, config.panda_status_channel,
+                               lcmt_panda_status, config.status_publish_period, silent_after, cpp=True)
     builder.Connect(sender.get_output_port(), publisher.get_input_port())
 
 
-def _add_sensor_and_gripper(builder, station, scenario, config, lcm):
+def _add_sensor_and_gripper(builder, station, scenario, config, lcm, silent_after):
     encoder = builder.AddNamedSystem("ft_sensor.encoder", ForceTorqueEncoder())
     builder.Connect(station.GetOutputPort("ft_sensor.wrench"), encoder.get_input_port())
-    publisher = builder.AddNamedSystem("ft_sensor.publisher", LcmPublisherSystem.Make(
-        channel=config.ft_channel, lcm_type=lcmt_force_torque, lcm=lcm,
-        publish_period=config.wrench_publish_period))
+    publisher = _add_publisher(builder, "ft_sensor.publisher", lcm, config.ft_channel, lcmt_force_torque,
+                               config.wrench_publish_period, silent_after, cpp=False)
     builder.Connect(encoder.get_output_port(), publisher.get_input_port())
 
     subscriber = builder.AddNamedSystem("gripper.command_subscriber", LcmSubscriberSystem.Make(
@@ -95,17 +104,18 @@ def _add_sensor_and_gripper(builder, station, scenario, config, lcm):
     builder.Connect(decoder.get_output_port(), station.GetInputPort("gripper.command"))
 
 
-def build_emulator(scenario, config, lcm, meshcat=None, lockstep=False):
+def build_emulator(scenario, config, lcm, meshcat=None, lockstep=False, silent_after=None):
     """Builds the emulator Diagram (the sim station's state, wrench and, with an object,
     truth.object_state are exported for tests); it pumps `lcm` itself. No input ports, or
-    with `lockstep` the input panda.command (C++ lcmt_panda_command) fed by CommandLockstep."""
+    with `lockstep` the input panda.command (C++ lcmt_panda_command) fed by CommandLockstep.
+    `silent_after` (s, emulator time): no status and no wrench from then on."""
     builder = DiagramBuilder()
     builder.AddNamedSystem("lcm", LcmInterfaceSystem(lcm))
     station = builder.AddNamedSystem("sim_station", build_sim_station(scenario, meshcat=meshcat))
     # The wrench is published before the status of the same tick, so a run paced on status
     # has both when it computes that tick.
-    _add_sensor_and_gripper(builder, station, scenario, config, lcm)
-    _add_arm(builder, station, config, lcm, lockstep)
+    _add_sensor_and_gripper(builder, station, scenario, config, lcm, silent_after)
+    _add_arm(builder, station, config, lcm, lockstep, silent_after)
     names = ["panda.state_estimated", "ft_sensor.wrench"] + (["truth.object_state"] if scenario.object else [])
     for name in names:
         builder.ExportOutput(station.GetOutputPort(name), f"station.{name}")
@@ -118,6 +128,13 @@ def dropped_commands(emulator, root_context):
     """{reason: count} of the commands the emulator's gate dropped so far."""
     gate = emulator.GetSubsystemByName("panda.command_gate")
     return gate.dropped(gate.GetMyContextFromRoot(root_context))
+
+
+def silence_link_at(emulator, root_context, t):
+    """Status and wrench fall silent from emulator time t (an emulator built with silent_after)."""
+    for name in ("panda.status_publisher", "ft_sensor.publisher"):
+        publisher = emulator.GetSubsystemByName(name)
+        publisher.silence_at(publisher.GetMyMutableContextFromRoot(root_context), t)
 
 
 def lift_result(emulator, root_context, scenario):
@@ -148,15 +165,26 @@ class CommandLockstep:
     real time, with the last command held (the driver's gate then drops it as stale), so
     status keeps flowing. A real driver is never paced this way: it is for a controller run
     with `pace_on_status` on a machine too slow for real time.
+
+    `command_log`: every command applied, as (emulator time it drove the step from, s, the
+    commanded joint positions (7)), in order: the emulator's own record of what reached the arm.
+    (Drake's LCM subscriptions keep only the newest message between two pumps: of commands sent
+    faster than the emulator steps, e.g. by a paced run whose robot went silent, only some
+    arrive, and its clock then counts those.)
+    `silent_after` (an emulator built with silent_after): that many s after the first command
+    the link falls silent (`silence_link_at`); from then on it never runs alone (there is no
+    status left to keep flowing), so its clock stays the command count.
     """
 
-    def __init__(self, lcm, config, emulator, clock=time.monotonic):
-        self._lcm, self._clock = lcm, clock
+    def __init__(self, lcm, config, emulator, clock=time.monotonic, silent_after=None):
+        self._lcm, self._clock, self._emulator = lcm, clock, emulator
+        self._silent_after, self._silent_at = silent_after, None
         self._period, self._silence = config.control_period, ALONE_AFTER
         self._serializer = cpp_serializer(lcmt_panda_command)
         self._input = emulator.GetInputPort("panda.command")
         self._queue = collections.deque()
         self._alone_since = None  # (wall, sim time) when it started running alone
+        self.command_log = []
         lcm.Subscribe(config.panda_command_channel, self._queue.append)
 
     def hold_empty(self, context):
@@ -170,10 +198,14 @@ class CommandLockstep:
         return bool(self._queue)
 
     def _step(self, simulator, until):
-        value = self._serializer.CreateDefaultValue()
-        self._serializer.Deserialize(self._queue.popleft(), value)
+        raw, value = self._queue.popleft(), self._serializer.CreateDefaultValue()
+        self._serializer.Deserialize(raw, value)
         context = simulator.get_mutable_context()
         self._input.FixValue(context, value)
+        self.command_log.append((context.get_time(), list(lcmt_panda_command.decode(raw).joint_position)))
+        if self._silent_after is not None and self._silent_at is None:
+            self._silent_at = context.get_time() + self._silent_after
+            silence_link_at(self._emulator, context, self._silent_at)
         simulator.AdvanceTo(min(self._next_tick(context.get_time()), until))
 
     def _next_tick(self, now):
@@ -182,7 +214,11 @@ class CommandLockstep:
 
     def advance(self, simulator, until):
         now = simulator.get_context().get_time()
-        waited = self._wait_for_command(self._silence if self._alone_since is None else 0.0)
+        if self._silent_at is not None and now >= self._silent_at:
+            timeout = float("inf")
+        else:
+            timeout = self._silence if self._alone_since is None else 0.0
+        waited = self._wait_for_command(timeout)
         if waited:
             self._alone_since = None
             self._step(simulator, until)
