@@ -28,8 +28,8 @@ def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address
     path = out_dir / RESULTS
     done = _resumable(path, header) if resume else {}
     pending = [episode for episode in draw_episodes(spec) if episode.index not in done]
-    write_results(path, header, list(done.values()), complete=not pending)
     stream = iter_episodes(spec, pending, backend, workers, address)
+    write_results(path, header, list(done.values()), complete=not pending)
     for record in (progress(stream, total=len(pending)) if progress else stream):
         done[record["index"]] = record
         write_results(path, header, list(done.values()), complete=len(done) == spec.episodes)

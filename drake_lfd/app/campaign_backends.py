@@ -17,15 +17,17 @@ BACKENDS = ("local", "ray")
 def iter_episodes(spec, episodes, backend="local", workers=None, address=None):
     """Runs `episodes` (EpisodeSpecs of the CampaignSpec `spec`) on `backend` with `workers`
     processes (default: the machine's cores; Ray: the cluster's CPUs when `address` is given)
-    and yields their records as they finish. The skill's path is made absolute for the workers."""
+    and yields their records as they finish. The skill's path is made absolute for the workers.
+    Bad arguments (and a missing Ray) raise here, before anything runs."""
     spec = dc.replace(spec, skill=str(Path(spec.skill).resolve()))
     if backend == "local":
         if address is not None:
             raise ConfigError("--address: only with --backend ray")
         return _local(spec, episodes, workers or os.cpu_count() or 1)
     if backend == "ray":
-        from drake_lfd.app.campaign_ray import iter_ray_episodes
+        from drake_lfd.app.campaign_ray import iter_ray_episodes, require_ray
 
+        require_ray()
         return iter_ray_episodes(spec, episodes, workers, address)
     raise ConfigError(f"--backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
 

@@ -11,12 +11,18 @@ from drake_lfd.app.campaign import run_spec
 from drake_lfd.errors import ConfigError
 
 
-def iter_ray_episodes(spec, episodes, workers=None, address=None):
-    """Yields the episodes' records as their tasks finish."""
+def require_ray():
+    """The ray module; ConfigError if it is not installed."""
     try:
         import ray
     except ImportError:
         raise ConfigError("--backend ray: Ray is not installed (pip install 'drake-lfd[ray]')") from None
+    return ray
+
+
+def iter_ray_episodes(spec, episodes, workers=None, address=None):
+    """Yields the episodes' records as their tasks finish."""
+    ray = require_ray()
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     started = not ray.is_initialized()
     if started and address:
