@@ -1,14 +1,15 @@
 """Per-episode comparison of two campaigns' results files (results.json or episodes.json; same spec): outcome, attempts, lift
-height, end time and the supervisor's events, episode by episode.
+height, end time and the supervisor's events, episode by episode, over the episodes both hold.
 
     python benchmarks/compare_campaigns.py BEFORE/results.json AFTER/results.json
 """
 import json
 import sys
 
-a = json.load(open(sys.argv[1]))["episodes"]
-b = json.load(open(sys.argv[2]))["episodes"]
-assert len(a) == len(b)
+a = {e["index"]: e for e in json.load(open(sys.argv[1]))["episodes"]}
+b = {e["index"]: e for e in json.load(open(sys.argv[2]))["episodes"]}
+both = sorted(set(a) & set(b))  # the episodes both hold (a shorter campaign of the same spec: its first ones)
+a, b = [a[i] for i in both], [b[i] for i in both]
 same = 0
 for x, y in zip(a, b):
     tx, ty = x.get("sim_time", x.get("time")), y.get("time", y.get("sim_time"))
