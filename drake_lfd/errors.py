@@ -23,3 +23,7 @@ class ScenarioError(DrakeLfdError):
 
 class ConfigError(DrakeLfdError):
     """A configuration file or value is invalid."""
+
+
+class CampaignError(DrakeLfdError):
+    """A campaign stopped before every episode ran (a lost worker): names what to do next."""

@@ -76,6 +76,28 @@ def test_ctrl_c_keeps_the_finished_episodes_and_resume_runs_only_the_rest(spec, 
     assert (tmp_path / "campaign.md").exists()
 
 
+def test_a_lost_worker_keeps_the_finished_episodes_and_resume_runs_the_rest(spec, local_run, tmp_path):
+    import multiprocessing
+    import os
+    import signal
+
+    from drake_lfd.errors import CampaignError
+
+    def kill_a_worker(stream, total):
+        for n, record in enumerate(stream, 1):
+            yield record
+            if n == 1:  # one episode in: a worker process dies (SIGKILL: as the OOM killer does)
+                os.kill(multiprocessing.active_children()[0].pid, signal.SIGKILL)
+
+    with pytest.raises(CampaignError, match="a worker process died.*--resume"):
+        run_campaign_to_folder(spec, tmp_path, workers=2, progress=kill_a_worker)
+    document, records = _records(tmp_path)
+    assert not document["complete"] and 1 <= len(records) < 3
+    assert records == [r for r in _records(local_run)[1] if r["index"] in {e["index"] for e in records}]
+    run_campaign_to_folder(spec, tmp_path, workers=1, resume=True)
+    assert _records(tmp_path)[1] == _records(local_run)[1]
+
+
 def test_resume_refuses_another_spec_another_skill_or_no_results(spec, local_run, tmp_path, capsys):
     with pytest.raises(ConfigError, match=r"results.json: made by another campaign spec, cannot resume: "
                                           r"seed 4 here, 3 in the file"):

@@ -6,10 +6,11 @@ it finishes, in whatever order they finish.
 import dataclasses as dc
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from drake_lfd.app.campaign import run_spec
-from drake_lfd.errors import ConfigError
+from drake_lfd.errors import CampaignError, ConfigError
 
 BACKENDS = ("local", "ray")
 
@@ -42,6 +43,9 @@ def _local(spec, episodes, workers):
         try:
             for future in as_completed(futures):
                 yield future.result()
+        except BrokenProcessPool:
+            raise CampaignError("a worker process died (killed, or out of memory): the episodes that "
+                                "finished are kept; run the same command with --resume for the rest") from None
         finally:  # interrupted: nothing new starts
             for future in futures:
                 future.cancel()
