@@ -10,10 +10,8 @@ from drake_lfd.analysis.campaign_report import COLUMNS, write_campaign_report
 from drake_lfd.app.campaign import draw_episodes, summarize
 from drake_lfd.app.campaign_backends import iter_episodes
 from drake_lfd.errors import ConfigError
-from drake_lfd.io.campaign_results import read_results, write_results
+from drake_lfd.io.campaign_results import RESULTS_FILE, read_results, write_results
 from drake_lfd.io.provenance import file_sha256, git_commit
-
-RESULTS = "results.json"
 
 
 def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address=None, resume=False,
@@ -25,7 +23,7 @@ def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address
 
     load_skill(spec.skill)  # fail here, in one line, not in every worker
     out_dir, header = Path(out_dir), _header(spec)
-    path = out_dir / RESULTS
+    path = out_dir / RESULTS_FILE
     done = _resumable(path, header) if resume else {}
     pending = [episode for episode in draw_episodes(spec) if episode.index not in done]
     stream = iter_episodes(spec, pending, backend, workers, address)

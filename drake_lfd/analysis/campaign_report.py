@@ -9,6 +9,7 @@ from drake_lfd.analysis.figures import pyplot, save_figure
 from drake_lfd.app.ablations import ABLATIONS
 from drake_lfd.app.campaign import summarize
 from drake_lfd.io.atomic import atomic_path
+from drake_lfd.io.campaign_results import RESULTS_FILE
 from drake_lfd.io.tables import markdown_table, write_csv
 
 COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "successes"),
@@ -58,7 +59,7 @@ def failure_kind(reason):
 def campaign_results_file(folder):
     """The results file of a campaign folder: results.json, or episodes.json (before results.json);
     None if it has neither. Both hold {"episodes": [record, ...]}."""
-    for name in ("results.json", "episodes.json"):
+    for name in (RESULTS_FILE, "episodes.json"):
         if (Path(folder) / name).is_file():
             return Path(folder) / name
     return None

@@ -11,6 +11,7 @@ import json
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.atomic import atomic_path
 
+RESULTS_FILE = "results.json"  # in a campaign's folder
 RESULTS_FORMAT = "drake-lfd-campaign-results"
 RESULTS_VERSION = 1
 
