@@ -14,7 +14,8 @@ import json
 import sys
 from pathlib import Path
 
-from drake_lfd.analysis.campaign_report import run_campaign_to_folder
+from drake_lfd.analysis.campaign_folder import run_campaign_to_folder
+from drake_lfd.app.campaign_spec import CampaignSpec
 from drake_lfd.app.jobs import preprocess_bags, train_skill_file
 from drake_lfd.io.tables import markdown_table
 from drake_lfd.learning.evaluation import integrated_runs, object_rows
@@ -60,8 +61,9 @@ def main():
         config = PreprocessConfig(split="leave-out-object", test_object=name)
         skill, dataset = skill_for(config, args.work / name)
         offline = next(r for r in test_rows(skill, dataset) if r["object"] == name)
-        summary, _ = run_campaign_to_folder(args.work / name / "skill.npz", args.episodes, [name], args.seed,
-                                            args.out / f"without_{name}", workers=2)
+        spec = CampaignSpec(skill=str(args.work / name / "skill.npz"), objects=[name], episodes=args.episodes,
+                            seed=args.seed).validate()
+        summary, _ = run_campaign_to_folder(spec, args.out / f"without_{name}", workers=2)
         closed = next(r for r in summary if r["object"] == "all")
         held_out.append({**offline, "train_demos": int((dataset.split == "train").sum()),
                          "episodes": closed["episodes"], "successes": closed["successes"],

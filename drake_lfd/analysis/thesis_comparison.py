@@ -11,7 +11,7 @@ from drake_lfd.analysis.evaluation_report import evaluate_skill
 from drake_lfd.app.jobs import preprocess_bags, train_skill_file
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.io.tables import markdown_table, write_csv
-from drake_lfd.io.yaml_config import load_published_numbers
+from drake_lfd.analysis.thesis_preset import load_published_numbers
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
 from drake_lfd.paths import DEMOS_DIR, THESIS_PUBLISHED
 

@@ -5,6 +5,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from drake_lfd.errors import ConfigError
+from drake_lfd.io.yaml_config import load_typed_yaml
 from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, parse_components
 from drake_lfd.preprocess.config import PreprocessConfig
 
@@ -81,3 +82,13 @@ class PublishedNumbers:
                 if row.split not in ("train", "test") or not row.table:
                     raise ConfigError(f"{where}: {part}: every row needs its table and a split train/test, got {row}")
         return self
+
+
+def load_thesis_preset(path):
+    """ThesisPreset from YAML (Drake's typed loader: unknown or mistyped fields are errors)."""
+    return load_typed_yaml(path, ThesisPreset, ConfigError, what="thesis preset")
+
+
+def load_published_numbers(path):
+    """PublishedNumbers from YAML: the thesis's numbers by table."""
+    return load_typed_yaml(path, PublishedNumbers, ConfigError, what="published numbers")

@@ -22,7 +22,7 @@ def run(args):
     from tqdm import tqdm
 
     from drake_lfd.analysis.thesis_comparison import reproduce_thesis
-    from drake_lfd.io.yaml_config import load_thesis_preset
+    from drake_lfd.analysis.thesis_preset import load_thesis_preset
 
     preset = load_thesis_preset(args.preset)
     path, _, findings = reproduce_thesis(preset, args.out, progress=functools.partial(tqdm, leave=False))

@@ -41,19 +41,3 @@ def load_rig_description(path):
     if path is None:
         return DEFAULT_RIG
     return load_typed_yaml(path, RigDescription, ConfigError, what="rig description")
-
-
-def load_thesis_preset(path):
-    """ThesisPreset (analysis/thesis_preset.py) from YAML."""
-    from drake_lfd.analysis.thesis_preset import ThesisPreset
-    from drake_lfd.errors import ConfigError
-
-    return load_typed_yaml(path, ThesisPreset, ConfigError, what="thesis preset")
-
-
-def load_published_numbers(path):
-    """PublishedNumbers (analysis/thesis_preset.py) from YAML: the thesis's numbers by table."""
-    from drake_lfd.analysis.thesis_preset import PublishedNumbers
-    from drake_lfd.errors import ConfigError
-
-    return load_typed_yaml(path, PublishedNumbers, ConfigError, what="published numbers")

@@ -9,7 +9,7 @@ from drake_lfd.analysis.evaluation_report import evaluate_skill
 from drake_lfd.analysis.thesis_comparison import comparison_rows, qualitative_findings, write_comparison
 from drake_lfd.app.jobs import preprocess_bags
 from drake_lfd.io.dataset_file import load_dataset
-from drake_lfd.io.yaml_config import load_published_numbers, load_thesis_preset
+from drake_lfd.analysis.thesis_preset import load_published_numbers, load_thesis_preset
 from drake_lfd.paths import DEMOS_DIR, THESIS_PUBLISHED
 from synthetic_scoop_dataset import make_dataset, save_as_dataset_file
 
