@@ -28,6 +28,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 from drake_lfd.app.controller import ControllerOptions, build_controller, connect, initialize_controller
+from drake_lfd.app.run_safety import safety_summary
 from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.execution.sequencer import SupervisorMode
 
@@ -47,6 +48,8 @@ class Run:
     logs: dict                     # name -> (t (N,), data (N, d))
     stale: dict = dc.field(default_factory=dict)  # stream -> s since its last message ("stale")
     result: Optional[object] = None  # ground-truth LiftResult (sim only)
+    force_limit_N: float = 40.0    # the supervisor's, and the controller's step, for the safety summary
+    control_period: float = 0.01
 
     @property
     def attempts(self) -> int:
@@ -144,13 +147,13 @@ def run_skill(driver, skill, X_WTc_nominal, options=ControllerOptions(), duratio
     logs = {name: (logger.FindLog(context).sample_times().copy(), logger.FindLog(context).data().T.copy())
             for name, logger in loggers.items()}
     return Run(outcome, retries, list(supervisor.events), highest, context.get_time(), wall, logs, stale,
-               driver.judge(diagram, context))
+               driver.judge(diagram, context), options.supervisor.force_limit_N, options.ik_period)
 
 
 def run_summary(run):
     """The run as plain JSON values: outcome, attempts, events, times, how long the contact
-    force guard held the contact decision back (s) and, when judged, the ground truth
-    (success, reason, lift_height)."""
+    force guard held the contact decision back (s), whether it kept the arm safe
+    (app/run_safety.py) and, when judged, the ground truth (success, reason, lift_height)."""
     r = run.result
     t_guard, guard = run.logs.get("contact_guard", (np.zeros(1), np.zeros((1, 1))))
     period = float(np.median(np.diff(t_guard))) if len(t_guard) > 1 else 0.0
@@ -162,6 +165,7 @@ def run_summary(run):
             "time": run.time, "wall_time": run.wall_time,
             "contact_guard_s": float(np.count_nonzero(guard[:, 0] > 0.5) * period),
             "events": [[float(t), decision, reason] for t, decision, reason in run.events],
+            **safety_summary(run.logs, run.time, run.force_limit_N, run.control_period),
             **true_phase_summary(run.logs)}
 
 

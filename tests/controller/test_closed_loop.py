@@ -10,6 +10,7 @@ from pydrake.systems.framework import DiagramBuilder
 from drake_lfd.app.ablations import ablated_options
 from drake_lfd.app.controller import (CONTROLLER_COMMANDS, CONTROLLER_INPUTS, ControllerOptions, build_controller,
                                       connect)
+from drake_lfd.app.run_loop import run_summary
 from drake_lfd.app.sim_driver import build_episode_diagram, run_episode
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import TOUCH_FORCE
@@ -60,6 +61,11 @@ def test_the_learned_skill_picks_the_book(shipped_skill):
     touch, rests = true_phase_times(episode)
     assert 0.0 <= t_sensed[np.argmax(decided >= 2)] - touch <= 0.03
     assert t_sensed[np.argmax(decided >= 3)] > rests
+    # The run kept the arm safe, by its own logs.
+    safety = run_summary(episode)
+    assert safety["stopped_safely"] and safety["logs_complete"] and safety["force_over_limit_s"] == 0.0
+    # Measured: 0.19 rad from the nearest joint limit, at most 0.69 of a joint speed limit, 17 N at most.
+    assert safety["joint_margin_rad"] > 0.05 and safety["joint_speed_ratio"] < 0.9 and safety["max_force_N"] < 40.0
 
 
 def true_phase_times(episode):
