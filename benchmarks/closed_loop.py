@@ -1,6 +1,8 @@
 """Closed-loop cost of the learned controller, in one process: (a) the station alone (as
 benchmarks/sim_rtf.py), (b) one closed-loop episode (book, default scenario) with its RTF
-against (a) (target ratio >= 0.8), (c) the controller's own 1 ms tick, run alone on the
+against (a) (target ratio >= 0.8) and against (a') the same episode's logged joint and gripper
+commands replayed open loop through the same station from C++ TrajectorySources (first-order
+hold; the same work without the controller: target ratio >= 0.9), (c) the controller's own 1 ms tick, run alone on the
 episode's recorded sensor logs (target p99 <= 250 us), both one AdvanceTo per tick from Python
 and inside one AdvanceTo as on the robot, with the median of each millisecond of
 the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
@@ -48,6 +50,35 @@ def train_skill(out_dir):
     dataset = preprocess_demonstrations([load_demonstration(b) for b in bags])
     path = save_skill(build_skill(dataset, TrainingConfig(components=15)), Path(out_dir) / "skill.npz")
     return load_skill(path)
+
+
+def replay_rtf(scenario, episode):
+    """RTF of the station alone replaying the episode's logged commands open loop (panda.position
+    and gripper.command from C++ TrajectorySources, first-order hold), with the episode's station
+    loggers, from the same initial state and noise seed, for the episode's simulated time."""
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import TrajectorySource
+    from pydrake.trajectories import PiecewisePolynomial
+
+    from drake_lfd.app.run_loop import add_station_loggers
+    from drake_lfd.app.sim_driver import SimDriver
+
+    driver = SimDriver(scenario)
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", driver.build_station())
+    for port, name in (("panda.position", "command"), ("gripper.command", "gripper")):
+        t, data = episode.logs[name]
+        source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.FirstOrderHold(
+            np.append(t, t[-1] + 1.0), np.vstack([data, data[-1]]).T)))
+        builder.Connect(source.get_output_port(), station.GetInputPort(port))
+    add_station_loggers(builder, station, *driver.log_periods)
+    driver.add_loggers(builder, station)
+    simulator = Simulator(builder.Build())
+    driver.configure(simulator)
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(episode.time)
+    return episode.time / (time.perf_counter() - start)
 
 
 def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
@@ -156,7 +187,8 @@ def main():
     station = [station_rtf(args.seconds)[0] for _ in range(args.repeats)]
     episodes = [run_episode(scenario, skill) for _ in range(args.repeats)]
     closed = [e.time / e.wall_time for e in episodes]
-    a, b = statistics.median(station), statistics.median(closed)
+    replay = [replay_rtf(scenario, e) for e in episodes]
+    a, b, c = statistics.median(station), statistics.median(closed), statistics.median(replay)
     n_ticks = args.ticks or int(round(episodes[-1].time / TICK))
     ticks_us = controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3
     p50, p99 = np.percentile(ticks_us, [50, 99])
@@ -172,6 +204,8 @@ def main():
     print(f"| (a) station alone RTF ({args.seconds:g} s) | {a:.3f} ({', '.join(f'{x:.3f}' for x in station)}) | |")
     print(f"| (b) closed loop RTF | {b:.3f} ({', '.join(f'{x:.3f}' for x in closed)}) | |")
     print(f"| (b)/(a) | {b / a:.3f} | >= 0.8 {'ok' if b / a >= 0.8 else 'MISSED'} |")
+    print(f"| (a') the episode's commands replayed open loop, RTF | {c:.3f} ({', '.join(f'{x:.3f}' for x in replay)}) | |")
+    print(f"| (b)/(a') | {b / c:.3f} | >= 0.9 {'ok' if b / c >= 0.9 else 'MISSED'} |")
     print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
           f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
     print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot) | {r50:.0f} / {r99:.0f} / "

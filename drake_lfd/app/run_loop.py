@@ -71,15 +71,21 @@ def time_in_primitive(t, primitive, which):
     return float(t[-1] - start)
 
 
+def add_station_loggers(builder, station, wrench_period, period):
+    """Loggers on the contract's sensors (wrench, joint state); name -> VectorLogSink."""
+    return {"wrench": LogVectorOutput(station.GetOutputPort("ft_sensor.wrench"), builder, wrench_period),
+            "state": LogVectorOutput(station.GetOutputPort("panda.state_estimated"), builder, period)}
+
+
 def add_loggers(builder, station, controller, wrench_period, period):
-    """Loggers on the contract's sensors and the controller's outputs; name -> VectorLogSink."""
-    ports = {"wrench": (station.GetOutputPort("ft_sensor.wrench"), wrench_period),
-             "state": (station.GetOutputPort("panda.state_estimated"), period)}
-    for name, port in (("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
+    """Loggers on the contract's sensors and the controller's outputs (its commands, decisions,
+    the supervisor's mode); name -> VectorLogSink."""
+    loggers = add_station_loggers(builder, station, wrench_period, period)
+    for name, port in (("command", "panda.position"), ("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
                        ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T"),
                        ("contact_guard", "contact_guard")):
-        ports[name] = (controller.GetOutputPort(port), period)
-    return {name: LogVectorOutput(port, builder, publish_period) for name, (port, publish_period) in ports.items()}
+        loggers[name] = LogVectorOutput(controller.GetOutputPort(port), builder, period)
+    return loggers
 
 
 def build_run_diagram(driver, skill, X_WTc_nominal, options=ControllerOptions()):
