@@ -28,7 +28,9 @@ min(max(t - updated_at, 0), period) + lookahead_s (frozen on HOLD, STOP), and
     (p_skill with the first-attempt offset)
     hop = 4 w (1 - w) retry_hop (a retry's blend only), descent = guard_descent (approach
     run out without contact); the first-attempt offset (an injected miss) until the first
-    anchoring; the retreat once stopped.
+    anchoring; the retreat once stopped, ramped in by a minimum-jerk profile over `retreat_s`
+    from the step that stopped (a retreat applied at once reversed joint 6 at full speed: the
+    measured joint speed reached 1.25x the Panda's limit within 20 ms of a STOP).
 
 Poses are `Pose(p (3,), R (3, 3))` in W. The anchor is kept as [p_WTc (3), quat_WTc (4) wxyz];
 `quaternion_from_rotation` and `rotation_from_quaternion` do Drake's RotationMatrix
@@ -73,6 +75,8 @@ class PoseCommandRules(NamedTuple):
     lookahead_s: float = 0.0
     retreat_W: np.ndarray = _frozen([0.0, 0.0, 0.05])
     first_attempt_offset_W: np.ndarray = _ZERO3
+    # The retreat is ramped in over this long after the STOP, s.
+    retreat_s: float = 1.0
 
 
 class PoseCommandTables(NamedTuple):
@@ -111,16 +115,18 @@ class StartBlend(NamedTuple):
     span: float = 0.0
 
 
-STATE_SIZE = 26
+STATE_SIZE = 27
 
 
 class PoseCommandState(NamedTuple):
     """sequence: the sequencer's; anchored: at a measured contact, in this attempt; stopped:
     STOP came (final); updated_at (s): the last step's time; attempt: 0 = the first; blend:
-    the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor.
+    the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor;
+    stopped_at (s): the time of the step that stopped (-1 before).
 
     As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
-    started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4)].
+    started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4),
+    stopped_at].
     """
     sequence: SequencerState = SequencerState()
     anchored: bool = False
@@ -131,20 +137,21 @@ class PoseCommandState(NamedTuple):
     press: float = 0.0
     p_WTc: np.ndarray = _ZERO3
     quat_WTc: np.ndarray = _IDENTITY_QUATERNION
+    stopped_at: float = -1.0
 
     def as_vector(self):
         b = self.blend
         return np.concatenate([self.sequence.as_vector(),
                                [float(self.anchored), float(self.stopped), self.updated_at, float(self.attempt),
                                 float(b.started), b.elapsed_at_start], b.p_W, b.rotvec_W, [b.span, self.press],
-                               self.p_WTc, self.quat_WTc])
+                               self.p_WTc, self.quat_WTc, [self.stopped_at]])
 
     @classmethod
     def from_vector(cls, v):
         v = np.array(v, dtype=float)  # a copy: the arrays below are views of it
         return cls(SequencerState.from_vector(v[0:5]), bool(v[5]), bool(v[6]), float(v[7]), int(round(v[8])),
                    StartBlend(bool(v[9]), float(v[10]), v[11:14], v[14:17], float(v[17])), float(v[18]),
-                   v[19:22], v[22:26])
+                   v[19:22], v[22:26], float(v[26]))
 
 
 class PoseCommandInputs(NamedTuple):
@@ -281,9 +288,11 @@ def pose_command_step(rules, tables, state, inputs):
     if measured is not None and (not blend.started or retrying):
         span = rules.sequencer.retry_blend_s if retrying else 0.0
         blend = _start_blend(after, measured, span)
-    return PoseCommandState(after, anchored, state.stopped or mode == SupervisorMode.STOP, float(inputs.time),
+    stopped = state.stopped or mode == SupervisorMode.STOP
+    stopped_at = state.stopped_at if state.stopped else (float(inputs.time) if stopped else -1.0)
+    return PoseCommandState(after, anchored, stopped, float(inputs.time),
                             attempt, blend, _next_press(rules, tables, state.press, after, inputs.wrench_T),
-                            p_WTc, quat_WTc)
+                            p_WTc, quat_WTc, stopped_at)
 
 
 def running_sequence(rules, state, time):
@@ -315,8 +324,15 @@ def desired_pose(rules, tables, state, time):
     p = p - state.press * R[:, 2]
     p[2] += hop - descent
     if state.stopped:
-        p = p + rules.retreat_W
+        p = p + retreat_fraction(rules, state, time) * rules.retreat_W
     return Pose(p, R)
+
+
+def retreat_fraction(rules, state, time):
+    """How much of the retreat is in at `time`: 0 -> 1, minimum jerk over rules.retreat_s from the
+    step that stopped."""
+    u = min(max((time - state.stopped_at) / rules.retreat_s, 0.0), 1.0)
+    return u ** 3 * (10.0 - 15.0 * u + 6.0 * u * u)
 
 
 def pose_covariance(tables, state):

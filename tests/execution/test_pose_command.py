@@ -247,10 +247,16 @@ def test_stop_retreats_and_is_final():
     stopped = step(state, 1, SupervisorMode.STOP)
     assert stopped.stopped and stopped.sequence.elapsed == state.sequence.elapsed
     for later in (stopped, step(stopped, 2, SupervisorMode.RUN)):  # STOP is final
-        assert later.stopped and later.sequence == stopped.sequence
-        X = desired_pose(RULES, TABLES, later, later.updated_at + 0.5 * DT)   # the phase stays frozen
-        np.testing.assert_allclose(X.p, held.p + RULES.retreat_W, rtol=0, atol=1e-15)
-        np.testing.assert_array_equal(X.R, held.R)
+        assert later.stopped and later.sequence == stopped.sequence and later.stopped_at == stopped.updated_at
+        # The phase stays frozen; the retreat comes in by minimum jerk over retreat_s: 0, half, all.
+        for after, fraction in ((0.0, 0.0), (0.5 * RULES.retreat_s, 0.5), (RULES.retreat_s, 1.0), (5.0, 1.0)):
+            X = desired_pose(RULES, TABLES, later, stopped.stopped_at + after)
+            np.testing.assert_allclose(X.p, held.p + fraction * RULES.retreat_W, rtol=0, atol=1e-15)
+            np.testing.assert_array_equal(X.R, held.R)
+    # Its fastest: 15/8 of the retreat per retreat_s (0.094 m/s for 5 cm over 1 s).
+    t = stopped.stopped_at + np.linspace(0.0, RULES.retreat_s, 2001)
+    z = np.array([desired_pose(RULES, TABLES, stopped, ti).p[2] for ti in t])
+    assert np.max(np.diff(z) / np.diff(t)) == pytest.approx(1.875 * RULES.retreat_W[2] / RULES.retreat_s, rel=1e-4)
 
 
 def test_the_injected_miss_shifts_the_first_attempt_until_contact():

@@ -143,6 +143,8 @@ def test_hold_freezes_and_stop_retreats(skill, source, forced_step):
     assert_same_pose(desired(system, context), held)
     run(system, context, forced_step, 1, 1, SupervisorMode.STOP)
     run(system, context, forced_step, 2, 5, SupervisorMode.RUN)   # STOP is final
+    assert_same_pose(desired(system, context), held)                # the retreat ramps in from the stop ...
+    context.SetTime(context.get_time() + 1.0)                       # ... and is all in 1 s later
     X = desired(system, context)
     np.testing.assert_allclose(X.translation(), held.translation() + [0.0, 0.0, 0.05], atol=1e-12)
     np.testing.assert_allclose(X.rotation().matrix(), held.rotation().matrix(), atol=1e-12)
