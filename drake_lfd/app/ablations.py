@@ -3,7 +3,8 @@ put back), by name, for campaigns that measure what each rule contributes.
 
 `ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
 controller as it ships (the switcher's learned decisions with the contact force guard, the
-trajectory's low-pass and monotone slide, the press, the retry's hop and the guard descent).
+trajectory's low-pass and monotone slide, the press, the retry's hop, the guard descent and the
+start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
 demonstrated sliding force; it also wanted the contact for 30 ms).
@@ -27,6 +28,7 @@ ABLATIONS = {
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
     "hand-lift-check": ("- the learned failure model of the lift: the hand threshold (0.3 N)", {},
                         dict(learned_lift_check=False)),
+    "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
 }

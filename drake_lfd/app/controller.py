@@ -15,7 +15,8 @@ Output ports:
     an ablation's hand rule holds it back).
   belief (K): the switcher's belief.
   contact_guard (1): 1 while the contact force guard holds the switcher's contact decision back.
-  wrench_T (6): the tared, low-passed wrench about the tool frame T, in T (N, N*m).
+  wrench_T (6): the low-passed wrench about the tool frame T, in T (N, N*m), free of the tool's
+    own load and of the sensor offset the start tare measured.
   X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
   supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
@@ -90,6 +91,15 @@ class ControllerOptions:
     # The supervisor judges an empty lift with the skill's failure model when it has one
     # (learned from recorded failed attempts); False: the hand threshold (an ablation).
     learned_lift_check: bool = True
+    # The start tare: the sensor's own offset (an untared or drifted zero), averaged over this
+    # long after the switcher's settle while the tool is still at rest in free space, s (the
+    # skill starts from rest: the joints move < 0.002 rad/s before 0.15 s); 0 = none ...
+    start_tare_s: float = 0.1
+    # ... leaving alone offsets below these, N and N*m: 8 counts of the Gamma SI-130-10's
+    # resolution (1/40 N, 1/800 N*m), 5x the filtered noise's std even at 4x the sensor's
+    # noise, and under the lift check's 0.3 N.
+    tare_least_force: float = 0.2
+    tare_least_torque: float = 0.01
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -119,7 +129,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
     wrench_filter = builder.AddNamedSystem("wrench_filter", make_wrench_filter(skill))
     switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(
-        skill, prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"], rules=options.sequencer))
+        skill, prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"], rules=options.sequencer,
+        start_tare=(options.start_tare_s, options.tare_least_force, options.tare_least_torque)))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
         skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,
         first_attempt_offset_W=options.first_attempt_offset_W, offset=UPDATE_OFFSETS["pose_source"],

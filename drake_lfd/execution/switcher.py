@@ -9,7 +9,11 @@ Every filter tick, `switcher_step`:
 2. Tare and shift: the sensor wrench F_S_S is tared of the tool's weight at the sensor's
    orientation R_WS = R_WT R_TS (R_WT of the measured tool pose, W's z up), and of its
    inertial load (m a_WGcm, I alpha) when the skill's was, and shifted to T
-   (OnlineWrenchFeatures.tool_wrench).
+   (OnlineWrenchFeatures.tool_wrench). The start tare: over the first `tare_ticks` ticks read
+   (the tool at rest in free space, before the skill moves) the load-free wrench's mean is the
+   sensor's own offset, and it is subtracted from every tick on (wrench_features.start_tare:
+   components below the least offsets are left alone); during those ticks the running mean
+   is subtracted, so the model never sees the offset.
 3. Low-pass: one causal Butterworth step with the carried filter state
    (OnlineWrenchFeatures.filter_step); with `prefiltered` the input was low-passed upstream
    (systems.wrench_filter) and is taken as it is, the filter state untouched.
@@ -39,7 +43,7 @@ import numpy as np
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SupervisorMode
-from drake_lfd.execution.wrench_features import OnlineWrenchFeatures
+from drake_lfd.execution.wrench_features import OnlineWrenchFeatures, start_tare
 from drake_lfd.learning.switch_thresholds import COMMANDED, DecisionState, decision_step
 
 
@@ -48,13 +52,18 @@ class SwitcherRules(NamedTuple):
     low-passed (every tick is a step); settle_s (s): nothing is read before this time;
     restart_elapsed_steps: the approach's elapsed steps where a retry restarts it;
     lockout_steps: steps after a retry's start during which the model stays restarted;
-    close_lead_steps: how far ahead the fingers' closing looks, steps."""
+    close_lead_steps: how far ahead the fingers' closing looks, steps; tare_ticks: ticks the
+    start tare averages (0 = no tare); tare_least_force (N), tare_least_torque (N*m): offsets
+    below these are not tared."""
     ticks_per_step: int = 1
     prefiltered: bool = False
     settle_s: float = 0.0
     restart_elapsed_steps: int = 1
     lockout_steps: int = 0
     close_lead_steps: int = 0
+    tare_ticks: int = 0
+    tare_least_force: float = 0.0
+    tare_least_torque: float = 0.0
 
 
 class SwitcherModel(NamedTuple):
@@ -78,10 +87,11 @@ class SwitcherState(NamedTuple):
     (meaningless before the first step, tick 0); decided: primitive 1..K; closing: the fingers
     close; tick: filter ticks read so far; last_mode: the SupervisorMode at the last step;
     since_retry: steps since the last retry began (-1: none pending); guarding: the contact
-    force guard held the contact decision back at the last step.
+    force guard held the contact decision back at the last step; tare_total (6,): the sum of the
+    start tare's load-free wrenches about S, N and N*m, over `tared` ticks.
 
     As Drake discrete state groups (`as_groups`, `from_groups`): filter_state, wrench_T,
-    model_state, [decided, closing, tick, last_mode, since_retry, guarding].
+    model_state, tare_total, [decided, closing, tick, last_mode, since_retry, guarding, tared].
     """
     filter_state: np.ndarray
     wrench_T: np.ndarray
@@ -92,18 +102,20 @@ class SwitcherState(NamedTuple):
     last_mode: int = SupervisorMode.RUN
     since_retry: int = -1
     guarding: bool = False
+    tare_total: np.ndarray = np.zeros(6)
+    tared: int = 0
 
     def as_groups(self):
-        return (self.filter_state, self.wrench_T, self.model_state,
-                np.array([self.decided, self.closing, self.tick, self.last_mode, self.since_retry, self.guarding],
-                         dtype=float))
+        return (self.filter_state, self.wrench_T, self.model_state, self.tare_total,
+                np.array([self.decided, self.closing, self.tick, self.last_mode, self.since_retry, self.guarding,
+                          self.tared], dtype=float))
 
     @classmethod
-    def from_groups(cls, filter_state, wrench_T, model_state, counters):
-        decided, closing, tick, last_mode, since_retry, guarding = (int(c) for c in counters)
+    def from_groups(cls, filter_state, wrench_T, model_state, tare_total, counters):
+        decided, closing, tick, last_mode, since_retry, guarding, tared = (int(c) for c in counters)
         return cls(np.array(filter_state, dtype=float), np.array(wrench_T, dtype=float),
                    np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry,
-                   bool(guarding))
+                   bool(guarding), np.array(tare_total, dtype=float), tared)
 
 
 class SwitcherInputs(NamedTuple):
@@ -192,7 +204,13 @@ def switcher_step(rules, model, state, inputs):
     """One filter tick (module doc, 1-5): (new SwitcherState, its SwitcherOutputs)."""
     if inputs.time < rules.settle_s:
         return state, switcher_outputs(model, state)
-    wrench_T = model.wrench.tool_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS, inputs.A_WGcm_W)
+    load_free_S = model.wrench.load_free_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS, inputs.A_WGcm_W)
+    tare_total, tared = state.tare_total, state.tared
+    if tared < rules.tare_ticks:
+        tare_total, tared = tare_total + load_free_S, tared + 1
+    offset_S = start_tare(tare_total, tared, rules.tare_least_force, rules.tare_least_torque)
+    wrench_T = model.wrench.to_tool(load_free_S - offset_S if offset_S.any() else load_free_S)
+    state = state._replace(tare_total=tare_total, tared=tared)
     if rules.prefiltered:
         filtered, filter_state = wrench_T, state.filter_state   # tared at the current pose
     else:
@@ -208,7 +226,7 @@ def switcher_step(rules, model, state, inputs):
     if 0 <= since_retry <= rules.lockout_steps:
         restarted = model.hmm.starting_at(0, rules.restart_elapsed_steps + since_retry)
         state = SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,
-                              since_retry + 1 if since_retry < rules.lockout_steps else -1)
+                              since_retry + 1 if since_retry < rules.lockout_steps else -1, False, tare_total, tared)
         return state, switcher_outputs(model, state)
     held = state.decided == 1 and float(filtered[model.normal_index]) < model.contact_force
     decision = decision_step(model.hmm, model.thresholds, DecisionState(_model_state(model, state), state.decided),
@@ -216,5 +234,5 @@ def switcher_step(rules, model, state, inputs):
     guarding = held and decision.pending >= model.thresholds[0]
     closing = state.closing or _closing(model, rules, decision.decided, decision.filter_state)
     state = SwitcherState(filter_state, filtered, np.asarray(decision.filter_state).reshape(-1), decision.decided,
-                          closing, tick + 1, mode, -1, guarding)
+                          closing, tick + 1, mode, -1, guarding, tare_total, tared)
     return state, switcher_outputs(model, state)

@@ -2,7 +2,8 @@
 
 The same steps as preprocessing, one sample at a time: tare the tool's weight at the
 measured sensor orientation, shift S -> T (with the lever arm), low-pass, normalize with the
-skill's scales, select and standardize the features.
+skill's scales, select and standardize the features. Online there is one more step, the start
+tare (`start_tare`): the sensor's own offset, measured at rest before the skill moves.
 
 The low-pass differs from training on purpose: offline the wrench was filtered forwards and
 backwards (sosfiltfilt, zero phase, |H|^2 of the design); online only the past exists, so the
@@ -59,6 +60,15 @@ class OnlineWrenchFeatures:
         """Tared wrench about T's origin in T (6,), N and N*m; R_WS a 3x3 matrix; A_WGcm_W (6,)
         the tool's spatial acceleration at its centre of mass in W [alpha rad/s^2, a m/s^2]
         (read when `compensates_inertia`)."""
+        return self.to_tool(self.load_free_wrench(F_S_S, R_WS, A_WGcm_W))
+
+    def to_tool(self, F_S_S):
+        """A wrench about S in S (6,) shifted to T's origin, in T (6,)."""
+        return self._shift @ F_S_S
+
+    def load_free_wrench(self, F_S_S, R_WS, A_WGcm_W=None):
+        """The sensor wrench F_S_S (6,) less the tool's own load (weight, and inertial load when
+        `compensates_inertia`), still about S in S (6,); the arguments as `tool_wrench`'s."""
         F_S_S = np.asarray(F_S_S, dtype=float)
         if self.tare_tool_weight:
             # tool_load_wrench_S for one sample: f_S = R_SW m (g_W - a_W), g_W = -gravity z_W,
@@ -74,7 +84,7 @@ class OnlineWrenchFeatures:
             px, py, pz = self._p_SGcm_S
             F_S_S = F_S_S - np.array([fx, fy, fz, py * fz - pz * fy, pz * fx - px * fz, px * fy - py * fx])
             F_S_S[3:] += spin
-        return self._shift @ F_S_S
+        return F_S_S
 
     def filter_step(self, wrench_T, state):
         """One causal low-pass step: (filtered (6,), new state) from state (filter_state_size,)."""
@@ -90,3 +100,20 @@ class OnlineWrenchFeatures:
     def __call__(self, filtered_T):
         """HMM features (D,) of a filtered tool wrench (6,) in N and N*m."""
         return self.features(np.asarray(filtered_T) / self.scales)
+
+
+def start_tare(total_S, count, least_force, least_torque):
+    """The sensor's offset the start tare removes, about S in S (6,): the mean of `count` load-free
+    wrenches at rest summing to total_S (6,), each force component below `least_force` (N) and
+    each torque component below `least_torque` (N*m) set to zero (no samples: zero).
+
+    Why the dead band: at rest the load-free wrench is the sensor's offset plus its noise and
+    the tool model's error. An offset below a few resolution counts is indistinguishable from
+    those, and subtracting it would only move the noise; above them, it is a real offset (an
+    untared sensor, a drifted zero, a wrong tool mass) and is removed whole.
+    """
+    if count <= 0:
+        return np.zeros(6)
+    mean = np.asarray(total_S, dtype=float) / count
+    least = np.repeat([least_force, least_torque], 3)
+    return np.where(np.abs(mean) >= least, mean, 0.0)

@@ -29,6 +29,8 @@ class PrimitiveSwitcher(LeafSystem):
     contact force guard's contact_force_fraction. For
     the first `settle_s` seconds the inputs are ignored and the state kept: before its first
     sample a sensor driver (and the simulated plant, before its first step) reports zeros.
+    `start_tare` (seconds, least force N, least torque N*m): the start tare's window after the
+    settle, with the tool at rest, and the offsets it leaves alone (seconds 0: no tare).
 
     Input ports:
       ft_sensor.wrench (6): F_S_S [Fx Fy Fz Tx Ty Tz] in S, N and N*m.
@@ -41,14 +43,16 @@ class PrimitiveSwitcher(LeafSystem):
       belief (K): p(primitive | wrench so far).
       closing (1): 1 once the fingers should close (the lift is expected), else 0.
       contact_guard (1): 1 while the contact force guard holds the contact decision back.
-      wrench_T (6): the tared, filtered wrench about T in T, N and N*m.
+      wrench_T (6): the filtered wrench about T in T, free of the tool's load and the start
+        tare's offset, N and N*m.
     Discrete state: SwitcherState.as_groups() (filter state, filtered wrench, the model's
-    filter state, [decided, closing, tick count, last mode, steps since a retry, guarding]). Forced
+    filter state, the start tare's sum, [decided, closing, tick count, last mode, steps since a
+    retry, guarding, ticks tared]). Forced
     discrete updates run one tick (for tests and stepping by hand).
     """
 
     def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True, settle_s=0.02,
-                 prefiltered=False, offset=0.0, rules=SequencerRules()):
+                 prefiltered=False, offset=0.0, rules=SequencerRules(), start_tare=(0.0, 0.0, 0.0)):
         super().__init__()
         self.settle_s = float(settle_s)
         self.prefiltered = bool(prefiltered)
@@ -57,10 +61,14 @@ class PrimitiveSwitcher(LeafSystem):
         self.ticks_per_step = filter_ticks(self.period, rate)
         self.filter_period = self.period / self.ticks_per_step
         restart_s = max(float(skill.primitive_durations[0]) - rules.retry_backoff_s, 0.0)
+        tare_s, tare_least_force, tare_least_torque = start_tare
+        tick_period = self.period if prefiltered else self.filter_period
         self.rules = SwitcherRules(self.ticks_per_step, self.prefiltered, self.settle_s,
                                    restart_elapsed_steps=max(int(round(restart_s / self.period)), 1),
                                    lockout_steps=int(round(rules.retry_lockout_s / self.period)),
-                                   close_lead_steps=int(round(rules.close_lead_s / self.period)))
+                                   close_lead_steps=int(round(rules.close_lead_s / self.period)),
+                                   tare_ticks=int(round(tare_s / tick_period)), tare_least_force=tare_least_force,
+                                   tare_least_torque=tare_least_torque)
         self.model = switcher_model(skill, 1.0 / self.filter_period, tare_tool_weight, rules.contact_force_fraction)
         self._core = self.model.wrench
 
@@ -69,7 +77,7 @@ class PrimitiveSwitcher(LeafSystem):
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
         self._A_WGcm = self.DeclareVectorInputPort("A_WGcm_measured", 6)
         self._groups = [self.DeclareDiscreteState(value) for value in initial_state(self.model).as_groups()]
-        self.DeclarePeriodicDiscreteUpdateEvent(self.period if prefiltered else self.filter_period,
+        self.DeclarePeriodicDiscreteUpdateEvent(tick_period,
                                                 float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         state = {self.all_state_ticket()}

@@ -89,6 +89,26 @@ def test_the_oracle_switches_on_the_true_phase(shipped_skill):
     assert lead <= t[np.argmax(decided >= 3)] - rests <= lead + 0.021
 
 
+def test_an_untared_sensor_offset_is_measured_at_rest_and_removed(shipped_skill):
+    # The same episode (the same sensor noise) with and without a 1.9 N offset on the sensor.
+    scenario = load_scenario(default_scenario_path("book"))
+    biased = load_scenario(default_scenario_path("book"))
+    biased.sensor.force_bias = [1.2, -0.9, 1.1]
+    runs = {name: run_episode(scene, shipped_skill, options=options, max_time=1.0) for name, scene, options in [
+        ("clean", scenario, ControllerOptions()), ("biased", biased, ControllerOptions()),
+        ("untared", biased, ablated_options("no-start-tare", ControllerOptions()))]}
+    t, clean = runs["clean"].logs["wrench_T"]
+    after_tare = t >= 0.05 + ControllerOptions().start_tare_s
+    for name, bound in (("biased", 0.02), ("untared", None)):
+        t_other, wrench_T = runs[name].logs["wrench_T"]
+        assert np.array_equal(t, t_other)
+        error = np.abs(wrench_T[after_tare, :3] - clean[after_tare, :3]).max()
+        if bound is None:   # without the tare the offset stays, shifted to T (|f| the same)
+            assert error > 1.0
+        else:               # the estimate's error: the filtered noise averaged over the window
+            assert error < bound, error
+
+
 def test_the_oracle_needs_the_sim_stations_truth(shipped_skill):
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", build_hardware_station(HardwareConfig(lcm_url="memq://")))
@@ -109,6 +129,7 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert ablated_options("no-retry-hop", options).sequencer.retry_hop == 0.0
     assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
     assert ablated_options("oracle", options).oracle_switcher
+    assert ablated_options("no-start-tare", options).start_tare_s == 0.0 < options.start_tare_s
     assert ablated_options("full", options) == options
     with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
         ablated_options("no-learning", options)

@@ -23,6 +23,7 @@ from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SupervisorMode
 from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, filter_ticks,
                                           initial_state, switcher_model, switcher_outputs, switcher_step)
+from drake_lfd.execution.wrench_features import start_tare
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.hmm import GmmHmm
 from drake_lfd.learning.switch_thresholds import DecisionState, decision_step, emission_map
@@ -197,12 +198,12 @@ def test_prefiltered_steps_every_tick_and_keeps_the_filter_state():
 
 def test_state_groups_round_trip():
     state = SwitcherState(np.arange(48.0), np.arange(6.0), np.array([0.2, 0.5, 0.3]), 2, True, 17,
-                          SupervisorMode.RETRY, 4, True)
+                          SupervisorMode.RETRY, 4, True, np.arange(6.0) + 0.5, 9)
     groups = state.as_groups()
-    assert [len(g) for g in groups] == [48, 6, 3, 6]
+    assert [len(g) for g in groups] == [48, 6, 3, 6, 7]
     again = SwitcherState.from_groups(*groups)
-    assert (again.decided, again.closing, again.tick, again.last_mode, again.since_retry, again.guarding) == \
-        (2, True, 17, SupervisorMode.RETRY, 4, True)
+    assert (again.decided, again.closing, again.tick, again.last_mode, again.since_retry, again.guarding,
+            again.tared) == (2, True, 17, SupervisorMode.RETRY, 4, True, 9)
     for a, b in zip(again.as_groups(), groups):
         np.testing.assert_array_equal(a, b)
     assert again.model_state is not state.model_state          # copies: the context's arrays stay its own
@@ -243,3 +244,67 @@ def test_the_contact_force_guard_holds_the_contact_decision_until_the_blade_is_p
     guard_state, guarded_outputs = switcher_step(rules, guarded, guard_state, SwitcherInputs(
         0.1, sensor_reading(SLIDE_T, R_WT), R_WT))
     assert guarded_outputs.primitive == 2 and not guarded_outputs.guarding
+
+
+OFFSET_S = np.array([1.2, -0.8, 1.5, 0.03, -0.02, 0.05])    # an untared sensor, about S in S
+
+
+def run_ticks(rules, readings, R=R_WT, start=0.0):
+    """switcher_step over sensor readings F_S_S (n, 6), one tick each 1/RATE from `start`."""
+    state, outputs = initial_state(MODEL), []
+    for k, F_S_S in enumerate(readings):
+        state, out = switcher_step(rules, MODEL, state, SwitcherInputs(start + k / RATE, F_S_S, R))
+        outputs.append(out)
+    return state, outputs
+
+
+def test_the_start_tare_removes_the_sensors_offset_measured_at_rest():
+    rules = SwitcherRules(prefiltered=True, tare_ticks=10, tare_least_force=0.2, tare_least_torque=0.01)
+    rest, slide = sensor_reading(np.zeros(6), R_WT), sensor_reading(SLIDE_T, R_WT)
+    readings = [rest + OFFSET_S] * 10 + [slide + OFFSET_S] * 5
+    state, outputs = run_ticks(rules, readings)
+    assert state.tared == 10
+    np.testing.assert_allclose(state.tare_total / 10, OFFSET_S, rtol=0, atol=1e-12)
+    # From the first tick on, the model sees the tool at rest, then the contact wrench alone.
+    for out in outputs[:10]:
+        np.testing.assert_allclose(out.wrench_T, np.zeros(6), rtol=0, atol=1e-12)
+    for out in outputs[10:]:
+        np.testing.assert_allclose(out.wrench_T, SLIDE_T, rtol=0, atol=1e-12)
+    # The same decisions as a tared sensor's: the offset never reached the model.
+    clean_state, clean = run_ticks(rules._replace(tare_ticks=0), [rest] * 10 + [slide] * 5)
+    assert [o.primitive for o in outputs] == [o.primitive for o in clean]
+    np.testing.assert_allclose(state.model_state, clean_state.model_state, rtol=1e-9, atol=1e-12)
+    # Without the tare the offset stays, shifted to T.
+    _, untared = run_ticks(rules._replace(tare_ticks=0), readings)
+    assert np.abs(untared[-1].wrench_T - SLIDE_T).max() > 1.0
+
+
+def test_the_start_tare_leaves_offsets_below_its_least_alone_bit_for_bit():
+    rules = SwitcherRules(prefiltered=True, tare_ticks=10, tare_least_force=0.2, tare_least_torque=0.01)
+    rng = np.random.default_rng(5)
+    small = np.array([0.15, -0.1, 0.05, 0.008, -0.005, 0.0])   # every component under its least
+    noise = np.repeat([0.01, 0.0005], 3)
+    readings = [sensor_reading(np.zeros(6), R_WT) + small + rng.normal(scale=noise) for _ in range(10)]
+    readings += [sensor_reading(SLIDE_T, R_WT)] * 5
+    state, outputs = run_ticks(rules, readings)
+    plain_state, plain = run_ticks(rules._replace(tare_ticks=0), readings)
+    for a, b in zip(outputs, plain):                          # the untared controller, exactly
+        np.testing.assert_array_equal(a.wrench_T, b.wrench_T)
+    np.testing.assert_array_equal(state.model_state, plain_state.model_state)
+
+
+def test_the_start_tare_is_read_only_over_its_window_and_after_the_settle():
+    rules = SwitcherRules(prefiltered=True, settle_s=0.05, tare_ticks=4, tare_least_force=0.2,
+                          tare_least_torque=0.01)
+    rest = sensor_reading(np.zeros(6), R_WT)
+    readings = [np.zeros(6)] * 10 + [rest + OFFSET_S] * 4 + [sensor_reading(SLIDE_T, R_WT) + OFFSET_S] * 3
+    state, outputs = run_ticks(rules, readings)                # ticks 0..9 lie before the settle
+    assert state.tared == 4
+    np.testing.assert_allclose(state.tare_total / 4, OFFSET_S, rtol=0, atol=1e-12)   # contact not averaged
+    np.testing.assert_allclose(outputs[-1].wrench_T, SLIDE_T, rtol=0, atol=1e-12)
+
+
+def test_start_tare_dead_band_per_component():
+    np.testing.assert_array_equal(start_tare(np.zeros(6), 0, 0.2, 0.01), np.zeros(6))
+    total = 4 * np.array([0.3, -0.19, -0.2, 0.02, 0.0099, -0.01])
+    np.testing.assert_allclose(start_tare(total, 4, 0.2, 0.01), [0.3, 0.0, -0.2, 0.02, 0.0, -0.01], rtol=0, atol=1e-15)

@@ -108,7 +108,7 @@ def test_a_retry_restarts_the_model_in_the_approach(skill, forced_step):
     switcher.GetInputPort("supervisor_mode").FixValue(context, [SupervisorMode.RUN])
     for _ in range(3):
         forced_step(switcher, context)
-    context.SetDiscreteState(3, [3, 1, 5, SupervisorMode.RUN, -1, 0])    # decided the lift, closing
+    context.SetDiscreteState(4, [3, 1, 5, SupervisorMode.RUN, -1, 0, 0])    # decided the lift, closing
     forced_step(switcher, context)
     assert switcher.GetOutputPort("primitive").Eval(context)[0] == 3
     assert switcher.GetOutputPort("closing").Eval(context)[0] == 1.0
