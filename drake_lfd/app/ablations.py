@@ -28,6 +28,10 @@ ABLATIONS = {
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
     "hand-lift-check": ("- the learned failure model of the lift: the hand threshold (0.3 N)", {},
                         dict(learned_lift_check=False)),
+    "contact-search": ("+ the contact search, for a stack whose height is not known within 3 cm: a blocked "
+                       "approach (|F| >= 15 N for 0.1 s) retries 3 cm higher, and the guard descends up to 6 cm",
+                       dict(blocked_raise=0.03, guard_depth=0.06),
+                       dict(supervisor=dict(blocked_force_N=15.0))),
     "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
@@ -39,4 +43,7 @@ def ablated_options(name, options):
     if name not in ABLATIONS:
         raise ConfigError(f"--ablation: expected one of {', '.join(ABLATIONS)}, got {name!r}")
     _, sequencer, controller = ABLATIONS[name]
-    return dc.replace(options, sequencer=dc.replace(options.sequencer, **sequencer), **controller)
+    supervisor = dc.replace(options.supervisor, **controller.get("supervisor", {}))
+    controller = {key: value for key, value in controller.items() if key != "supervisor"}
+    return dc.replace(options, sequencer=dc.replace(options.sequencer, **sequencer), supervisor=supervisor,
+                      **controller)

@@ -9,8 +9,10 @@ the nominal contact pose until contact, then the measured tool pose at contact.
 Every `period` seconds, `pose_command_step`:
 1. STOP is final, whatever the mode says afterwards.
 2. The sequencer steps on the switcher's decisions (execution.sequencer.sequence_step).
-3. Anchor: a retry (back to primitive 1 from a later one) aims at the nominal contact again
-   and starts a new attempt; the step that enters primitive 2 anchors at the measured tool
+3. Anchor: a retry (the supervisor's RETRY begins) aims at the nominal contact again and
+   starts a new attempt; a retry from the approach itself (a blocked approach: the stack is
+   higher than believed) shifts that aim up by `blocked_raise` (`aim_shift_W`), for this
+   and every later attempt. The step that enters primitive 2 anchors at the measured tool
    pose, once per attempt.
 4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
    each retry, the measured pose is kept; the command blends from it to the skill's pose
@@ -115,18 +117,19 @@ class StartBlend(NamedTuple):
     span: float = 0.0
 
 
-STATE_SIZE = 27
+STATE_SIZE = 30
 
 
 class PoseCommandState(NamedTuple):
     """sequence: the sequencer's; anchored: at a measured contact, in this attempt; stopped:
     STOP came (final); updated_at (s): the last step's time; attempt: 0 = the first; blend:
     the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor;
-    stopped_at (s): the time of the step that stopped (-1 before).
+    stopped_at (s): the time of the step that stopped (-1 before); aim_shift_W (3,) m: the
+    attempts' aim relative to the nominal contact (raised by blocked approaches).
 
     As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
     started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4),
-    stopped_at].
+    stopped_at, aim_shift_W (3)].
     """
     sequence: SequencerState = SequencerState()
     anchored: bool = False
@@ -138,20 +141,21 @@ class PoseCommandState(NamedTuple):
     p_WTc: np.ndarray = _ZERO3
     quat_WTc: np.ndarray = _IDENTITY_QUATERNION
     stopped_at: float = -1.0
+    aim_shift_W: np.ndarray = _ZERO3
 
     def as_vector(self):
         b = self.blend
         return np.concatenate([self.sequence.as_vector(),
                                [float(self.anchored), float(self.stopped), self.updated_at, float(self.attempt),
                                 float(b.started), b.elapsed_at_start], b.p_W, b.rotvec_W, [b.span, self.press],
-                               self.p_WTc, self.quat_WTc, [self.stopped_at]])
+                               self.p_WTc, self.quat_WTc, [self.stopped_at], self.aim_shift_W])
 
     @classmethod
     def from_vector(cls, v):
         v = np.array(v, dtype=float)  # a copy: the arrays below are views of it
         return cls(SequencerState.from_vector(v[0:5]), bool(v[5]), bool(v[6]), float(v[7]), int(round(v[8])),
                    StartBlend(bool(v[9]), float(v[10]), v[11:14], v[14:17], float(v[17])), float(v[18]),
-                   v[19:22], v[22:26], float(v[26]))
+                   v[19:22], v[22:26], float(v[26]), v[27:30])
 
 
 class PoseCommandInputs(NamedTuple):
@@ -278,10 +282,14 @@ def pose_command_step(rules, tables, state, inputs):
         mode = SupervisorMode.STOP
     after = sequence_step(rules.sequencer, tables.durations, before, sensed, mode, rules.period, inputs.closing)
     anchored, attempt, p_WTc, quat_WTc = state.anchored, state.attempt, state.p_WTc, state.quat_WTc
-    measured = inputs.X_WT_measured
-    retrying = after.primitive == 1 and before.primitive != 1
+    measured, aim_shift_W = inputs.X_WT_measured, state.aim_shift_W
+    retrying = mode == SupervisorMode.RETRY and before.last_mode != SupervisorMode.RETRY   # as the sequencer's
     if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
+        if before.primitive == 1:  # blocked on the approach: aim higher from now on
+            aim_shift_W = aim_shift_W + np.array([0.0, 0.0, rules.sequencer.blocked_raise])
         p_WTc, quat_WTc, anchored, attempt = tables.p_WTc_nominal, tables.quat_WTc_nominal, False, attempt + 1
+        if aim_shift_W.any():
+            p_WTc = p_WTc + aim_shift_W
     if after.primitive == 2 and before.primitive == 1 and not anchored and measured is not None:
         p_WTc, quat_WTc, anchored = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R), True
     blend = state.blend
@@ -292,7 +300,7 @@ def pose_command_step(rules, tables, state, inputs):
     stopped_at = state.stopped_at if state.stopped else (float(inputs.time) if stopped else -1.0)
     return PoseCommandState(after, anchored, stopped, float(inputs.time),
                             attempt, blend, _next_press(rules, tables, state.press, after, inputs.wrench_T),
-                            p_WTc, quat_WTc, stopped_at)
+                            p_WTc, quat_WTc, stopped_at, aim_shift_W)
 
 
 def running_sequence(rules, state, time):

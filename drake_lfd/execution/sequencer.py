@@ -51,6 +51,11 @@ class SequencerRules:
     guard_speed: float = 0.02
     # ... at most this far, m.
     guard_depth: float = 0.04
+    # A retry from the approach (the supervisor's blocked approach: a stack higher than
+    # believed) aims this much higher for that attempt and every later one, m (0 = never;
+    # the contact search sets it). The learned approach meets a stack up to ~3.3 cm above the
+    # believed on its top (the moved-stack campaign), so one raise of 3 cm doubles that.
+    blocked_raise: float = 0.0
     # The fingers close this long before the expected end of the slide, s (the switcher's
     # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5

@@ -9,6 +9,13 @@ Rules, in priority order, at every step of `period` seconds:
    changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
    simulation at rest can be, so pass None there to disable.)
 4. RETRY ends when the switcher reports primitive 2 again -> RUN.
+4b. Blocked approach (off unless `blocked_force_N` is set: the contact search): in primitive 1,
+   |F| of the tared, filtered tool force at least `blocked_force_N` for `blocked_s` -> RETRY
+   (a retry like the failed slide's, counted against `max_retries`; STOP after them). A
+   stack higher than believed meets the blade on its side, which pushes the blade back and
+   down without ever pushing it up: the switcher rightly never decides contact, and the
+   approach would press on until the force limit or the run's end. The pose source raises its
+   aim on such a retry (execution.pose_command).
 5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
    wrench, load_sign * F_T[normal_force_index], is the lift's load (an object's weight on the
    blade, pressing along -z_T; without an object the tare leaves ~0). With the skill's failure
@@ -41,6 +48,11 @@ class SupervisorRules:
     load_sign: float = -1.0
     # The skill's failure model (a LiftLoadModel), replacing min_load_N; None: the hand threshold.
     lift_load_model: Optional[tuple] = None
+    # The blocked approach (rule 4b), N: twice the demos' median sliding force (~7 N) and well
+    # under the force limit; None = off.
+    blocked_force_N: Optional[float] = None
+    # ... held this long, s (contact is decided within ~30 ms of a touch on the stack's top).
+    blocked_s: float = 0.1
 
 
 class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
@@ -49,13 +61,15 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
     judged: bool = False
     lift_elapsed: float = 0.0
     stale_for: float = 0.0
+    blocked_for: float = 0.0
 
     def as_vector(self):
-        return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for], dtype=float)
+        return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for, self.blocked_for],
+                        dtype=float)
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]))
+        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]), float(v[5]))
 
 
 def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt):
@@ -80,6 +94,14 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
     if state.mode == SupervisorMode.RETRY and primitive == 2:
         state = state._replace(mode=SupervisorMode.RUN)
         decisions.append(("RUN", f"retry {state.retries}: primitive 2 re-entered"))
+    if primitive == 1 and rules.blocked_force_N is not None and state.mode == SupervisorMode.RUN:
+        tool_force = float(np.linalg.norm(np.asarray(wrench_T)[:3]))
+        blocked_for = state.blocked_for + dt if tool_force >= rules.blocked_force_N else 0.0
+        state = state._replace(blocked_for=blocked_for)
+        if blocked_for >= rules.blocked_s - 1e-9:
+            return _retry_or_stop(rules, state._replace(blocked_for=0.0), decisions,
+                                  f"approach blocked: |F_T| = {tool_force:.1f} N >= {rules.blocked_force_N} N "
+                                  f"for {rules.blocked_s} s")
     if primitive != 3:
         return state._replace(judged=False, lift_elapsed=0.0), decisions
     state = state._replace(lift_elapsed=state.lift_elapsed + dt)
@@ -90,11 +112,16 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
     empty, judgement = _lift_judgement(rules, load)
     if not empty:
         return state, decisions + [("RUN", f"lift carries a load: {judgement}")]
+    return _retry_or_stop(rules, state, decisions, f"slide failed: load {judgement} at lift")
+
+
+def _retry_or_stop(rules, state, decisions, failure):
+    """RETRY (one more retry) after `failure`, or STOP once the retries are used up."""
     if state.retries < rules.max_retries:
         return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
-            ("RETRY", f"slide failed: load {judgement} at lift, retry {state.retries + 1} of {rules.max_retries}")]
+            ("RETRY", f"{failure}, retry {state.retries + 1} of {rules.max_retries}")]
     return state._replace(mode=SupervisorMode.STOP), decisions + [
-        ("STOP", f"slide failed: load {judgement} at lift after {state.retries} retries")]
+        ("STOP", f"{failure} after {state.retries} retries")]
 
 
 def _lift_judgement(rules, load):

@@ -130,6 +130,10 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
     assert ablated_options("oracle", options).oracle_switcher
     assert ablated_options("no-start-tare", options).start_tare_s == 0.0 < options.start_tare_s
+    search = ablated_options("contact-search", options)
+    assert search.supervisor.blocked_force_N == 15.0 and options.supervisor.blocked_force_N is None
+    assert search.sequencer.blocked_raise == 0.03 and search.sequencer.guard_depth == 0.06
+    assert search.supervisor.force_limit_N == options.supervisor.force_limit_N   # the rest kept
     assert ablated_options("full", options) == options
     with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
         ablated_options("no-learning", options)

@@ -210,6 +210,36 @@ def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
     np.testing.assert_array_equal(state.p_WTc, X_MEASURED.p)
 
 
+def test_a_retry_from_the_approach_aims_higher_from_then_on():
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.03))
+    up = np.array([0.0, 0.0, 0.03])
+    state = step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules)
+    state = at(state, 1, 0.98)                                        # blocked near the approach's end
+    X_blocked = Pose(np.array([0.57, 0.0, 0.21]), X_NOMINAL.R)
+    state = step(state, 1, SupervisorMode.RETRY, X=X_blocked, rules=rules)
+    assert state.attempt == 1 and state.sequence.elapsed == 1.0 - 0.4
+    np.testing.assert_array_equal(state.aim_shift_W, up)
+    np.testing.assert_allclose(state.p_WTc, X_NOMINAL.p + up, rtol=0, atol=1e-15)
+    assert_pose(desired_pose(rules, TABLES, state, state.updated_at), X_blocked)   # it starts where it is
+    # After the blend, the approach is the skill's, 3 cm higher.
+    joined = at(state, 1, 0.95)
+    np.testing.assert_allclose(desired_pose(rules, TABLES, joined, joined.updated_at).p,
+                               expected(0.95, X_NOMINAL).p + up, rtol=0, atol=1e-12)
+    # A retry after an empty lift keeps the raise (a state vector round trip too); one more
+    # blocked approach adds to it.
+    state = at(step(state, 2, X=X_MEASURED, rules=rules), 3, 0.2)
+    state = step(state, 3, SupervisorMode.RETRY, X=X_blocked, rules=rules)
+    np.testing.assert_array_equal(state.aim_shift_W, up)
+    np.testing.assert_allclose(state.p_WTc, X_NOMINAL.p + up, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(PoseCommandState.from_vector(state.as_vector()).aim_shift_W, up)
+    state = step(at(step(state, 1, rules=rules), 1, 0.9), 1, SupervisorMode.RETRY, X=X_blocked, rules=rules)
+    np.testing.assert_allclose(state.aim_shift_W, 2 * up, rtol=0, atol=1e-15)
+    # Without the contact search such a retry aims at the nominal contact.
+    plain = step(at(step(initial_state(TABLES), 1, X=X_NOMINAL), 1, 0.98), 1, SupervisorMode.RETRY, X=X_blocked)
+    assert plain.attempt == 1 and not plain.aim_shift_W.any()
+    np.testing.assert_array_equal(plain.p_WTc, X_NOMINAL.p)
+
+
 def test_the_press_integrates_the_normal_force_error():
     state = step(initial_state(TABLES), 2, X=X_MEASURED)
     assert state.sequence.primitive == 2 and state.press == 0.0

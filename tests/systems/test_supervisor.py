@@ -113,3 +113,25 @@ def test_stale_wrench_holds_until_fresh(feed):
     feed.run(2, 1)
     assert feed.mode == SupervisorMode.RUN
     assert feed.decisions == ["HOLD", "RUN"] and "watchdog" in feed.system.events[0][2]
+
+
+def test_a_blocked_approach_retries_and_only_with_the_contact_search(forced_step):
+    # The stack's side pushes the blade back with 20 N (|F_T| over 15 N), never up: RETRY after
+    # blocked_s (10 steps), counted as a retry; a shorter push, or any push without the rule, is
+    # left to the force limit.
+    rules = dataclasses.replace(RULES, blocked_force_N=15.0, blocked_s=0.1, watchdog_timeout_s=None)
+    side = Feed(forced_step, rules)
+    side.run(1, 9, normal_force=-20.0)
+    assert side.mode == SupervisorMode.RUN
+    side.run(1, 5, normal_force=0.0).run(1, 9, normal_force=-20.0)   # the count restarts under the bound
+    assert side.mode == SupervisorMode.RUN
+    side.run(1, 1, normal_force=-20.0)
+    assert side.mode == SupervisorMode.RETRY and side.retries == 1
+    assert "approach blocked" in side.system.events[-1][2]
+    side.run(2, 1).run(1, 10, normal_force=-20.0).run(2, 1).run(1, 10, normal_force=-20.0)
+    assert side.mode == SupervisorMode.STOP and side.retries == 2     # after max_retries: STOP
+    # A touch on the stack's top is decided (primitive 2) long before blocked_s; and sliding,
+    # the same force is no block.
+    assert Feed(forced_step, rules).run(2, 30, normal_force=20.0).mode == SupervisorMode.RUN
+    off = Feed(forced_step, dataclasses.replace(rules, blocked_force_N=None)).run(1, 30, normal_force=-20.0)
+    assert off.mode == SupervisorMode.RUN and off.decisions == []
