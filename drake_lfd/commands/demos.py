@@ -77,7 +77,7 @@ def run_record(args):
     objects = parse_objects(args.objects)
     failures = Path(args.failures_out) if args.failures_out else None
     rows = record_demos(Path(args.out), objects, args.per_object, args.seed, args.storage, compression,
-                        failures_dir=failures)
+                        failures_dir=failures, teacher=args.teacher)
     if args.misses_per_object:
         rows += record_misses(failures, objects, args.misses_per_object, args.seed, args.storage, compression)
     print(format_record_table(rows))
@@ -104,6 +104,10 @@ def register_record(commands):
                         help="also write each demo's failed attempts here, one bag each (success false)")
     parser.add_argument("--misses-per-object", type=int, default=0,
                         help="and this many deliberately missed slides per object (default: 0)")
+    parser.add_argument("--teacher", choices=("steady", "human"), default="steady",
+                        help="steady: the scripted teacher's smooth strokes (the shipped demos); human: "
+                             "with a person's tremor (8-12 Hz), uneven stroke speeds, a hesitation, press "
+                             "wander and the odd re-grasp (demos/human_hand.py)")
     parser.set_defaults(func=run_record)
 
 

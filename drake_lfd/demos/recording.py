@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from drake_lfd.demos.human_hand import HandModel
 from drake_lfd.demos.teacher import teach_demo, teach_miss
 from drake_lfd.io.rosbag.demo_bags import write_demo_bag
 from drake_lfd.preprocess.demonstration import Demonstration
@@ -29,8 +30,12 @@ from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scen
 STAMP_EPOCH = 1.7e9
 STAMP_SPACING = 100.0
 MISS_EPOCH = 1.8e9
-# The random stream of the extra misses (the demos' are [seed, object, k]).
+# The random stream of the extra misses (the demos' are [seed, object, k]) and of the human
+# teacher's hand ([seed, object, k, HAND_STREAM]).
 MISS_STREAM = 1000
+HAND_STREAM = 2000
+# The teachers `record_demos` knows: the scripted teacher's steady hand, or a person's.
+TEACHERS = {"steady": None, "human": HandModel()}
 
 
 def _recorded(scenario, run, motion, t0, sidecar):
@@ -41,7 +46,8 @@ def _recorded(scenario, run, motion, t0, sidecar):
     sidecar = {"object": scenario.object, **sidecar, "stamp_origin": t0, "scenario": dc.asdict(scenario),
                "motion": dc.asdict(motion), "success": bool(run.result.success),
                "lift_height": float(run.result.lift_height), "reason": run.result.reason,
-               "phases": {name: t0 + float(phases[name]) for name in ("approach_end", "sliding_end", "end")}}
+               "phases": {name: t0 + float(phases[name]) for name in ("approach_end", "sliding_end", "end")},
+               **({"hand": run.plan.hand} if run.plan.hand else {})}
     return Demonstration(pose_t=t0 + run.state_t, p_BF=p_BF, quat_BF=quat_BF,
                          wrench_t=t0 + run.wrench_t, F_S=run.wrench,
                          joints_t=t0 + run.state_t, q=q, sidecar=sidecar)
@@ -76,15 +82,17 @@ def _row(path, demo, attempts, kinds):
 
 
 def record_demos(out_dir, objects=OBJECTS, per_object=3, seed=0, storage="ros1",
-                 compression=None, progress=True, failures_dir=None):
+                 compression=None, progress=True, failures_dir=None, teacher="steady"):
     """Teaches and writes per_object demos of each object into out_dir, and each demo's failed
-    attempts into failures_dir (if given); returns one row per bag written: {"path", "object",
-    "attempts", "kinds", "success", "lift_height"}."""
+    attempts into failures_dir (if given); teacher: a name of TEACHERS. Returns one row per bag
+    written: {"path", "object", "attempts", "kinds", "success", "lift_height"}."""
+    hand = TEACHERS[teacher]
     plan = [(obj, k) for obj in objects for k in range(per_object)]
     rows = []
     for index, (obj, k) in enumerate(tqdm(plan, desc="demos", unit="demo", disable=not progress), 1):
         scenario = load_scenario(default_scenario_path(obj))
-        taught = teach_demo(scenario, demo_rng(seed, obj, k), clumsy=(k == 0))
+        taught = teach_demo(scenario, demo_rng(seed, obj, k), clumsy=(k == 0), hand=hand,
+                            hand_rng=np.random.default_rng([seed, OBJECTS.index(obj), k, HAND_STREAM]))
         demo = demonstration_of(taught, STAMP_EPOCH + STAMP_SPACING * index, seed, index)
         path = write_demo_bag(out_dir / bag_name(index, obj, storage), demo, storage=storage,
                               compression=compression)

@@ -13,6 +13,7 @@ import dataclasses as dc
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
+from drake_lfd.demos.keyframes import KeyframeTrajectory
 from drake_lfd.execution.profiles import minimum_jerk
 from drake_lfd.station.objects import OBJECT_SPECS
 
@@ -56,6 +57,19 @@ class ScoopPlan:
     phases: dict         # true phase boundaries: approach_end, sliding_end, end
     close_start: float   # finger closing starts, s
     close_end: float
+    warps: list = None   # per segment, a hand's warp of its stroke (None: minimum jerk as it is)
+    offsets: object = None   # t -> (dp_W, drot_W): a hand's tremor and press wander (None: none)
+    hand: dict = None    # what the hand did (demos/human_hand.HandMotion.summary), for the sidecar
+
+    def trajectory(self):
+        """The KeyframeTrajectory the scripted scoop follows."""
+        return KeyframeTrajectory(self.times, self.X_WT, self.warps, self.offsets)
+
+    def with_hand(self, hand_motion, press_depth):
+        """This plan as a human hand moves it (demos/human_hand.HandMotion.applied_to)."""
+        times, poses, warps, phases, close_start, close_end, offsets = hand_motion.applied_to(
+            self, self.trajectory(), press_depth)
+        return ScoopPlan(times, poses, phases, close_start, close_end, warps, offsets, hand_motion.summary())
 
 
 def _inverse_minimum_jerk(s):

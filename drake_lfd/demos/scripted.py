@@ -1,6 +1,7 @@
 """Runs a scripted (not learned) scoop in the simulated station and judges it by ground truth.
 
-The diagram: KeyframeTrajectory -> PoseTrajectorySource -> diff IK -> station panda.position;
+The diagram: KeyframeTrajectory (with a human hand's holds, warps and tremor, if any) ->
+PoseTrajectorySource -> diff IK -> station panda.position;
 a finger schedule -> station gripper.command; loggers on the contract's outputs.
 """
 
@@ -12,7 +13,6 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, SharedPointerSystem, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from drake_lfd.demos.keyframes import KeyframeTrajectory
 from drake_lfd.demos.scoop_motion import ScoopMotion, scoop_keyframes
 from drake_lfd.station.sim.ground_truth import judge_lift
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
@@ -49,8 +49,7 @@ def build_scripted_diagram(scenario, plan, q0, motion):
     station = builder.AddNamedSystem("station", build_sim_station(scenario))
     robot_model = make_controller_plant()
     SharedPointerSystem.AddToBuilder(builder, robot_model)
-    source = builder.AddNamedSystem("scripted_pose", PoseTrajectorySource(
-        KeyframeTrajectory(plan.times, plan.X_WT)))
+    source = builder.AddNamedSystem("scripted_pose", PoseTrajectorySource(plan.trajectory()))
     ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, scenario.time_step, q0))
     builder.Connect(source.get_output_port(), ik.GetInputPort("X_AE_desired"))
     builder.Connect(station.GetOutputPort("panda.state_estimated"), ik.GetInputPort("robot_state"))
@@ -67,10 +66,13 @@ def build_scripted_diagram(scenario, plan, q0, motion):
     return diagram, ik, loggers
 
 
-def run_scripted_scoop(scenario, motion=ScoopMotion(), X_WK_believed=None):
-    """Simulates one scripted scoop of the scenario's object; returns logs and the verdict."""
+def run_scripted_scoop(scenario, motion=ScoopMotion(), X_WK_believed=None, hand=None):
+    """Simulates one scripted scoop of the scenario's object; returns logs and the verdict.
+    hand: a human hand's HandMotion (demos/human_hand.py) on the keyframes, or None."""
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
     plan = scoop_keyframes(scenario, tool_pose(make_controller_plant(), q0), motion, X_WK_believed)
+    if hand is not None:
+        plan = plan.with_hand(hand, motion.press_depth)
     diagram, ik, loggers = build_scripted_diagram(scenario, plan, q0, motion)
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()

@@ -10,7 +10,9 @@ object is clumsier (`CLUMSY`: wider spread, the thesis's outliers). With probabi
 attempt. A demo counts only when the ground truth says the object was lifted on the scoop;
 otherwise the teacher draws again, up to `max_attempts` times.
 
-Not modelled: slow tremor between the keyframes (the motion is the keyframes' smooth blend).
+With a `hand` (demos/human_hand.HandModel: the human teacher) each attempt also carries a
+person's tremor, uneven stroke speeds, a hesitation, press wander and the odd re-grasp, drawn
+from a separate Generator (`hand_rng`), so the steady teacher's draws stay as they were.
 """
 
 import dataclasses as dc
@@ -118,27 +120,28 @@ def teach_miss(scenario, rng, variation=STEADY):
     return FailedAttempt(*_attempt(scenario, motion, "miss", rng))
 
 
-def _attempt(scenario, motion, kind, rng):
+def _attempt(scenario, motion, kind, rng, hand=None, hand_rng=None):
     seed = int(rng.integers(2**31))
     scenario = dc.replace(scenario, sensor=dc.replace(scenario.sensor, seed=seed))
-    run = run_scripted_scoop(scenario, motion)
+    run = run_scripted_scoop(scenario, motion, hand=None if hand is None else hand.draw(hand_rng))
     result = run.result
     return scenario, run, Attempt(motion, kind, seed, bool(result.success),
                                   float(result.lift_height), result.reason)
 
 
-def teach_demo(scenario, rng, clumsy=False, max_attempts=MAX_ATTEMPTS):
+def teach_demo(scenario, rng, clumsy=False, max_attempts=MAX_ATTEMPTS, hand=None, hand_rng=None):
     """Demonstrates one scoop of scenario.object; returns the TaughtDemo of the first
-    successful attempt (with the failed ones before it). Raises ScenarioError when
+    successful attempt (with the failed ones before it). hand: a HandModel (the human
+    teacher) drawn from hand_rng per attempt, or None. Raises ScenarioError when
     max_attempts draws all fail."""
     variation = CLUMSY if clumsy else STEADY
     attempts, failures = [], []
     if rng.random() < MISS_PROBABILITY:
         missed = miss_motion(draw_motion(rng, variation), scenario.object, rng)
-        failures.append(FailedAttempt(*_attempt(scenario, missed, "miss", rng)))
+        failures.append(FailedAttempt(*_attempt(scenario, missed, "miss", rng, hand, hand_rng)))
         attempts.append(failures[-1].attempt)
     for _ in range(max_attempts):
-        attempt_scenario, run, attempt = _attempt(scenario, draw_motion(rng, variation), "draw", rng)
+        attempt_scenario, run, attempt = _attempt(scenario, draw_motion(rng, variation), "draw", rng, hand, hand_rng)
         attempts.append(attempt)
         if attempt.success:
             return TaughtDemo(attempt_scenario, run, attempts, failures)

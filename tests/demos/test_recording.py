@@ -85,8 +85,8 @@ def fake_teacher(taught, monkeypatch):
     """record_demos with the module's one simulated demo standing in for every teaching."""
     calls = []
 
-    def teach(scenario, rng, clumsy=False):
-        calls.append((scenario.object, rng.random(), clumsy))
+    def teach(scenario, rng, clumsy=False, hand=None, hand_rng=None):
+        calls.append((scenario.object, rng.random(), clumsy, hand, hand_rng.random()))
         return dc.replace(taught, scenario=dc.replace(taught.scenario, object=scenario.object))
 
     monkeypatch.setattr(recording, "teach_demo", teach)
@@ -99,7 +99,8 @@ def test_record_command_writes_one_bag_per_demo_and_a_table(fake_teacher, tmp_pa
                  "--out", str(out)]) == 0
     names = ["demo_01_book.bag", "demo_02_book.bag", "demo_03_plate.bag", "demo_04_plate.bag"]
     assert sorted(p.name for p in out.glob("*.bag")) == names
-    assert [clumsy for _, _, clumsy in fake_teacher] == [True, False, True, False]
+    assert [clumsy for _, _, clumsy, _, _ in fake_teacher] == [True, False, True, False]
+    assert all(hand is None for _, _, _, hand, _ in fake_teacher)      # the steady teacher by default
     table = capsys.readouterr().out.splitlines()
     assert table[0].split() == ["demo", "object", "attempts", "success", "lift", "[cm]"]
     assert table[3].split()[:4] == ["demo_03_plate.bag", "plate", "1", "yes"]
@@ -112,6 +113,13 @@ def test_record_command_writes_one_bag_per_demo_and_a_table(fake_teacher, tmp_pa
     main(["demos", "record", "--objects", "plate", "--per-object", "1", "--seed", "7",
           "--out", str(tmp_path / "again")])
     assert fake_teacher[0] == draws[2]
+    # The human teacher: the same motion draws, and its hand from a stream of its own.
+    fake_teacher.clear()
+    main(["demos", "record", "--objects", "plate", "--per-object", "1", "--seed", "7", "--teacher", "human",
+          "--out", str(tmp_path / "human")])
+    (obj, motion_draw, clumsy, hand, hand_draw), = fake_teacher
+    assert (obj, motion_draw, clumsy, hand_draw) == (draws[2][0], draws[2][1], draws[2][2], draws[2][4])
+    assert hand == recording.TEACHERS["human"] and hand is not None
 
 
 def test_a_deliberate_miss_is_recorded_as_an_empty_lift(tmp_path):

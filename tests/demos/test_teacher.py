@@ -14,6 +14,7 @@ from drake_lfd.demos.teacher import (
     VIA_POINT_FIELDS, draw_motion, miss_motion, teach_demo)
 from drake_lfd.errors import ScenarioError
 from drake_lfd.station.objects import OBJECT_SPECS
+from drake_lfd.station.scenario import default_scenario_path, load_scenario
 from drake_lfd.station.scenario import OBJECTS, Scenario
 
 NOMINAL = ScoopMotion()
@@ -93,8 +94,9 @@ class FakeSimulation:
     def __init__(self, successes):
         self.successes, self.calls = successes, []
 
-    def __call__(self, scenario, motion):
+    def __call__(self, scenario, motion, hand=None):
         self.calls.append((scenario, motion))
+        self.hands = getattr(self, "hands", []) + [hand]
         missed = abs(motion.lateral_offset) > BLADE_HALF_WIDTH
         ok = not missed if self.successes is None else len(self.calls) in self.successes
         result = types.SimpleNamespace(success=ok, lift_height=0.12 if ok else 0.0,
@@ -147,3 +149,19 @@ def test_gives_up_after_max_attempts_with_the_reasons(monkeypatch):
     monkeypatch.setattr(teacher, "run_scripted_scoop", FakeSimulation(successes=set()))
     with pytest.raises(ScenarioError, match="wooden_block.*2 attempt.*object not on the scoop"):
         teach_demo(Scenario(object="wooden_block"), rng_with_first_uniform(False), max_attempts=2)
+
+
+def test_the_human_teacher_moves_as_the_steady_one_plus_a_hand_of_its_own(monkeypatch):
+    from drake_lfd.demos.human_hand import HandModel, HandMotion
+
+    scenario = load_scenario(default_scenario_path("book"))
+    runs = {}
+    for name, hand in (("steady", None), ("human", HandModel())):
+        fake = FakeSimulation(successes={2})
+        monkeypatch.setattr(teacher, "run_scripted_scoop", fake)
+        teacher.teach_demo(scenario, rng_with_first_uniform(False), hand=hand, hand_rng=np.random.default_rng(9))
+        runs[name] = fake
+    assert [m for _, m in runs["human"].calls] == [m for _, m in runs["steady"].calls]   # the same motions
+    assert runs["steady"].hands == [None, None]
+    first, second = runs["human"].hands                          # a new hand draw per attempt
+    assert isinstance(first, HandMotion) and first.warps != second.warps
