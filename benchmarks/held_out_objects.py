@@ -4,7 +4,7 @@ test on the fifth, offline (the held-out demos' switcher accuracy against the tr
 error) and in closed loop (a campaign of the held-out object only).
 
     python benchmarks/held_out_objects.py [--episodes 20] [--seed 0] [--work /tmp/held_out]
-        [--out benchmarks/results/held_out_objects]
+        [--out benchmarks/results/held_out_objects] [--demos DIR (default: the shipped demos)]
 
 Each skill is the quickstart's recipe (`drake-lfd train --components 15`) on its own split.
 """
@@ -21,7 +21,7 @@ from drake_lfd.io.tables import markdown_table
 from drake_lfd.learning.evaluation import integrated_runs, object_rows
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
 from drake_lfd.learning.training import TrainingConfig
-from drake_lfd.paths import DEMOS_DIR
+from drake_lfd.paths import DEMOS_DIR, demo_bags
 from drake_lfd.preprocess.config import PreprocessConfig
 from drake_lfd.station.scenario import OBJECTS
 
@@ -30,10 +30,10 @@ OFFLINE = [("object", "object"), ("demos", "test demos"), ("online_truth", "onli
            ("position_rmse_mm", "position RMSE (mm)"), ("orientation_rmse_deg", "orientation RMSE (deg)")]
 
 
-def skill_for(split_config, work):
-    """Preprocesses the shipped demos with the split and trains the quickstart's skill on it ->
-    (skill, dataset)."""
-    demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+def skill_for(split_config, work, demos_dir=DEMOS_DIR):
+    """Preprocesses the demos of demos_dir with the split and trains the quickstart's skill on it
+    -> (skill, dataset)."""
+    demos = demo_bags(demos_dir)
     work.mkdir(parents=True, exist_ok=True)
     result = preprocess_bags(demos, split_config, work / "dataset.npz", progress=False)
     skill = train_skill_file(work / "dataset.npz", TrainingConfig(components=15), work / "skill.npz",
@@ -51,15 +51,16 @@ def main():
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--work", type=Path, default=Path("/tmp/held_out"), help="datasets and skills")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/held_out_objects"))
+    parser.add_argument("--demos", type=Path, default=DEMOS_DIR, help="the demos' folder (default: the shipped)")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
 
-    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified")
+    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified", args.demos)
     stratified = test_rows(skill, dataset)
     held_out = []
     for name in OBJECTS:
         config = PreprocessConfig(split="leave-out-object", test_object=name)
-        skill, dataset = skill_for(config, args.work / name)
+        skill, dataset = skill_for(config, args.work / name, args.demos)
         offline = next(r for r in test_rows(skill, dataset) if r["object"] == name)
         spec = CampaignSpec(skill=str(args.work / name / "skill.npz"), objects=[name], episodes=args.episodes,
                             seed=args.seed).validate()

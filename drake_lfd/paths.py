@@ -15,3 +15,13 @@ MODELS_DIR = DATA_DIR / "models"
 DEMOS_DIR = DATA_DIR / "demos"  # the shipped demonstrations, also reachable as DATA_DIR / "demos"
 FAILED_ATTEMPTS_DIR = DATA_DIR / "failed_attempts"  # the shipped failed attempts (empty lifts)
 THESIS_PUBLISHED = DATA_DIR / "thesis" / "published.yaml"  # the thesis's chapter-5 numbers, by table
+
+
+def demo_bags(folder):
+    """The ROS1 .bag files in `folder`, sorted, as strings; ConfigError naming the folder when it has none."""
+    from drake_lfd.errors import ConfigError
+
+    bags = sorted(str(p) for p in Path(folder).glob("*.bag"))
+    if not bags:
+        raise ConfigError(f"{folder}: no .bag files (expected a folder of recorded demos)")
+    return bags

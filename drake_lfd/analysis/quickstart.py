@@ -18,7 +18,7 @@ from drake_lfd.errors import DrakeLfdError
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
 from drake_lfd.learning.training import TrainingConfig
-from drake_lfd.paths import DEMOS_DIR
+from drake_lfd.paths import DEMOS_DIR, demo_bags
 from drake_lfd.preprocess.config import PreprocessConfig
 
 
@@ -40,7 +40,7 @@ def run_quickstart(out, scenario_path=None, components=15, say=print):
     from drake_lfd.station.scenario import load_scenario
 
     out = Path(out)
-    demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    demos = demo_bags(DEMOS_DIR)
     load_scenario(scenario_path)  # a bad scenario fails now, not after training
     steps = []
 

@@ -13,17 +13,18 @@ from drake_lfd.io.atomic import atomic_path
 from drake_lfd.io.tables import markdown_table, write_csv
 from drake_lfd.analysis.thesis_preset import load_published_numbers
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
-from drake_lfd.paths import DEMOS_DIR, THESIS_PUBLISHED
+from drake_lfd.paths import DEMOS_DIR, THESIS_PUBLISHED, demo_bags
 
 HMM_METRICS = ("accuracy", "precision", "recall", "f1")
 POSE_METRICS = ("position_mse", "position_rmse", "position_variance", "orientation_mse", "orientation_rmse",
                 "orientation_variance")
 
 
-def reproduce_thesis(preset, out, progress=None):
-    """Runs the preset on the shipped demos into `out` -> (comparison path, rows of the comparison)."""
+def reproduce_thesis(preset, out, progress=None, demos_dir=DEMOS_DIR):
+    """Runs the preset on the demos in `demos_dir` (default: the shipped ones) into `out` ->
+    (comparison path, rows of the comparison, the qualitative findings)."""
     out = Path(out)
-    demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    demos = demo_bags(demos_dir)
     dataset = preprocess_bags(demos, preset.preprocess, out / "dataset.npz", progress=progress is not None).dataset
     skill = train_skill_file(out / "dataset.npz", preset.training_config(), out / "skill.npz", DEFAULT_DEMO_STACK,
                              progress=progress)

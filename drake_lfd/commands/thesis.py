@@ -13,6 +13,8 @@ def register(subparsers):
     parser.add_argument("--preset", type=Path, default=Path("examples/thesis_preset.yaml"),
                         help="the preset (default examples/thesis_preset.yaml)")
     parser.add_argument("-o", "--out", type=Path, default=Path("thesis"), help="output folder (default thesis/)")
+    parser.add_argument("--demos", type=Path, default=None, metavar="DIR",
+                        help="the demos' folder of .bag files (default: the shipped demos)")
     parser.set_defaults(func=run)
 
 
@@ -24,8 +26,11 @@ def run(args):
     from drake_lfd.analysis.thesis_comparison import reproduce_thesis
     from drake_lfd.analysis.thesis_preset import load_thesis_preset
 
+    from drake_lfd.paths import DEMOS_DIR
+
     preset = load_thesis_preset(args.preset)
-    path, _, findings = reproduce_thesis(preset, args.out, progress=functools.partial(tqdm, leave=False))
+    path, _, findings = reproduce_thesis(preset, args.out, progress=functools.partial(tqdm, leave=False),
+                                         demos_dir=args.demos or DEMOS_DIR)
     for finding, thesis, ours, holds in findings:
         print(f"{finding}: thesis {thesis}; ours {ours}" + ("" if holds is None else f" ({'holds' if holds else 'does not hold'})"))
     print(f"wrote {path}")

@@ -70,3 +70,13 @@ def test_an_evaluation_beside_the_published_numbers(tmp_path):
     text = path.read_text()
     assert "## The thesis's findings" in text and "| 5.2 | test | 2 components, 2 Gaussians |" in text
     assert (tmp_path / "c" / "thesis_hmm.csv").read_text().count("\n") == 19  # header + 18 rows
+
+
+def test_the_preset_runs_on_other_demos_or_says_there_are_none(tmp_path, capsys):
+    from drake_lfd.cli import main
+    from drake_lfd.paths import demo_bags
+
+    assert demo_bags(DEMOS_DIR) == sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    assert main(["thesis", "--preset", str(PRESET), "--demos", str(tmp_path), "-o", str(tmp_path / "out")]) == 2
+    assert f"{tmp_path}: no .bag files" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
