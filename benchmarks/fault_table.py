@@ -44,7 +44,8 @@ def main():
     parser.add_argument("folders", nargs="+", type=Path)
     parser.add_argument("-o", "--out", type=Path)
     args = parser.parse_args()
-    text = markdown_table([condition_row(f) for f in args.folders], COLUMNS) + "\n"
+    folders = [f for f in args.folders if f.is_dir()]   # a shell glob also brings faults.md
+    text = markdown_table([condition_row(f) for f in folders], COLUMNS) + "\n"
     print(text)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)

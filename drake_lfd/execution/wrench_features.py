@@ -114,6 +114,6 @@ def start_tare(total_S, count, least_force, least_torque):
     """
     if count <= 0:
         return np.zeros(6)
-    mean = np.asarray(total_S, dtype=float) / count
-    least = np.repeat([least_force, least_torque], 3)
-    return np.where(np.abs(mean) >= least, mean, 0.0)
+    mean = [float(v) / count for v in total_S]   # six floats: plain Python is the cheaper per tick
+    least = (least_force,) * 3 + (least_torque,) * 3
+    return np.array([m if abs(m) >= bound else 0.0 for m, bound in zip(mean, least)])
