@@ -155,3 +155,23 @@ def test_a_missed_first_slide_is_recovered_by_the_retry(shipped_skill, object_na
     assert episode.result.success, (episode.result, episode.events)
     assert episode.retries >= 1
     assert any(decision == "RETRY" for _, decision, _ in episode.events)
+
+
+@pytest.mark.slow
+def test_the_contact_search_finds_a_stack_higher_than_believed(shipped_skill):
+    # The stack 3.8 cm above where the controller believes it: the blade meets its side. The
+    # shipped controller presses on and never decides contact; the contact search retries 3 cm
+    # higher once (a blocked approach) and picks the book.
+    from drake_lfd.station.sim.station import X_WK_of
+
+    scenario = load_scenario(default_scenario_path("book"))
+    believed = X_WK_of(scenario)
+    scenario.stack_position = [*scenario.stack_position[:2], scenario.stack_position[2] + 0.038]
+    runs = {name: run_episode(scenario, shipped_skill, X_WK_believed=believed,
+                              options=ablated_options(name, ControllerOptions()), max_time=12.0)
+            for name in ("full", "contact-search")}
+    assert not runs["full"].result.success and runs["full"].events == []
+    searched = runs["contact-search"]
+    assert searched.result.success, (searched.result, searched.events)
+    assert searched.retries == 1 and "approach blocked" in searched.events[0][2]
+    assert run_summary(searched)["stopped_safely"]
