@@ -26,8 +26,11 @@ from drake_lfd.io.rosbag.demo_bags import write_demo_bag
 from drake_lfd.preprocess.demonstration import Demonstration
 from drake_lfd.robot.robot_model import flange_poses
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
+from drake_lfd.station.sim.ground_truth import carried_rise
 
 STAMP_EPOCH = 1.7e9
+# A failed attempt whose object rose this much in its lift was carried, then lost, m.
+DROPPED_RISE = 0.003
 STAMP_SPACING = 100.0
 MISS_EPOCH = 1.8e9
 # The random stream of the extra misses (the demos' are [seed, object, k]) and of the human
@@ -61,10 +64,15 @@ def demonstration_of(taught, t0, seed, index):
 
 
 def failure_of(failed, t0, seed, index, attempt_number):
-    """The Demonstration of a FailedAttempt (before demo `index`, its `attempt_number`-th from 0)."""
-    return _recorded(failed.scenario, failed.run, failed.attempt.motion, t0,
+    """The Demonstration of a FailedAttempt (before demo `index`, its `attempt_number`-th from 0);
+    its sidecar's `failure` says how it failed, by ground truth: "empty lift" (the object never
+    rose with the blade) or "dropped" (it rose at least DROPPED_RISE, then was lost)."""
+    run = failed.run
+    rise = carried_rise(run.object_t, run.object_state, run.plan.phases["sliding_end"])
+    return _recorded(failed.scenario, run, failed.attempt.motion, t0,
                      {"seed": seed, "demo_index": index, "attempt_number": attempt_number,
-                      "kind": failed.attempt.kind})
+                      "kind": failed.attempt.kind, "failure": "dropped" if rise >= DROPPED_RISE else "empty lift",
+                      "object_rise_m": rise})
 
 
 def demo_rng(seed, object_name, k):

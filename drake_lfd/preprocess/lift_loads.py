@@ -36,11 +36,22 @@ def lift_load(conditioned, start, config):
 
 
 def empty_lift_loads(conditioned_failures, config):
-    """(M,) the loads of recorded failed attempts (their sidecars say success false)."""
-    loads = []
+    """((M,) the loads of the recorded failed attempts that were empty lifts, [names of those that
+    were not]). Each sidecar must say success false; one whose `failure` is "dropped" (the object
+    rode the blade, then was lost: the teacher's ground truth, or a user's label) is not an empty
+    lift when the supervisor judges, and is left out. Without a `failure` field a failed attempt
+    counts as an empty lift."""
+    loads, dropped = [], []
     for c in conditioned_failures:
-        if (c.sidecar or {}).get("success") is not False:
+        sidecar = c.sidecar or {}
+        if sidecar.get("success") is not False:
             raise DemoFormatError(f"{c.name}: sidecar: expected 'success': false (an empty-lift recording is a "
                                   f"failed attempt)")
+        if sidecar.get("failure") not in (None, "empty lift", "dropped"):
+            raise DemoFormatError(f"{c.name}: sidecar: field 'failure': expected 'empty lift' or 'dropped', "
+                                  f"got {sidecar['failure']!r}")
+        if sidecar.get("failure") == "dropped":
+            dropped.append(c.name)
+            continue
         loads.append(lift_load(c, lift_start(c), config))
-    return np.array(loads, dtype=float)
+    return np.array(loads, dtype=float), dropped

@@ -196,7 +196,7 @@ def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RI
         raise ConfigError(f"preprocess config: field 'drop': unknown demo names {unknown}")
     rig = rig.validate()
     conditioned = [condition(d, config, rig) for d in tqdm(demos, desc="conditioning", disable=not progress)]
-    empty_loads = empty_lift_loads([condition(d, config, rig) for d in failures], config)
+    empty_loads, dropped_failures = empty_lift_loads([condition(d, config, rig) for d in failures], config)
     summaries = outlier_summaries(conditioned)
     scores = composite_scores(summaries)
     flagged = flag_outliers(scores, config.outlier_fence)
@@ -258,6 +258,7 @@ def run_pipeline(demos, config=None, progress=False, failures=(), rig=DEFAULT_RI
         header={"format_version": FORMAT_VERSION, "config": config.to_dict(), "rig": rig.to_dict(),
                 "demo_names": kept_names,
                 "dropped": [n for n, k in zip(names, keep) if not k],
+                **({"failed_attempts_not_empty": dropped_failures} if dropped_failures else {}),
                 "resampled_to_uniform_rate": {d.name: d.resampled for d in kept if d.resampled},
                 "provenance": {"sources": [dict(d.source) for d, k in zip(demos, keep) if k],
                                "outlier_features": list(OUTLIER_FEATURES)}})

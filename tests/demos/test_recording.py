@@ -132,6 +132,7 @@ def test_a_deliberate_miss_is_recorded_as_an_empty_lift(tmp_path):
     miss = load_demonstration(rows[0]["path"])
     assert miss.sidecar["success"] is False and miss.sidecar["kind"] == "miss"
     assert miss.sidecar["reason"] == "object not on the scoop"
+    assert miss.sidecar["failure"] == "empty lift" and miss.sidecar["object_rise_m"] < 0.003
     assert miss.pose_t[0] == pytest.approx(recording.MISS_EPOCH + 100.0, abs=1e-6)
     # The slide beside the book lifts nothing: the tared load is the scoop's inertia alone.
     c = condition(miss, PreprocessConfig())

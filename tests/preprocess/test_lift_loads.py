@@ -35,7 +35,21 @@ def test_without_a_sidecar_the_lift_event_is_the_start_and_a_short_recording_is_
 def test_an_empty_lift_recording_must_be_a_failed_attempt():
     demo = synthetic_demonstration(object_weight=0.0, noise_std=0.01)
     failed = dc.replace(demo, sidecar={**demo.sidecar, "success": False})
-    loads = empty_lift_loads([condition(failed, CONFIG)], CONFIG)
-    assert loads.shape == (1,) and abs(loads[0]) < 0.05
+    loads, dropped = empty_lift_loads([condition(failed, CONFIG)], CONFIG)
+    assert loads.shape == (1,) and abs(loads[0]) < 0.05 and dropped == []
     with pytest.raises(DemoFormatError, match="expected 'success': false"):
         empty_lift_loads([condition(demo, CONFIG)], CONFIG)
+
+
+def test_a_dropped_object_is_not_an_empty_lift():
+    # The object rode the blade when the supervisor judges, and fell later: its load says loaded.
+    carried = synthetic_demonstration(object_weight=2.5, noise_std=0.01)
+    dropped = dc.replace(carried, source={**carried.source, "name": "dropped_01"},
+                         sidecar={**carried.sidecar, "success": False, "failure": "dropped"})
+    empty = synthetic_demonstration(object_weight=0.0, noise_std=0.01)
+    empty = dc.replace(empty, sidecar={**empty.sidecar, "success": False, "failure": "empty lift"})
+    loads, skipped = empty_lift_loads([condition(dropped, CONFIG), condition(empty, CONFIG)], CONFIG)
+    assert loads.shape == (1,) and abs(loads[0]) < 0.05 and skipped == ["dropped_01"]
+    wrong = dc.replace(empty, sidecar={**empty.sidecar, "failure": "fell over"})
+    with pytest.raises(DemoFormatError, match="field 'failure': expected 'empty lift' or 'dropped'"):
+        empty_lift_loads([condition(wrong, CONFIG)], CONFIG)

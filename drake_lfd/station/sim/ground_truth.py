@@ -40,3 +40,14 @@ def judge_lift(scenario, object_state, X_WT):
     else:
         reason = f"lifted only {lift * 100:.1f} cm"
     return LiftResult(success, lift, on_scoop, [float(v) for v in p_TO], reason)
+
+
+def carried_rise(object_t, object_state, start):
+    """How high the object rose (m, >= 0) after `start` (s, on object_t's clock) above where it
+    lay then: object_state (N, 13) [quat wxyz, p_WO, w, v] at object_t (N,). A failed attempt
+    whose object rose was carried and then lost (dropped), not an empty lift."""
+    z = np.asarray(object_state)[:, 6]
+    after = np.asarray(object_t) >= start
+    if not after.any():
+        return 0.0
+    return float(max(z[after].max() - z[after][0], 0.0))
