@@ -12,7 +12,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
-from drake_lfd.app.controller import nominal_contact_pose
+from drake_lfd.app.controller import connect_tool_acceleration, nominal_contact_pose
 from drake_lfd.io.skill_file import load_skill
 from drake_lfd.robot.robot_model import make_controller_plant, solve_tool_pose
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
@@ -40,6 +40,7 @@ switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill))
 builder.Connect(station.GetOutputPort("panda.state_estimated"), tool_pose.get_input_port())
 builder.Connect(tool_pose.GetOutputPort("X_WT_measured"), switcher.GetInputPort("X_WT_measured"))
 builder.Connect(station.GetOutputPort("ft_sensor.wrench"), switcher.GetInputPort("ft_sensor.wrench"))
+connect_tool_acceleration(builder, tool_pose, switcher)  # a skill free of the tool's inertia needs it
 belief_log = LogVectorOutput(switcher.GetOutputPort("belief"), builder, switcher.period)
 wrench_log = LogVectorOutput(switcher.GetOutputPort("wrench_T"), builder, switcher.period)
 simulator = Simulator(builder.Build())

@@ -15,8 +15,8 @@ tare_tool_weight: true
 gravity: 9.81
 # Also subtract the tool's inertial load m a (its centre of mass's acceleration from the recorded
 # poses, low-passed at tool_acceleration_cutoff_hz): the skill's switcher then compensates it
-# online from the measured arm too (`--compensate-tool-inertia` sets it).
-compensate_tool_inertia: false
+# online from the measured arm too (`--no-compensate-tool-inertia` turns it off).
+compensate_tool_inertia: true
 tool_acceleration_cutoff_hz: 10.0
 # 3. Zero-phase Butterworth low-pass on the wrench, run at the sensor's own rate.
 filter_cutoff_hz: 50.0

@@ -5,13 +5,16 @@
 preprocess:
   # The thesis modelled orientation as Euler angles (roll-pitch-yaw).
   orientation_representation: euler
-  # It dropped its flagged outlier (here demo_10, the clumsy plate): 14 demos remain ...
+  # It dropped its flagged outliers (the shipped demos have none flagged; the steady teacher's:
+  # demo_10, the clumsy plate, 14 demos remain) ...
   drop_outliers: true
   # ... split 11 train / 3 test (round(0.2 x 14) = 3), seeded.
   test_fraction: 0.2
   seed: 0
   # Contact at the first force peak, as the thesis (ours: the impact's onset).
   contact_event: peak
+  # It subtracted the tool's weight only, not its inertial load.
+  compensate_tool_inertia: false
 # Its switcher: 2 force components, 2 Gaussians per state, and its HMM variant: Baum-Welch on each
 # training demo alone, the one of highest likelihood kept ("best-single-demo").
 n_features: 2

@@ -1,4 +1,4 @@
-"""The whole pipeline on the shipped demonstrations, into one report folder:
+"""The whole pipeline on the shipped demonstrations (and failed attempts), into one report folder:
 preprocess (with figures) -> train -> evaluate -> one closed-loop pick (with an HTML replay)
 -> the pick against the demos -> an index page. Each step is the library call its command makes.
 
@@ -18,7 +18,7 @@ from drake_lfd.errors import DrakeLfdError
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
 from drake_lfd.learning.training import TrainingConfig
-from drake_lfd.paths import DEMOS_DIR, demo_bags
+from drake_lfd.paths import DEMOS_DIR, FAILED_ATTEMPTS_DIR, demo_bags
 from drake_lfd.preprocess.config import PreprocessConfig
 
 
@@ -41,6 +41,7 @@ def run_quickstart(out, scenario_path=None, components=15, say=print):
 
     out = Path(out)
     demos = demo_bags(DEMOS_DIR)
+    failed_attempts = demo_bags(FAILED_ATTEMPTS_DIR)  # the retry's failure model learns from them
     load_scenario(scenario_path)  # a bad scenario fails now, not after training
     steps = []
 
@@ -57,7 +58,7 @@ def run_quickstart(out, scenario_path=None, components=15, say=print):
         say(f"{name}: {detail} ({steps[-1].seconds:.1f} s)")
 
     def preprocess():
-        result = preprocess_bags(demos, PreprocessConfig(), out / "dataset.npz")
+        result = preprocess_bags(demos, PreprocessConfig(), out / "dataset.npz", failure_paths=failed_attempts)
         save_figures(result, out / "preprocess")
         return f"{out / 'dataset.npz'}: {result.dataset.summary()}"
 

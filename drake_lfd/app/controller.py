@@ -154,11 +154,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 
     X_WT = tool_pose_sample.get_output_port()
     builder.Connect(X_WT, switcher.GetInputPort("X_WT_measured"))
-    if switcher.model.wrench.compensates_inertia:
-        # The tool's spatial acceleration, differentiated over the switcher's step in C++.
-        acceleration = builder.AddNamedSystem("tool_acceleration", DiscreteDerivative(6, switcher.period))
-        builder.Connect(tool_pose.GetOutputPort("V_WGcm_measured"), acceleration.get_input_port())
-        builder.Connect(acceleration.get_output_port(), switcher.GetInputPort("A_WGcm_measured"))
+    connect_tool_acceleration(builder, tool_pose, switcher)
     builder.Connect(X_WT, pose_source.GetInputPort("X_WT_measured"))
     decider = _add_oracle(builder, switcher.period, options) if options.oracle_switcher else switcher
     builder.Connect(decider.GetOutputPort("primitive"), pose_source.GetInputPort("primitive"))
@@ -234,3 +230,13 @@ def connect(builder, station, controller):
         builder.Connect(station.GetOutputPort("truth.phase"), controller.GetInputPort("truth.phase"))
     for name in CONTROLLER_COMMANDS:
         builder.Connect(controller.GetOutputPort(name), station.GetInputPort(name))
+
+
+def connect_tool_acceleration(builder, tool_pose, switcher):
+    """When the switcher's skill has the wrench free of the tool's inertial load: the tool's
+    spatial acceleration A_WGcm, differentiated from tool_pose's V_WGcm_measured over the
+    switcher's step in C++ (a DiscreteDerivative named "tool_acceleration"), into the switcher."""
+    if switcher.model.wrench.compensates_inertia:
+        acceleration = builder.AddNamedSystem("tool_acceleration", DiscreteDerivative(6, switcher.period))
+        builder.Connect(tool_pose.GetOutputPort("V_WGcm_measured"), acceleration.get_input_port())
+        builder.Connect(acceleration.get_output_port(), switcher.GetInputPort("A_WGcm_measured"))

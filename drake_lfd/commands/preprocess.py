@@ -1,6 +1,8 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]
-[--compensate-tool-inertia] [--failed-attempts DIR] [--topic FIELD=TOPIC]... [--sort-stamps]
+[--[no-]compensate-tool-inertia] [--failed-attempts DIR] [--topic FIELD=TOPIC]... [--sort-stamps]
 [--rig RIG.yaml]`."""
+
+import argparse
 
 
 def run(args):
@@ -11,8 +13,8 @@ def run(args):
 
     config = load_preprocess_config(args.config)
     rig = load_rig_description(args.rig)
-    if args.compensate_tool_inertia:
-        config = dataclasses.replace(config, compensate_tool_inertia=True)
+    if args.compensate_tool_inertia is not None:
+        config = dataclasses.replace(config, compensate_tool_inertia=args.compensate_tool_inertia)
     from drake_lfd.io.rosbag.topics import topics_from_options
 
     result = preprocess_bags(args.demos, config, args.output, failure_paths=failed_attempt_paths(args.failed_attempts),
@@ -51,9 +53,10 @@ def register(subparsers):
     parser.add_argument("-o", "--output", required=True, help="dataset file to write (.npz)")
     parser.add_argument("--config", help="preprocess YAML (see examples/preprocess.yaml)")
     parser.add_argument("--plots", metavar="DIR", help="write the preprocessing figures (PNG) here")
-    parser.add_argument("--compensate-tool-inertia", action="store_true",
-                        help="also remove the tool's inertial load from the wrench (the config's "
-                             "compensate_tool_inertia); the skill's switcher then does so online")
+    parser.add_argument("--compensate-tool-inertia", action=argparse.BooleanOptionalAction, default=None,
+                        help="remove (or not) the tool's inertial load from the wrench, besides its weight "
+                             "(the config's compensate_tool_inertia, on by default); the skill's switcher "
+                             "then does the same online")
     parser.add_argument("--topic", action="append", metavar="FIELD=TOPIC", default=[],
                         help="topic of a demo field (pose, wrench, joints) in every recording, instead of "
                              "detecting it by message type; joints= skips the joints")

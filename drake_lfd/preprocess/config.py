@@ -32,7 +32,9 @@ class PreprocessConfig:
     # recorded poses, low-passed at tool_acceleration_cutoff_hz, Hz): the approach's
     # accelerations then no longer put a pitch torque on the sensor that looks like contact.
     # The skill records it; the switcher then compensates the same way from the measured arm.
-    compensate_tool_inertia: bool = False
+    # On by default: without it the learned lift's acceleration reads as a load (an empty lift
+    # looks loaded to the failure model) and the approach's looks like contact.
+    compensate_tool_inertia: bool = True
     tool_acceleration_cutoff_hz: float = 10.0
     # The lift's load (what the retry's failure model learns from) is read this long into each
     # recording's lift, s: the supervisor's judge_delay_s.

@@ -28,12 +28,25 @@ def test_the_preset_is_the_thesiss_settings(preset):
     assert config.candidates == tuple(range(3, 36)) and (config.n_features, config.n_mixtures) == (2, 2)
 
 
+STEADY_DEMOS = Path(__file__).resolve().parents[2] / "data" / "demos_steady"
+
+
+@pytest.mark.skipif(not STEADY_DEMOS.is_dir(), reason="the steady teacher's demos are in the repository only")
 def test_the_preset_drops_the_outlier_and_splits_11_3(preset, tmp_path):
-    demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    # The steady teacher's clumsy plate demo is an outlier the thesis's rule flags.
+    demos = sorted(str(p) for p in STEADY_DEMOS.glob("*.bag"))
     dataset = preprocess_bags(demos, preset.preprocess, tmp_path / "d.npz", progress=False).dataset
     assert dataset.header["dropped"] == ["demo_10_plate"] and len(dataset.demo_names) == 14
     assert (dataset.split == "train").sum() == 11 and (dataset.split == "test").sum() == 3
     assert dataset.orientation_representation == "euler"
+
+
+def test_the_preset_on_the_shipped_demos_drops_none_and_splits_12_3(preset, tmp_path):
+    demos = sorted(str(p) for p in DEMOS_DIR.glob("*.bag"))
+    dataset = preprocess_bags(demos, preset.preprocess, tmp_path / "d.npz", progress=False).dataset
+    assert dataset.header["dropped"] == [] and len(dataset.demo_names) == 15
+    assert (dataset.split == "train").sum() == 12 and (dataset.split == "test").sum() == 3
+    assert not dataset.tool_inertia_compensated  # the thesis tared the weight only
 
 
 def test_the_published_numbers_by_table():

@@ -72,8 +72,10 @@ def test_conditioned_free_air_wrench_is_zero_only_with_tare(tare):
     from drake_lfd.preprocess.config import PreprocessConfig
     from drake_lfd.preprocess.pipeline import condition
     from drake_lfd.preprocess.synthetic import synthetic_demonstration
-    # Free air (approach: the tool tilts as it moves), no noise: only the tool weight is sensed.
-    demo = condition(synthetic_demonstration(noise_std=0.0), PreprocessConfig(tare_tool_weight=tare))
+    # Free air (approach: the tool tilts as it moves), no noise: only the tool weight is sensed
+    # (the synthetic sensor carries no inertial load, so the weight tare alone is tested).
+    config = PreprocessConfig(tare_tool_weight=tare, compensate_tool_inertia=False)
+    demo = condition(synthetic_demonstration(noise_std=0.0), config)
     free_air = demo.wrench[(demo.t - demo.t[0]) < 1.5]
     weight = 9.81 * rig.TOOL_MASS
     if tare:

@@ -10,7 +10,7 @@ from drake_lfd.preprocess.lift_loads import empty_lift_loads, lift_load, lift_st
 from drake_lfd.preprocess.pipeline import condition
 from drake_lfd.preprocess.synthetic import synthetic_demonstration
 
-CONFIG = PreprocessConfig()
+CONFIG = PreprocessConfig(compensate_tool_inertia=False)  # the synthetic sensor reads no inertial load
 
 
 def test_the_load_is_the_objects_weight_on_the_blade():

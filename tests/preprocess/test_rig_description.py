@@ -73,7 +73,7 @@ def test_a_sensor_of_the_opposite_sign(demos, ours):
 def test_an_already_compensated_wrench_is_not_tared_again(demos):
     """A wrench free of the tool's load (as FrankaState's), said so by the rig, conditions to what
     our rig's tare gives on the raw one; tared again it would be off by the tool's weight."""
-    config = PreprocessConfig()
+    config = PreprocessConfig(compensate_tool_inertia=False)  # the weight's tare alone
     demo = demos[0]
     tared = condition(demo, config)
     tared_T = tared.wrench_raw  # tared, in T, at the wrench's own rate, before the low-pass
