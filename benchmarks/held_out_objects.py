@@ -5,8 +5,10 @@ error) and in closed loop (a campaign of the held-out object only).
 
     python benchmarks/held_out_objects.py [--episodes 20] [--seed 0] [--work /tmp/held_out]
         [--out benchmarks/results/held_out_objects] [--demos DIR (default: the shipped demos)]
+        [--failed-attempts DIR (default: the shipped ones; `none`: no failure model)]
 
-Each skill is the quickstart's recipe (`drake-lfd train --components 15`) on its own split.
+Each skill is the quickstart's recipe (the failed attempts' failure model, `drake-lfd train
+--components 15`) on its own split; a held-out object's failed attempts are left out too.
 """
 
 import argparse
@@ -21,7 +23,7 @@ from drake_lfd.io.tables import markdown_table
 from drake_lfd.learning.evaluation import integrated_runs, object_rows
 from drake_lfd.learning.skill import DEFAULT_DEMO_STACK
 from drake_lfd.learning.training import TrainingConfig
-from drake_lfd.paths import DEMOS_DIR, demo_bags
+from drake_lfd.paths import DEMOS_DIR, FAILED_ATTEMPTS_DIR, demo_bags
 from drake_lfd.preprocess.config import PreprocessConfig
 from drake_lfd.station.scenario import OBJECTS
 
@@ -30,12 +32,16 @@ OFFLINE = [("object", "object"), ("demos", "test demos"), ("online_truth", "onli
            ("position_rmse_mm", "position RMSE (mm)"), ("orientation_rmse_deg", "orientation RMSE (deg)")]
 
 
-def skill_for(split_config, work, demos_dir=DEMOS_DIR):
-    """Preprocesses the demos of demos_dir with the split and trains the quickstart's skill on it
+def skill_for(split_config, work, demos_dir=DEMOS_DIR, failures_dir=FAILED_ATTEMPTS_DIR):
+    """Preprocesses the demos of demos_dir (and the failed attempts of failures_dir, None: none;
+    not those of a held-out object) with the split and trains the quickstart's skill on it
     -> (skill, dataset)."""
     demos = demo_bags(demos_dir)
+    failures = [] if failures_dir is None else demo_bags(failures_dir)
+    if split_config.test_object:
+        failures = [p for p in failures if json.loads(Path(p + ".json").read_text())["object"] != split_config.test_object]
     work.mkdir(parents=True, exist_ok=True)
-    result = preprocess_bags(demos, split_config, work / "dataset.npz", progress=False)
+    result = preprocess_bags(demos, split_config, work / "dataset.npz", progress=False, failure_paths=failures)
     skill = train_skill_file(work / "dataset.npz", TrainingConfig(components=15), work / "skill.npz",
                              DEFAULT_DEMO_STACK)
     return skill, result.dataset
@@ -52,15 +58,18 @@ def main():
     parser.add_argument("--work", type=Path, default=Path("/tmp/held_out"), help="datasets and skills")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/results/held_out_objects"))
     parser.add_argument("--demos", type=Path, default=DEMOS_DIR, help="the demos' folder (default: the shipped)")
+    parser.add_argument("--failed-attempts", default=str(FAILED_ATTEMPTS_DIR),
+                        help="the failed attempts' folder (default: the shipped; none: no failure model)")
     args = parser.parse_args()
+    failures_dir = None if args.failed_attempts == "none" else Path(args.failed_attempts)
     args.out.mkdir(parents=True, exist_ok=True)
 
-    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified", args.demos)
+    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified", args.demos, failures_dir)
     stratified = test_rows(skill, dataset)
     held_out = []
     for name in OBJECTS:
         config = PreprocessConfig(split="leave-out-object", test_object=name)
-        skill, dataset = skill_for(config, args.work / name, args.demos)
+        skill, dataset = skill_for(config, args.work / name, args.demos, failures_dir)
         offline = next(r for r in test_rows(skill, dataset) if r["object"] == name)
         spec = CampaignSpec(skill=str(args.work / name / "skill.npz"), objects=[name], episodes=args.episodes,
                             seed=args.seed).validate()
