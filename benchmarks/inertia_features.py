@@ -5,12 +5,11 @@ load), the normal force and the pitch torque about T on its time base, and the a
 over all shipped demos. Closed loop: the book picked with a skill trained each way (the
 switcher's filtered wrench_T, the blade's true touch marked).
 
-    python benchmarks/inertia_features.py -o benchmarks/results/inertia
+    python benchmarks/inertia_features.py -o benchmarks/results/inertia [--demos DIR (default: the shipped)]
 """
 
 import argparse
 import dataclasses
-import glob
 import tempfile
 from pathlib import Path
 
@@ -23,13 +22,13 @@ from drake_lfd.io.rosbag.demo_bags import load_demonstration
 from drake_lfd.io.skill_file import load_skill, save_skill
 from drake_lfd.learning.skill import build_skill
 from drake_lfd.learning.training import TrainingConfig
-from drake_lfd.paths import DATA_DIR
+from drake_lfd.paths import DEMOS_DIR, demo_bags
 from drake_lfd.preprocess.config import PreprocessConfig
 from drake_lfd.preprocess.pipeline import condition, preprocess_demonstrations
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
 
 CHANNELS = ((2, "normal force Fz_T, N"), (4, "pitch torque Ty_T, N*m"))
-CONFIGS = {"weight tared": PreprocessConfig(),
+CONFIGS = {"weight tared": PreprocessConfig(compensate_tool_inertia=False),
            "weight and inertia": PreprocessConfig(compensate_tool_inertia=True)}
 
 
@@ -60,9 +59,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-o", "--out", required=True, type=Path)
     parser.add_argument("--demo", default="demo_01_book")
+    parser.add_argument("--demos", type=Path, default=DEMOS_DIR, help="the demos' folder (default: the shipped)")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
-    demos = [load_demonstration(p) for p in sorted(glob.glob(str(DATA_DIR / "demos" / "*.bag")))]
+    demos = [load_demonstration(p) for p in demo_bags(args.demos)]
     demo = next(d for d in demos if d.name == args.demo)
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex="row")
