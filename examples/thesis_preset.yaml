@@ -8,7 +8,7 @@ preprocess:
   # It dropped its flagged outliers (the shipped demos have none flagged; the steady teacher's:
   # demo_10, the clumsy plate, 14 demos remain) ...
   drop_outliers: true
-  # ... split 11 train / 3 test (round(0.2 x 14) = 3), seeded.
+  # ... split 80 / 20, seeded (the thesis: 11 / 3; the steady teacher's 14: 11 / 3; the shipped 15: 12 / 3).
   test_fraction: 0.2
   seed: 0
   # Contact at the first force peak, as the thesis (ours: the impact's onset).

@@ -36,7 +36,10 @@ class SequencerRules:
     # A retry restarts the approach this long before its learned end, s: far enough back
     # (~10 cm behind and 8 cm above the contact) that the move back has joined the learned
     # approach before it descends past the object's near edge (1.0 s came down on the book's
-    # edge at 47 N: 17/20 injected misses recovered; 1.5 s: 19/20).
+    # edge at 47 N: 17/20 injected misses recovered; 1.5 s: 19/20). That was the steady
+    # teacher's skill; the human teacher's approach is longer and 1.5 s back is only 7 cm behind
+    # and 6.3 cm above, where retries came down on the wooden block. inf: from the approach's
+    # start (variant retry-from-start).
     retry_backoff_s: float = 1.5
     # After a retry, the switcher stays restarted for this long (the scoop is still backing
     # off and blending back onto the approach; the learned contact is 0.3 s after it), s.
