@@ -32,8 +32,9 @@ ABLATIONS = {
                        "approach (|F| >= 15 N for 0.1 s) retries 3 cm higher, and the guard descends up to 6 cm",
                        dict(blocked_raise=0.03, guard_depth=0.06),
                        dict(supervisor=dict(blocked_force_N=15.0))),
-    "retry-from-start": ("+ a retry restarts the approach from its start, not 1.5 s before its end: the start "
-                         "is clear of the stack and object for any skill", dict(retry_backoff_s=float("inf")), {}),
+    "informed-retry": ("+ a retry restarts the approach from its start, not 1.5 s before its end (clear of the "
+                       "stack and object for any skill), and aims at the height the failed attempt touched the "
+                       "stack at", dict(retry_backoff_s=float("inf"), retry_keeps_height=True), {}),
     "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),

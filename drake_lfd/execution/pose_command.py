@@ -287,9 +287,12 @@ def pose_command_step(rules, tables, state, inputs):
     if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
         if before.primitive == 1:  # blocked on the approach: aim higher from now on
             aim_shift_W = aim_shift_W + np.array([0.0, 0.0, rules.sequencer.blocked_raise])
+        touched_z = float(p_WTc[2]) if anchored else None   # the failed attempt's touch: the stack's top
         p_WTc, quat_WTc, anchored, attempt = tables.p_WTc_nominal, tables.quat_WTc_nominal, False, attempt + 1
         if aim_shift_W.any():
             p_WTc = p_WTc + aim_shift_W
+        if rules.sequencer.retry_keeps_height and touched_z is not None:
+            p_WTc = np.array([p_WTc[0], p_WTc[1], touched_z])
     if after.primitive == 2 and before.primitive == 1 and not anchored and measured is not None:
         p_WTc, quat_WTc, anchored = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R), True
     blend = state.blend

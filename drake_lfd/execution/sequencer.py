@@ -39,7 +39,7 @@ class SequencerRules:
     # edge at 47 N: 17/20 injected misses recovered; 1.5 s: 19/20). That was the steady
     # teacher's skill; the human teacher's approach is longer and 1.5 s back is only 7 cm behind
     # and 6.3 cm above, where retries came down on the wooden block. inf: from the approach's
-    # start (variant retry-from-start).
+    # start (variant informed-retry).
     retry_backoff_s: float = 1.5
     # After a retry, the switcher stays restarted for this long (the scoop is still backing
     # off and blending back onto the approach; the learned contact is 0.3 s after it), s.
@@ -59,6 +59,10 @@ class SequencerRules:
     # the contact search sets it). The learned approach meets a stack up to ~3.3 cm above the
     # believed on its top (the moved-stack campaign), so one raise of 3 cm doubles that.
     blocked_raise: float = 0.0
+    # A retry after an attempt that touched the stack aims at the height of that touch instead of
+    # the believed stack's (the lateral aim stays the nominal one): the touch measured the
+    # stack's top, and aiming at a believed height 2 cm off landed retries on the object.
+    retry_keeps_height: bool = False
     # The fingers close this long before the expected end of the slide, s (the switcher's
     # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5

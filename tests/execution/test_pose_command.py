@@ -210,6 +210,17 @@ def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
     np.testing.assert_array_equal(state.p_WTc, X_MEASURED.p)
 
 
+def test_a_retry_can_keep_the_height_the_failed_attempt_touched_at():
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=True))
+    state = at(step(initial_state(TABLES), 2, X=X_MEASURED, rules=rules), 3, 0.2)   # touched at z 0.19
+    state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules)
+    np.testing.assert_array_equal(state.p_WTc, [X_NOMINAL.p[0], X_NOMINAL.p[1], X_MEASURED.p[2]])
+    # A retry of an attempt that never touched (blocked on the approach) aims at the nominal.
+    blocked = step(at(step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules), 1, 0.98), 1, SupervisorMode.RETRY,
+                   X=X_NOMINAL, rules=rules)
+    np.testing.assert_array_equal(blocked.p_WTc, X_NOMINAL.p)
+
+
 def test_a_retry_from_the_approach_aims_higher_from_then_on():
     rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.03))
     up = np.array([0.0, 0.0, 0.03])

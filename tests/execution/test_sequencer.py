@@ -66,11 +66,11 @@ def test_a_retry_backs_off_opens_and_waits_for_contact_again():
     assert state.primitive == 2                        # contact again: the slide restarts
 
 
-def test_the_retry_from_start_variant_restarts_the_whole_approach():
+def test_the_informed_retry_restarts_the_whole_approach():
     from drake_lfd.app.ablations import ablated_options
     from drake_lfd.app.controller import ControllerOptions
 
-    rules = ablated_options("retry-from-start", ControllerOptions()).sequencer
+    rules = ablated_options("informed-retry", ControllerOptions()).sequencer
     state = advance(SequencerState(3, 0.6, closing=True), sensed=3, mode=SupervisorMode.RETRY, rules=rules)
     assert (state.primitive, state.elapsed) == (1, 0.0)
 
