@@ -106,16 +106,23 @@ class SwitcherState(NamedTuple):
     tared: int = 0
 
     def as_groups(self):
+        """The state as (filter_state, wrench_T, model_state, tare_total, counters): the groups the
+        LeafSystem keeps, the counters' fields in the order of COUNTERS, as floats."""
         return (self.filter_state, self.wrench_T, self.model_state, self.tare_total,
                 np.array([self.decided, self.closing, self.tick, self.last_mode, self.since_retry, self.guarding,
                           self.tared], dtype=float))
 
     @classmethod
     def from_groups(cls, filter_state, wrench_T, model_state, tare_total, counters):
-        decided, closing, tick, last_mode, since_retry, guarding, tared = (int(c) for c in counters)
+        decided, closing, tick, last_mode, since_retry, guarding, tared = map(int, counters)
         return cls(np.array(filter_state, dtype=float), np.array(wrench_T, dtype=float),
                    np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry,
                    bool(guarding), np.array(tare_total, dtype=float), tared)
+
+
+# The counters group of SwitcherState.as_groups(), by field: what an output port reads alone.
+COUNTERS = ("decided", "closing", "tick", "last_mode", "since_retry", "guarding", "tared")
+MODEL_STATE_GROUP, COUNTERS_GROUP = 2, 4
 
 
 class SwitcherInputs(NamedTuple):
@@ -182,10 +189,16 @@ def _model_state(model, state):
     return None if state.tick == 0 else state.model_state.reshape(model.hmm.filter_state_shape)
 
 
+def switcher_belief(model, model_state, tick):
+    """p(primitive | wrench so far) (K,) from the model's flat filter state after `tick` ticks."""
+    if tick == 0:
+        return np.eye(model.hmm.n_states)[0]
+    return model.hmm.state_belief(np.asarray(model_state).reshape(model.hmm.filter_state_shape))
+
+
 def switcher_outputs(model, state):
     """The SwitcherOutputs of a state (what the LeafSystem's output ports read)."""
-    model_state = _model_state(model, state)
-    belief = np.eye(model.hmm.n_states)[0] if model_state is None else model.hmm.state_belief(model_state)
+    belief = switcher_belief(model, state.model_state, state.tick)
     return SwitcherOutputs(state.decided, belief, state.closing, state.wrench_T, state.guarding)
 
 

@@ -7,8 +7,9 @@ from pydrake.systems.framework import LeafSystem
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
-from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, filter_ticks, initial_state,
-                                          switcher_model, switcher_outputs, switcher_step)
+from drake_lfd.execution.switcher import (COUNTERS, COUNTERS_GROUP, MODEL_STATE_GROUP, SwitcherInputs, SwitcherRules,
+                                          SwitcherState, filter_ticks, initial_state, switcher_belief, switcher_model,
+                                          switcher_step)
 
 
 class PrimitiveSwitcher(LeafSystem):
@@ -77,27 +78,29 @@ class PrimitiveSwitcher(LeafSystem):
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)
         self._A_WGcm = self.DeclareVectorInputPort("A_WGcm_measured", 6)
         self._groups = [self.DeclareDiscreteState(value) for value in initial_state(self.model).as_groups()]
+        self._counters = self._groups[COUNTERS_GROUP]
         self.DeclarePeriodicDiscreteUpdateEvent(tick_period,
                                                 float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
-        state = {self.all_state_ticket()}
-        self.DeclareVectorOutputPort("primitive", 1, lambda c, o: o.SetAtIndex(0, float(self._outputs(c).primitive)),
-                                     prerequisites_of_calc=state)
-        self.DeclareVectorOutputPort("belief", self.model.hmm.n_states,
-                                     lambda c, o: o.SetFromVector(self._outputs(c).belief), prerequisites_of_calc=state)
-        self.DeclareVectorOutputPort("closing", 1, lambda c, o: o.SetAtIndex(0, float(self._outputs(c).closing)),
-                                     prerequisites_of_calc=state)
-        self.DeclareVectorOutputPort("contact_guard", 1,
-                                     lambda c, o: o.SetAtIndex(0, float(self._outputs(c).guarding)),
-                                     prerequisites_of_calc=state)
+        # Each port reads only its own part of the state (the belief alone needs the model's).
+        for port, field in (("primitive", "decided"), ("closing", "closing"), ("contact_guard", "guarding")):
+            self.DeclareVectorOutputPort(port, 1, self._counter_output(COUNTERS.index(field)),
+                                         prerequisites_of_calc={self.discrete_state_ticket(self._counters)})
+        self.DeclareVectorOutputPort("belief", self.model.hmm.n_states, self._belief_output, prerequisites_of_calc={
+            self.discrete_state_ticket(self._groups[MODEL_STATE_GROUP]), self.discrete_state_ticket(self._counters)})
         self.DeclareStateOutputPort("wrench_T", self._groups[1])
+
+    def _counter_output(self, index):
+        return lambda context, output: output.SetAtIndex(0, context.get_discrete_state(self._counters).GetAtIndex(index))
+
+    def _belief_output(self, context, output):
+        tick = int(context.get_discrete_state(self._counters).GetAtIndex(COUNTERS.index("tick")))
+        model_state = context.get_discrete_state(self._groups[MODEL_STATE_GROUP]).value()
+        output.SetFromVector(switcher_belief(self.model, model_state, tick))
 
     def _read(self, context):
         groups = context.get_discrete_state()
         return SwitcherState.from_groups(*(groups.value(g) for g in self._groups))
-
-    def _outputs(self, context):
-        return switcher_outputs(self.model, self._read(context))
 
     def _acceleration(self, context):
         if not self.model.wrench.compensates_inertia:
