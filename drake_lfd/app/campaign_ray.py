@@ -28,7 +28,10 @@ def iter_ray_episodes(spec, episodes, workers=None, address=None):
     if started and address:
         ray.init(address=address, log_to_driver=False)
     elif started:
-        ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, log_to_driver=False)
+        # Ray nices its workers to 15 by default: beside any other load on the machine they then
+        # ran an episode 10-15x slower than the process pool's. A campaign's workers are the job.
+        ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, log_to_driver=False,
+                 _system_config={"worker_niceness": 0})
     task = ray.remote(num_cpus=1, max_retries=3)(run_spec)
     spec_ref = ray.put(spec)
     pending = [task.remote(spec_ref, episode) for episode in episodes]
