@@ -13,6 +13,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
 from drake_lfd.app.controller import connect_tool_acceleration, nominal_contact_pose
+from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.io.skill_file import load_skill
 from drake_lfd.robot.robot_model import make_controller_plant, solve_tool_pose
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
@@ -36,7 +37,8 @@ builder.Connect(command.get_output_port(), station.GetInputPort("panda.position"
 builder.Connect(builder.AddSystem(ConstantVectorSource([0.0])).get_output_port(),
                 station.GetInputPort("gripper.command"))
 tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(make_controller_plant()))
-switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill))
+# The switcher steps on the plant's grid (a recorded sample period is not exact).
+switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(skill, period=hmm_step_period(skill.sample_period, scenario.time_step)))
 builder.Connect(station.GetOutputPort("panda.state_estimated"), tool_pose.get_input_port())
 builder.Connect(tool_pose.GetOutputPort("X_WT_measured"), switcher.GetInputPort("X_WT_measured"))
 builder.Connect(station.GetOutputPort("ft_sensor.wrench"), switcher.GetInputPort("ft_sensor.wrench"))

@@ -3,7 +3,8 @@ put back), by name, for campaigns that measure what each rule contributes.
 
 `ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
 controller as it ships (the switcher's learned decisions with the contact force guard, the
-trajectory's low-pass and monotone slide, the press, the retry's hop, the guard descent and the
+trajectory's low-pass and monotone slide, the press, the informed retry (from the approach's
+start, aimed at the height the failed attempt touched) with its hop, the guard descent and the
 start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
@@ -32,9 +33,9 @@ ABLATIONS = {
                        "approach (|F| >= 15 N for 0.1 s) retries 3 cm higher, and the guard descends up to 6 cm",
                        dict(blocked_raise=0.03, guard_depth=0.06),
                        dict(supervisor=dict(blocked_force_N=15.0))),
-    "informed-retry": ("+ a retry restarts the approach from its start, not 1.5 s before its end (clear of the "
-                       "stack and object for any skill), and aims at the height the failed attempt touched the "
-                       "stack at", dict(retry_backoff_s=float("inf"), retry_keeps_height=True), {}),
+    "backoff-retry": ("- the informed retry: a retry restarts the approach 1.5 s before its learned end and "
+                      "aims at the believed stack's height, not the touched one (the retry up to "
+                      "commit f0acfe5)", dict(retry_backoff_s=1.5, retry_keeps_height=False), {}),
     "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),

@@ -49,6 +49,7 @@ from pydrake.systems.primitives import DiscreteDerivative, SharedPointerSystem, 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import OracleRules
 from drake_lfd.execution.sequencer import SequencerRules
+from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
@@ -129,7 +130,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
     wrench_filter = builder.AddNamedSystem("wrench_filter", make_wrench_filter(skill))
     switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(
-        skill, prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"], rules=options.sequencer,
+        skill, period=hmm_step_period(skill.sample_period, options.time_step), prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"], rules=options.sequencer,
         start_tare=(options.start_tare_s, options.tare_least_force, options.tare_least_torque)))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
         skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,

@@ -33,14 +33,12 @@ class SupervisorMode(enum.IntEnum):
 
 @dc.dataclass(frozen=True)
 class SequencerRules:
-    # A retry restarts the approach this long before its learned end, s: far enough back
-    # (~10 cm behind and 8 cm above the contact) that the move back has joined the learned
-    # approach before it descends past the object's near edge (1.0 s came down on the book's
-    # edge at 47 N: 17/20 injected misses recovered; 1.5 s: 19/20). That was the steady
-    # teacher's skill; the human teacher's approach is longer and 1.5 s back is only 7 cm behind
-    # and 6.3 cm above, where retries came down on the wooden block. inf: from the approach's
-    # start (variant informed-retry).
-    retry_backoff_s: float = 1.5
+    # A retry restarts the approach this long before its learned end, s; inf (the default):
+    # from its start, clear of the stack and the object for any skill. A fixed back-off
+    # depends on the skill's approach: 1.5 s back was ~10 cm behind and 8 cm above the contact
+    # on the steady teacher's, only 7 cm behind and 6.3 cm above on the human teacher's, where
+    # the blend back came down on the 5 cm wooden block (ablation backoff-retry).
+    retry_backoff_s: float = float("inf")
     # After a retry, the switcher stays restarted for this long (the scoop is still backing
     # off and blending back onto the approach; the learned contact is 0.3 s after it), s.
     retry_lockout_s: float = 1.2
@@ -62,7 +60,7 @@ class SequencerRules:
     # A retry after an attempt that touched the stack aims at the height of that touch instead of
     # the believed stack's (the lateral aim stays the nominal one): the touch measured the
     # stack's top, and aiming at a believed height 2 cm off landed retries on the object.
-    retry_keeps_height: bool = False
+    retry_keeps_height: bool = True
     # The fingers close this long before the expected end of the slide, s (the switcher's
     # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5

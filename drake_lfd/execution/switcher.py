@@ -159,6 +159,15 @@ def filter_ticks(period, filter_rate_hz):
     return int(ticks)
 
 
+def hmm_step_period(sample_period, time_step):
+    """The switcher's step on the command grid, s: a skill's sample period as a whole number
+    of command steps (ConfigError unless it is one within 1 %). A recorded time axis is not
+    exact (stamp jitter, float32 rounding: the shipped skill's period reads 0.00999999 s); taken
+    as it is, a 10 ms step drifts 9.5 ns a cycle off a 1 kHz plant's grid, and each of its
+    events then costs the simulator a step of its own."""
+    return filter_ticks(sample_period, 1.0 / time_step) * time_step
+
+
 def sliding_force(skill):
     """The median demonstrated normal force while sliding, N (the skill's profile over the
     slide's samples)."""

@@ -400,7 +400,7 @@ class Skill:
 
     @property
     def sample_period(self) -> float:
-        return float(self.time[1] - self.time[0])
+        return float(np.median(np.diff(self.time)))
 
     @cached_property
     def primitive_offsets(self):

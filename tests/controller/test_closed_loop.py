@@ -36,6 +36,30 @@ def test_the_controller_reads_only_the_contract(shipped_skill):
     assert feeding == {name: (station, name) for name in CONTROLLER_INPUTS}  # never truth.*
 
 
+def test_every_controller_event_is_on_the_command_grid(shipped_skill):
+    # The shipped skill's recorded period reads 0.00999999 s; the controller's steps must not
+    # take it as it is: off the plant's 1 ms grid, each of their events is a simulator step of
+    # its own (and drifts 9.5 ns a cycle). Here: one 1 ms step per tick, give or take the
+    # steps that floating point puts an ulp apart (offset + k * period vs m * time_step).
+    from pydrake.systems.analysis import Simulator
+    from drake_lfd.app.controller import initialize_controller
+
+    assert shipped_skill.sample_period != 0.01
+    scenario = load_scenario(default_scenario_path("book"))
+    diagram, controller, _, q_initial = build_episode_diagram(scenario, shipped_skill)
+    for name in ("switcher", "pose_source", "supervisor", "tool_acceleration"):
+        event = controller.GetSubsystemByName(name).GetUniquePeriodicDiscreteUpdateAttribute()
+        assert event.period_sec() == 10 * scenario.time_step, name
+    simulator = Simulator(diagram)
+    initialize_controller(controller, simulator.get_mutable_context(), q_initial)
+    stamps = []
+    simulator.set_monitor(lambda context: stamps.append(context.get_time()))
+    simulator.AdvanceTo(0.5)
+    apart = np.diff(stamps)
+    assert np.all((apart < 1e-12) | (np.abs(apart - scenario.time_step) < 1e-12))
+    assert np.count_nonzero(apart < 1e-12) <= 0.1 * len(apart)
+
+
 def test_the_learned_skill_picks_the_book(shipped_skill):
     episode = run_episode(load_scenario(default_scenario_path("book")), shipped_skill)
     assert episode.result.success, (episode.result, episode.events)

@@ -51,9 +51,9 @@ SKILL = SimpleNamespace(time=TIME, primitive_offsets=OFFSETS, primitive_duration
                         merged_time=merged_time,
                         pose_regressor=SimpleNamespace(predict=lambda t: (mean(t), covariance(t)), predict_mean=mean))
 TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None)
-# Contact at the first decided step; a retry backs 0.4 s off the approach's end and
-# blends within 0.3 s (both shorter than the hand-made approach).
-SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3)
+# Contact at the first decided step; a retry backs 0.4 s off the approach's end, blends
+# within 0.3 s (both shorter than the hand-made approach) and aims at the nominal contact.
+SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False)
 RULES = PoseCommandRules(SEQUENCER, DT)
 
 
@@ -210,8 +210,8 @@ def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
     np.testing.assert_array_equal(state.p_WTc, X_MEASURED.p)
 
 
-def test_a_retry_can_keep_the_height_the_failed_attempt_touched_at():
-    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=True))
+def test_a_retry_keeps_the_height_the_failed_attempt_touched_at():
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3))   # the default
     state = at(step(initial_state(TABLES), 2, X=X_MEASURED, rules=rules), 3, 0.2)   # touched at z 0.19
     state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules)
     np.testing.assert_array_equal(state.p_WTc, [X_NOMINAL.p[0], X_NOMINAL.p[1], X_MEASURED.p[2]])
@@ -222,7 +222,9 @@ def test_a_retry_can_keep_the_height_the_failed_attempt_touched_at():
 
 
 def test_a_retry_from_the_approach_aims_higher_from_then_on():
-    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.03))
+    # (aiming at the nominal height: a touched height would replace the raise after a lift)
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.03,
+                                                    retry_keeps_height=False))
     up = np.array([0.0, 0.0, 0.03])
     state = step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules)
     state = at(state, 1, 0.98)                                        # blocked near the approach's end

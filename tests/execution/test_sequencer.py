@@ -55,24 +55,23 @@ def test_the_fingers_close_when_the_switcher_says_and_stay_closed():
     assert finger_closure(RULES, DURATIONS, SequencerState(1, 5.0, closing=True)) == 0.0
 
 
-def test_a_retry_backs_off_opens_and_waits_for_contact_again():
+def test_a_retry_restarts_the_approach_opens_and_waits_for_contact_again():
     state = SequencerState(3, 0.6, closing=True)
     state = advance(state, sensed=3, mode=SupervisorMode.RETRY)
-    assert (state.primitive, state.closing) == (1, False)
-    assert state.elapsed == pytest.approx(DURATIONS[0] - RULES.retry_backoff_s)
+    assert (state.primitive, state.elapsed, state.closing) == (1, 0.0, False)   # from the approach's start
     state = advance(state, sensed=1, mode=SupervisorMode.RETRY, steps=20)
     assert state.primitive == 1
     state = advance(state, sensed=2, mode=SupervisorMode.RETRY)
     assert state.primitive == 2                        # contact again: the slide restarts
 
 
-def test_the_informed_retry_restarts_the_whole_approach():
+def test_the_backoff_retry_restarts_the_approach_before_its_end():
     from drake_lfd.app.ablations import ablated_options
     from drake_lfd.app.controller import ControllerOptions
 
-    rules = ablated_options("informed-retry", ControllerOptions()).sequencer
+    rules = ablated_options("backoff-retry", ControllerOptions()).sequencer
     state = advance(SequencerState(3, 0.6, closing=True), sensed=3, mode=SupervisorMode.RETRY, rules=rules)
-    assert (state.primitive, state.elapsed) == (1, 0.0)
+    assert (state.primitive, state.elapsed) == (1, pytest.approx(DURATIONS[0] - 1.5))
 
 
 def test_hold_and_stop_freeze():

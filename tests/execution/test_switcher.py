@@ -21,11 +21,12 @@ from scipy.spatial.transform import Rotation
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SupervisorMode
-from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, filter_ticks,
+from drake_lfd.execution.switcher import (SwitcherInputs, SwitcherRules, SwitcherState, filter_ticks, hmm_step_period,
                                           initial_state, switcher_model, switcher_outputs, switcher_step)
 from drake_lfd.execution.wrench_features import start_tare
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.hmm import GmmHmm
+from drake_lfd.learning.skill import Skill
 from drake_lfd.learning.switch_thresholds import DecisionState, decision_step, emission_map
 from drake_lfd.robot import rig
 
@@ -218,6 +219,16 @@ def test_filter_ticks_must_be_whole():
         filter_ticks(0.013, 200.0)
     with pytest.raises(ConfigError, match="whole number of filter ticks"):
         filter_ticks(0.001, 200.0)
+
+
+def test_the_hmm_step_is_a_whole_number_of_command_steps():
+    recorded = np.cumsum(np.full(50, np.float32(0.01)), dtype=float)  # a recorded axis: 0.00999999 s
+    period = Skill.sample_period.fget(SimpleNamespace(time=recorded))
+    assert period != 0.01 and hmm_step_period(period, 0.001) == 0.01
+    jittered = np.concatenate([[0.0], 0.0098 + np.arange(40) * 0.01])
+    assert Skill.sample_period.fget(SimpleNamespace(time=jittered)) == pytest.approx(0.01)  # the median interval
+    with pytest.raises(ConfigError, match="whole number of filter ticks"):
+        hmm_step_period(0.0105, 0.001)
 
 
 def test_the_contact_force_guard_holds_the_contact_decision_until_the_blade_is_pushed_up():
