@@ -10,9 +10,9 @@ RESULTS = ROOT / "benchmarks" / "results"
 
 def test_the_readme_ablation_tables_are_the_committed_campaigns():
     readme = (ROOT / "README.md").read_text()
-    steady = ablation_campaigns(RESULTS / "steady_teacher" / "ablations")
-    assert [name for name, _ in steady][:2] == ["full", "no-force-guard"] and len(steady) >= 8
-    assert comparison_table(steady) in readme
-    shipped = ablation_campaigns(RESULTS / "ablations")
-    assert [name for name, _ in shipped][:2] == ["full", "no-force-guard"] and len(shipped) >= 3
-    assert comparison_table(shipped) in readme
+    # the shipped controller's, the controller before the informed retry's (previous_controller/)
+    # and the steady teacher's skill's
+    for folder, least in (("ablations", 3), ("previous_controller/ablations", 8), ("steady_teacher/ablations", 8)):
+        campaigns = ablation_campaigns(RESULTS / folder)
+        assert campaigns[0][0] == "full" and len(campaigns) >= least, folder
+        assert comparison_table(campaigns) in readme, folder

@@ -1,0 +1,64 @@
+"""When a campaign's executed switches came against the simulator's true phase, from its
+episodes' run summaries (true_touch_s, executed_slide_s, true_on_blade_s, executed_lift_s,
+events; campaigns made before these fields were logged have none).
+
+The contact decision is compared with the blade's first touch of the stack in every episode
+whose first decision belongs to its first attempt (it precedes the first RETRY; a blocked
+approach retried before any decision is left out): a decision before the touch is decided in the
+air, whatever the later attempts did. The lift is compared with the object coming to rest on
+the blade on first attempts that never retried (a retry's lift belongs to a later slide).
+"""
+
+from typing import NamedTuple, Optional
+
+import numpy as np
+
+CONTACT_WITHIN_S = 0.030  # issue #12's target: the contact decided within 30 ms of the touch
+
+
+class SwitchTiming(NamedTuple):
+    """contact_delay_s: decision - first touch, per compared episode (negative: in the air;
+    -inf: the blade never touched); lift_delay_s: lift - object on the blade, per first attempt
+    without a retry; guarded: episodes the contact force guard held."""
+    contact_delay_s: np.ndarray
+    lift_delay_s: np.ndarray
+    guarded: int
+
+
+def _first_retry_s(episode):
+    return min((float(t) for t, decision, _ in episode.get("events", []) if decision == "RETRY"), default=np.inf)
+
+
+def switch_timing(episodes) -> Optional[SwitchTiming]:
+    """The campaign's SwitchTiming; None when no episode carries the true phase."""
+    logged = [e for e in episodes if "true_touch_s" in e and e.get("executed_slide_s") is not None]
+    compared = [e for e in logged if e["executed_slide_s"] < _first_retry_s(e)]
+    if not compared:
+        return None
+    contact = np.array([e["executed_slide_s"] - e["true_touch_s"] if e["true_touch_s"] is not None else -np.inf
+                        for e in compared])
+    lifts = np.array([e["executed_lift_s"] - e["true_on_blade_s"] for e in logged
+                      if e["attempts"] == 1 and e.get("executed_lift_s") is not None
+                      and e.get("true_on_blade_s") is not None])
+    guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
+    return SwitchTiming(contact, lifts, guarded)
+
+
+def timing_row(name, timing):
+    """One markdown row of `TIMING_HEADER`."""
+    touched = timing.contact_delay_s[timing.contact_delay_s >= 0] * 1000.0
+    in_air = int(np.sum(timing.contact_delay_s < 0))
+    n = len(timing.contact_delay_s)
+    within = int(np.sum(touched <= CONTACT_WITHIN_S * 1000.0 + 1e-6))
+    delays = (f"{np.median(touched):.0f} ({touched.min():.0f} … {touched.max():.0f}) | {np.percentile(touched, 95):.0f}"
+              if len(touched) else "- | -")
+    lifts = timing.lift_delay_s
+    lift = f"{np.median(lifts):.2f} ({lifts.min():.2f} … {lifts.max():.2f})" if len(lifts) else "-"
+    return (f"| {name} | {n} | {delays} | {within} ({100.0 * within / n:.0f} %) | {in_air} ({100.0 * in_air / n:.0f} %) | "
+            f"{lift} | {int(np.sum(lifts < 0))} | {timing.guarded} |")
+
+
+TIMING_HEADER = ("| campaign | episodes compared | contact decided after the touch, ms: median (min … max) | p95 (ms) | "
+                 "within 30 ms | decided before the touch (in the air) | "
+                 "lift after the object rests on the blade, s: median (min … max) | lifted before it rests | "
+                 "episodes the contact force guard held |\n|---|---|---|---|---|---|---|---|---|")

@@ -1,0 +1,32 @@
+"""Switch timing against the true phase: which episodes each figure compares."""
+
+import numpy as np
+
+from drake_lfd.analysis.switch_timing import switch_timing, timing_row
+
+
+def episode(slide, touch, attempts=1, retries_at=(), lift=None, on_blade=None, guard=0.0):
+    return {"true_touch_s": touch, "executed_slide_s": slide, "attempts": attempts, "executed_lift_s": lift,
+            "true_on_blade_s": on_blade, "contact_guard_s": guard,
+            "events": [[t, "RETRY", "slide failed"] for t in retries_at]}
+
+
+def test_an_attempt_that_retried_still_counts_its_first_decision():
+    episodes = [
+        episode(2.02, 2.00, lift=4.0, on_blade=3.0),                   # 20 ms after the touch
+        episode(1.90, 7.80, attempts=3, retries_at=(4.2, 6.5)),         # landed on the object first
+        episode(1.86, None, attempts=3, retries_at=(4.2, 6.5)),         # never touched the stack
+        episode(5.10, 5.05, attempts=2, retries_at=(3.0,)),             # blocked before any decision
+        episode(2.05, 2.00, guard=0.02),
+    ]
+    timing = switch_timing(episodes)
+    np.testing.assert_allclose(timing.contact_delay_s, [0.02, -5.9, -np.inf, 0.05])
+    np.testing.assert_allclose(timing.lift_delay_s, [1.0])              # first attempts without a retry only
+    assert timing.guarded == 1
+    row = timing_row("c", timing)
+    assert "| c | 4 | 35 (20 … 50) | 48 | 1 (25 %) | 2 (50 %) | 1.00 (1.00 … 1.00) | 0 | 1 |" == row
+
+
+def test_campaigns_without_the_true_phase_have_no_timing():
+    assert switch_timing([{"executed_slide_s": 2.0, "attempts": 1, "events": []}]) is None
+    assert switch_timing([]) is None
