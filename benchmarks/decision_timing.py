@@ -7,7 +7,9 @@ From each campaign's results file (results.json, or the older episodes.json): th
 decision after the blade's first touch (ms: median, range and 95th percentile over the
 decisions that came after it, how many within 30 ms of all compared, how many in the air), the
 lift after the object came to rest on the blade (s; the learned slide plays its remainder first;
-how many lifted before), and how many episodes the contact force guard held back.
+how many lifted before), how many episodes the contact force guard held back, and the switcher's
+belief against the true phase on every logged frame (pooled accuracy, the worst episode's; then
+each campaign's frames by true phase and decoded primitive).
 """
 
 import json
@@ -20,12 +22,15 @@ from drake_lfd.analysis.switch_timing import TIMING_HEADER, switch_timing, timin
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    lines = [TIMING_HEADER]
+    lines, confusions = [TIMING_HEADER], []
     for folder in map(Path, argv):
         timing = switch_timing(json.loads(campaign_results_file(folder).read_text())["episodes"])
         if timing is not None:
             lines.append(timing_row(folder.name, timing))
-    print("\n".join(lines))
+        if timing is not None and timing.confusion is not None:
+            confusions.append(f"\n{folder.name}: frames by true phase (rows 1-3) and decoded primitive (columns 1-3)\n"
+                              + "\n".join("  " + " ".join(f"{n:7d}" for n in row) for row in timing.confusion))
+    print("\n".join(lines + confusions))
     return 0
 
 

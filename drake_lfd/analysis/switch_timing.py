@@ -6,7 +6,9 @@ The contact decision is compared with the blade's first touch of the stack in ev
 whose first decision belongs to its first attempt (it precedes the first RETRY; a blocked
 approach retried before any decision is left out): a decision before the touch is decided in the
 air, whatever the later attempts did. The lift is compared with the object coming to rest on
-the blade on first attempts that never retried (a retry's lift belongs to a later slide).
+the blade on first attempts that never retried (a retry's lift belongs to a later slide). The switcher's
+belief is scored against the true phase on every logged frame of every episode that logged it
+(`true_phase_confusion`, app/run_loop.true_phase_summary).
 """
 
 from typing import NamedTuple, Optional
@@ -19,10 +21,14 @@ CONTACT_WITHIN_S = 0.030  # issue #12's target: the contact decided within 30 ms
 class SwitchTiming(NamedTuple):
     """contact_delay_s: decision - first touch, per compared episode (negative: in the air;
     -inf: the blade never touched); lift_delay_s: lift - object on the blade, per first attempt
-    without a retry; guarded: episodes the contact force guard held."""
+    without a retry; guarded: episodes the contact force guard held; frame_accuracy: the
+    belief's per episode, and confusion the frames pooled by [true phase - 1][decoded - 1]
+    (empty and None: no episode logged it)."""
     contact_delay_s: np.ndarray
     lift_delay_s: np.ndarray
     guarded: int
+    frame_accuracy: np.ndarray = np.zeros(0)
+    confusion: Optional[np.ndarray] = None
 
 
 def _first_retry_s(episode):
@@ -41,7 +47,9 @@ def switch_timing(episodes) -> Optional[SwitchTiming]:
                       if e["attempts"] == 1 and e.get("executed_lift_s") is not None
                       and e.get("true_on_blade_s") is not None])
     guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
-    return SwitchTiming(contact, lifts, guarded)
+    scored = [np.asarray(e["true_phase_confusion"]) for e in episodes if "true_phase_confusion" in e]
+    accuracy = np.array([np.trace(c) / c.sum() for c in scored])
+    return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None)
 
 
 def timing_row(name, timing):
@@ -54,11 +62,14 @@ def timing_row(name, timing):
               if len(touched) else "- | -")
     lifts = timing.lift_delay_s
     lift = f"{np.median(lifts):.2f} ({lifts.min():.2f} … {lifts.max():.2f})" if len(lifts) else "-"
+    frames = "-" if timing.confusion is None else (
+        f"{np.trace(timing.confusion) / timing.confusion.sum():.3f} ({timing.frame_accuracy.min():.3f})")
     return (f"| {name} | {n} | {delays} | {within} ({100.0 * within / n:.0f} %) | {in_air} ({100.0 * in_air / n:.0f} %) | "
-            f"{lift} | {int(np.sum(lifts < 0))} | {timing.guarded} |")
+            f"{lift} | {int(np.sum(lifts < 0))} | {timing.guarded} | {frames} |")
 
 
 TIMING_HEADER = ("| campaign | episodes compared | contact decided after the touch, ms: median (min … max) | p95 (ms) | "
                  "within 30 ms | decided before the touch (in the air) | "
                  "lift after the object rests on the blade, s: median (min … max) | lifted before it rests | "
-                 "episodes the contact force guard held |\n|---|---|---|---|---|---|---|---|---|")
+                 "episodes the contact force guard held | belief's frame accuracy vs the true phase: pooled (worst episode) |"
+                 "\n|---|---|---|---|---|---|---|---|---|---|")

@@ -31,6 +31,7 @@ from drake_lfd.app.controller import ControllerOptions, build_controller, connec
 from drake_lfd.app.run_safety import safety_summary
 from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.execution.sequencer import SupervisorMode
+from drake_lfd.station.sim.true_phase import true_phase_labels
 
 # How long the lift must have run past its learned duration before the run ends, s.
 LIFT_HOLD = 0.5
@@ -83,7 +84,7 @@ def add_loggers(builder, station, controller, wrench_period, period):
     loggers = add_station_loggers(builder, station, wrench_period, period)
     for name, port in (("command", "panda.position"), ("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
                        ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T"),
-                       ("contact_guard", "contact_guard")):
+                       ("contact_guard", "contact_guard"), ("belief", "belief")):
         loggers[name] = LogVectorOutput(controller.GetOutputPort(port), builder, period)
     return loggers
 
@@ -172,14 +173,17 @@ def run_summary(run):
             "contact_guard_s": float(np.count_nonzero(guard[:, 0] > 0.5) * period),
             "events": [[float(t), decision, reason] for t, decision, reason in run.events],
             **safety_summary(run.logs, run.time, run.force_limit_N, run.control_period),
-            **true_phase_summary(run.logs)}
+            **true_phase_summary(run.logs, run.events)}
 
 
-def true_phase_summary(logs):
+def true_phase_summary(logs, events=()):
     """From a sim run's logs (else {}): when the blade first touched the stack
     (`true_touch_s`) and the object first rested on the blade (`true_on_blade_s`), and when the
     executed primitive first became 2 and 3 (`executed_slide_s`, `executed_lift_s`), s (None:
-    never)."""
+    never); the switcher's belief against the true phase at every logged frame
+    (station.sim.true_phase.true_phase_labels): its most probable primitive, as `evaluate`'s
+    "online" decoder, is right in `hmm_frame_accuracy` of them, and `true_phase_confusion`
+    counts frames by [true phase - 1][decoded - 1]."""
     if "truth_phase" not in logs:
         return {}
     def first(t, condition):
@@ -187,9 +191,20 @@ def true_phase_summary(logs):
 
     t, truth = logs["truth_phase"]
     t_primitive, primitive = logs["primitive"]
-    return {"true_touch_s": first(t, truth[:, 0] >= TOUCH_FORCE), "true_on_blade_s": first(t, truth[:, 1] > 0.5),
-            "executed_slide_s": first(t_primitive, primitive[:, 0] >= 2),
-            "executed_lift_s": first(t_primitive, primitive[:, 0] >= 3)}
+    summary = {"true_touch_s": first(t, truth[:, 0] >= TOUCH_FORCE), "true_on_blade_s": first(t, truth[:, 1] > 0.5),
+               "executed_slide_s": first(t_primitive, primitive[:, 0] >= 2),
+               "executed_lift_s": first(t_primitive, primitive[:, 0] >= 3)}
+    if "belief" in logs:
+        t_belief, belief = logs["belief"]
+        at = lambda times, values: values[np.clip(np.searchsorted(times, t_belief, side="right") - 1, 0, None)]
+        retries = [time for time, decision, _ in events if decision == "RETRY"]
+        truth_labels = true_phase_labels(t_belief, at(t, truth[:, 0]), at(t_primitive, primitive[:, 0]), retries)
+        decoded = np.argmax(belief, axis=1) + 1
+        confusion = np.zeros((belief.shape[1], belief.shape[1]), dtype=int)
+        np.add.at(confusion, (truth_labels - 1, decoded - 1), 1)
+        summary["hmm_frame_accuracy"] = float(np.trace(confusion) / len(decoded))
+        summary["true_phase_confusion"] = confusion.tolist()
+    return summary
 
 
 def run_demonstration(run, t0=0.0):

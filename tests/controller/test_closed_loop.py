@@ -97,6 +97,14 @@ def test_the_learned_skill_picks_the_book(shipped_skill):
     assert safety["stopped_safely"] and safety["logs_complete"] and safety["force_over_limit_s"] == 0.0
     # Measured: 0.19 rad from the nearest joint limit, at most 0.69 of a joint speed limit, 17 N at most.
     assert safety["joint_margin_rad"] > 0.05 and safety["joint_speed_ratio"] < 0.9 and safety["max_force_N"] < 40.0
+    # The switcher's belief against the true phase, frame by frame (as `evaluate` scores the
+    # demos' "online" decoder). Measured 0.95 of 640 frames: it is wrong only in the slide, while
+    # the contact after the bounce is being believed (18 frames) and where the slide's learned
+    # duration (1.75 s, the demos' mean) runs out before the reference slide the sequencer plays
+    # (1.86 s; 13 frames): never slide or lift in the approach, never back in the lift.
+    confusion = np.array(safety["true_phase_confusion"])
+    assert confusion[0, 1:].sum() == 0 and confusion[2, :2].sum() == 0, confusion
+    assert safety["hmm_frame_accuracy"] > 0.94
 
 
 def true_phase_times(episode):

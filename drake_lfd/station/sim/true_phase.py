@@ -5,7 +5,8 @@ blade touches the stack top (the scoop and the stack in contact, `blade_stack_fo
 slide has done its work once the object rests on the blade (`object_on_blade`: its centre of
 mass over the blade's top face, behind the tip). `TruePhaseSensor` is the
 LeafSystem the sim station exports as `truth.phase`; no controller reads it but the oracle
-ablation's.
+ablation's. `true_phase_labels` turns its log into the phase of each logged frame, as the
+sidecars label a demonstration's samples, to score the switcher's belief in closed loop.
 """
 
 import numpy as np
@@ -13,6 +14,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import ContactResults
 from pydrake.systems.framework import LeafSystem
 
+from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.robot.rig import BLADE_HALF_WIDTH, BLADE_LENGTH
 
 # Above the blade's top face, the object's centre is at most this high while resting on it, m.
@@ -46,6 +48,30 @@ def object_on_blade(p_TO):
     x, y, z = p_TO
     return bool(-BLADE_LENGTH + SUPPORT_MARGIN <= x <= -SUPPORT_MARGIN and abs(y) <= BLADE_HALF_WIDTH - SUPPORT_MARGIN
                 and 0.0 < z < MAX_REST_HEIGHT)
+
+
+def true_phase_labels(t, contact_force, executed, retry_times=(), touch_force=TOUCH_FORCE):
+    """(N,) the true phase 1, 2, 3 of each frame at the logged times t (N,), from the logged
+    scoop-stack contact force (N,) and executed primitive (N,) at those times. Per attempt (from
+    the start, or a RETRY's onset in `retry_times`, to the next): 1 until the blade first touches
+    the stack, 3 from the executed lift's onset on, 2 between. The lift's boundary is the
+    commanded onset, as the teacher's sidecars mark a demonstration's (`sliding_end`, the first
+    lift's start; a wrench cannot see a lift before it starts): only the touch is the simulator's."""
+    t, force, executed = (np.asarray(a, dtype=float) for a in (t, contact_force, executed))
+    labels = np.ones(len(t), dtype=np.int64)
+    bounds = [-np.inf, *sorted(float(r) for r in retry_times), np.inf]
+    for start, end in zip(bounds[:-1], bounds[1:]):
+        frames = np.flatnonzero((t >= start) & (t < end))
+        touched = force[frames] >= touch_force
+        if touched.any():
+            labels[frames[np.argmax(touched):]] = 2
+        # A retry's first frames may still show the lift it left: the onset follows a frame below 3.
+        below = executed[frames] < 3
+        lifted = below.any() and (executed[frames[np.argmax(below):]] >= 3).any()
+        if lifted:
+            after = frames[np.argmax(below):]
+            labels[after[np.argmax(executed[after] >= 3):]] = 3
+    return labels
 
 
 class ContactPairs:
