@@ -47,6 +47,16 @@ def test_summary_and_report(tmp_path):
     paths = write_campaign_report(tmp_path, rows, COLUMNS, header={"episodes": 3})
     assert "| book | 2 | 1 |" in paths[0].read_text()
     assert paths[-1].read_bytes().startswith(b"\x89PNG")
+    assert "true phase" not in paths[0].read_text()  # these episodes carry no truth
+
+
+def test_the_report_holds_the_switches_against_the_true_phase(tmp_path):
+    episode = {"object": "book", "success": True, "reason": "lifted on the scoop", "attempts": 1, "events": [],
+               "true_touch_s": 2.0, "executed_slide_s": 2.02, "true_on_blade_s": 3.0, "executed_lift_s": 4.1,
+               "contact_guard_s": 0.0, "true_phase_confusion": [[200, 0, 0], [2, 150, 8], [0, 0, 240]]}
+    text = write_campaign_report(tmp_path, summarize([episode]), COLUMNS, {}, [episode])[0].read_text()
+    assert "| this campaign | 1 | 20 (20 … 20) | 20 | 1 (100 %) | 0 (0 %) | 1.10 (1.10 … 1.10) | 0 | 0 | 0.983 (0.983) |" in text  # 590 of 600 frames
+    assert "| 2 | 2 | 150 | 8 |" in text
 
 
 def test_campaigns_side_by_side(tmp_path):

@@ -33,7 +33,7 @@ def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address
         write_results(path, header, list(done.values()), complete=len(done) == spec.episodes)
     results = [done[i] for i in sorted(done)]
     rows = summarize(results)
-    return rows, [path, *write_campaign_report(out_dir, rows, COLUMNS, header)]
+    return rows, [path, *write_campaign_report(out_dir, rows, COLUMNS, header, results)]
 
 
 def _header(spec):

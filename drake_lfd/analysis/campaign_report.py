@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 
 from drake_lfd.analysis.figures import pyplot, save_figure
+from drake_lfd.analysis.switch_timing import TIMING_HEADER, switch_timing, timing_row
 from drake_lfd.app.ablations import ABLATIONS
 from drake_lfd.app.campaign import summarize
 from drake_lfd.io.atomic import atomic_path
@@ -17,19 +18,35 @@ COLUMNS = [("object", "object"), ("episodes", "episodes"), ("successes", "succes
            ("mean_attempts", "mean attempts"), ("failures", "failure reasons (count)")]
 
 
-def write_campaign_report(out_dir, rows, columns, header):
-    """campaign.md (the header as JSON, the table), campaign.csv (the rows) and campaign.png
+def write_campaign_report(out_dir, rows, columns, header, episodes=()):
+    """campaign.md (the header as JSON, the table; with the episodes' records, their switches
+    against the true phase when they logged it), campaign.csv (the rows) and campaign.png
     (success per object) in out_dir -> their paths."""
     out_dir = Path(out_dir)
     md = out_dir / "campaign.md"
     text = (f"# Campaign\n\n{json.dumps(header)}\n\n" + markdown_table(rows, columns) +
             "\n\nSuccess: ground truth, the object >= 5 cm above its resting height, on the scoop. "
-            "Intervals: Wilson 95 %.\n")
+            "Intervals: Wilson 95 %.\n" + switch_timing_section(episodes))
     with atomic_path(md) as tmp:
         tmp.write_text(text)
     csv_path = out_dir / "campaign.csv"
     write_csv(csv_path, rows)
     return [md, csv_path, plot_success(out_dir / "campaign.png", rows)]
+
+
+def switch_timing_section(episodes):
+    """campaign.md's section on the switches against the simulator's true phase
+    (analysis/switch_timing.py); "" when no episode logged it."""
+    timing = switch_timing(list(episodes))
+    if timing is None:
+        return ""
+    text = ("\n## The switches against the true phase (the simulator's)\n\n" + TIMING_HEADER + "\n" +
+            timing_row("this campaign", timing) + "\n")
+    if timing.confusion is not None:
+        text += ("\nThe belief's most probable primitive against the true phase, frames (rows: true 1-3; "
+                 "columns: decoded 1-3):\n\n| true \\ decoded | 1 | 2 | 3 |\n|---|---|---|---|\n" +
+                 "".join(f"| {i + 1} | " + " | ".join(map(str, row)) + " |\n" for i, row in enumerate(timing.confusion)))
+    return text
 
 
 def plot_success(path, rows):
