@@ -35,21 +35,20 @@ min(max(t - updated_at, 0), period) + lookahead_s (frozen on HOLD, STOP), and
     measured joint speed reached 1.25x the Panda's limit within 20 ms of a STOP).
 
 Poses are `Pose(p (3,), R (3, 3))` in W. The anchor is kept as [p_WTc (3), quat_WTc (4) wxyz];
-`quaternion_from_rotation` and `rotation_from_quaternion` do Drake's RotationMatrix
-conversions operation for operation (same bits as pydrake's ToQuaternion and
-RotationMatrix(Quaternion)).
+preprocess/orientation.py's `quaternion_from_rotation` and `rotation_from_quaternion` do
+Drake's RotationMatrix conversions operation for operation (same bits as pydrake's
+ToQuaternion and RotationMatrix(Quaternion)).
 """
 
-import math
 from typing import Callable, NamedTuple, Optional
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, guard_descent,
                                            press_step, sequence_step, start_blend_weight)
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
-from drake_lfd.preprocess.orientation import rotation_matrix
+from drake_lfd.preprocess.orientation import (quaternion_from_rotation, rotation_from_quaternion, rotation_matrix,
+                                             rotvec_from_matrix)
 
 
 def _frozen(values):
@@ -170,37 +169,6 @@ class PoseCommandInputs(NamedTuple):
     closing: bool = False
 
 
-def quaternion_from_rotation(R):
-    """(4,) unit quaternion wxyz, w >= 0, of the rotation matrix R (3, 3): Drake's
-    RotationMatrix::ToQuaternion (Shepperd's method), in the same floating-point order."""
-    m = [[float(R[i][j]) for j in range(3)] for i in range(3)]
-    trace = m[0][0] + (m[1][1] + m[2][2])
-    if trace >= m[0][0] and trace >= m[1][1] and trace >= m[2][2]:
-        w, x, y, z = 1.0 + trace, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]
-    elif m[0][0] >= m[1][1] and m[0][0] >= m[2][2]:
-        w, x, y, z = m[2][1] - m[1][2], 1.0 - (trace - 2 * m[0][0]), m[0][1] + m[1][0], m[0][2] + m[2][0]
-    elif m[1][1] >= m[2][2]:
-        w, x, y, z = m[0][2] - m[2][0], m[0][1] + m[1][0], 1.0 - (trace - 2 * m[1][1]), m[1][2] + m[2][1]
-    else:
-        w, x, y, z = m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], 1.0 - (trace - 2 * m[2][2])
-    scale = (-1.0 if w < 0 else 1.0) / math.sqrt((x * x + z * z) + (y * y + w * w))
-    return np.array([w * scale, x * scale, y * scale, z * scale])
-
-
-def rotation_from_quaternion(q):
-    """(3, 3) rotation matrix of the quaternion q (4,) wxyz (normalized on the way): Drake's
-    RotationMatrix(Quaternion), in the same floating-point order."""
-    w, x, y, z = (float(c) for c in q)
-    s = 2.0 / ((x * x + z * z) + (y * y + w * w))
-    sx, sy, sz = s * x, s * y, s * z
-    swx, swy, swz = sx * w, sy * w, sz * w
-    sxx, sxy, sxz = sx * x, sy * x, sz * x
-    syy, syz, szz = sy * y, sz * y, sz * z
-    return np.array([[1.0 - syy - szz, sxy - swz, sxz + swy],
-                     [sxy + swz, 1.0 - sxx - szz, syz - swx],
-                     [sxz - swy, syz + swx, 1.0 - sxx - syy]])
-
-
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
                         cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
@@ -256,7 +224,7 @@ def _attempt_offset(rules, state):
 def _start_blend(sequence, X_WT, span):
     """The StartBlend from the measured Pose X_WT at `sequence`'s phase."""
     return StartBlend(True, sequence.elapsed, np.array(X_WT.p, dtype=float),
-                      Rotation.from_matrix(X_WT.R).as_rotvec(), span)
+                      rotvec_from_matrix(X_WT.R), span)
 
 
 def start_pose(rules, tables, state, X_WT):
@@ -328,7 +296,7 @@ def desired_pose(rules, tables, state, time):
     R, p = R_WT, p_WT
     if w:
         R_start = rotation_matrix(blend.rotvec_W, "rotvec")
-        R = rotation_matrix(w * Rotation.from_matrix(R_start @ R_WT.T).as_rotvec(), "rotvec") @ R_WT
+        R = rotation_matrix(w * rotvec_from_matrix(R_start @ R_WT.T), "rotvec") @ R_WT
         p = p_WT + w * (blend.p_W - p_WT)
     hop = 4.0 * w * (1.0 - w) * sequencer.retry_hop if blend.span else 0.0  # retries hop over
     descent = guard_descent(sequencer, tables.durations, sequence)

@@ -15,10 +15,10 @@ from scipy.spatial.transform import Rotation
 
 from drake_lfd.execution.pose_command import (Pose, PoseCommandInputs, PoseCommandRules, PoseCommandState,
                                               StartBlend, desired_pose, initial_state, pose_command_step,
-                                              pose_command_tables, pose_covariance, quaternion_from_rotation,
-                                              rotation_from_quaternion, start_pose)
+                                              pose_command_tables, pose_covariance, start_pose)
 from drake_lfd.execution.profiles import minimum_jerk
 from drake_lfd.execution.sequencer import SequencerRules, SequencerState, SupervisorMode
+from drake_lfd.preprocess.orientation import rotation_from_quaternion
 
 DT = 0.02
 LENGTHS = np.array([50, 40, 30])                 # samples: approach 1.0 s, slide 0.8 s, lift 0.6 s
@@ -88,16 +88,6 @@ def test_tables_from_the_skill():
     assert TABLES.phase_span[1] == (OFFSETS[1], OFFSETS[1] + 39 * DT)
     np.testing.assert_array_equal(TABLES.durations, [1.0, 0.8, 0.6])
     np.testing.assert_allclose(rotation_from_quaternion(TABLES.quat_WTc_nominal), X_NOMINAL.R, atol=1e-15)
-
-
-def test_quaternions_round_trip_with_w_nonnegative():
-    for R in Rotation.random(200, random_state=0).as_matrix():
-        q = quaternion_from_rotation(R)
-        assert q[0] >= 0 and np.linalg.norm(q) == pytest.approx(1.0, abs=1e-15)
-        np.testing.assert_allclose(rotation_from_quaternion(q), R, atol=1e-15)
-        np.testing.assert_allclose(np.abs(q), np.abs(np.roll(Rotation.from_matrix(R).as_quat(), 1)), atol=1e-15)
-    # A half turn about z: q = [cos(pi/2), 0, 0, sin(pi/2)].
-    np.testing.assert_allclose(quaternion_from_rotation(np.diag([-1.0, -1.0, 1.0])), [0, 0, 0, 1], atol=1e-16)
 
 
 def test_state_vector_round_trip():
