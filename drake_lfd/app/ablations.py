@@ -4,7 +4,8 @@ put back), by name, for campaigns that measure what each rule contributes.
 `ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
 controller as it ships (the switcher's learned decisions with the contact force guard, the
 trajectory's low-pass and monotone slide, the press, the informed retry (from the approach's
-start, aimed at the height the failed attempt touched) with its hop, the guard descent and the
+start, aimed at the height the failed attempt touched, and after a slide nearer the stack's
+edge) with its hop, the guard descent and the
 start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
@@ -26,6 +27,8 @@ ABLATIONS = {
     "no-monotone": ("- the monotone slide and lift (the low-pass kept)", {}, dict(monotone_slide=False)),
     "no-press": ("- the press: the pose alone while sliding", dict(press_gain=0.0), {}),
     "no-retry-hop": ("- the retry's hop over the object", dict(retry_hop=0.0), {}),
+    "same-aim-retry": ("- the retry's set-back: a retry after a slide aims at the demos' contact again, not "
+                       "5 mm behind the believed stack's near edge", dict(retry_edge_margin=None), {}),
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
     "hand-lift-check": ("- the learned failure model of the lift: the hand threshold (0.3 N)", {},
                         dict(learned_lift_check=False)),

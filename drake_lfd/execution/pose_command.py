@@ -12,8 +12,10 @@ Every `period` seconds, `pose_command_step`:
 3. Anchor: a retry (the supervisor's RETRY begins) aims at the nominal contact again and
    starts a new attempt; a retry from the approach itself (a blocked approach: the stack is
    higher than believed) shifts that aim up by `blocked_raise` (`aim_shift_W`), for this
-   and every later attempt. The step that enters primitive 2 anchors at the measured tool
-   pose, once per attempt.
+   and every later attempt; a retry after a slide (it lifted nothing: the blade came down on
+   the object, or slid beside it) moves the aim back along the slide, toward the stack's near
+   edge, by `retry_setback_W`, for this and every later attempt. The step that enters
+   primitive 2 anchors at the measured tool pose, once per attempt.
 4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
    each retry, the measured pose is kept; the command blends from it to the skill's pose
    (minimum jerk) by the approach's learned end, or within `retry_blend_s` for a retry. The
@@ -89,7 +91,8 @@ class PoseCommandTables(NamedTuple):
     each primitive's learned duration; phase_span: K (first, last) merged times of each
     primitive's reference samples (floats); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
     force; normal_index: the wrench component of the normal force; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
-    nominal contact pose.
+    nominal contact pose; retry_setback_W (3,) m: a retry after a slide moves the aim by this
+    (`retry_setback_W`).
     """
     mean: Callable
     trajectory: Callable
@@ -102,6 +105,29 @@ class PoseCommandTables(NamedTuple):
     normal_index: int
     p_WTc_nominal: np.ndarray
     quat_WTc_nominal: np.ndarray
+    retry_setback_W: np.ndarray = _ZERO3
+
+
+def demo_contact_setback(skill):
+    """How far behind the stack's near edge the demos' mean contact was, m: along the x axis
+    of the stack frame K (K at the centre of the top face's near edge, x into the stack)."""
+    pre = skill.preprocessing
+    x, y, z, yaw_deg = (float(v) for v in pre.demo_stack_pose)
+    yaw = np.radians(yaw_deg)
+    p_KTc = np.asarray(pre.contact_pose_B[:3], dtype=float) - [x, y, z]
+    return float(np.cos(yaw) * p_KTc[0] + np.sin(yaw) * p_KTc[1])
+
+
+def retry_setback_W(skill, R_WTc, edge_margin):
+    """(3,) m in W: the aim shift that brings a retry's contact `edge_margin` behind the
+    believed stack's near edge, back along the slide (the horizontal x axis of the nominal
+    contact frame Tc, R_WTc (3, 3)); zero when edge_margin is None or the demos' contact was
+    nearer the edge than that."""
+    if edge_margin is None:
+        return _ZERO3
+    back = max(demo_contact_setback(skill) - float(edge_margin), 0.0)
+    slide = np.array([R_WTc[0, 0], R_WTc[1, 0], 0.0])
+    return _frozen(-back * slide / np.linalg.norm(slide))
 
 
 class StartBlend(NamedTuple):
@@ -124,7 +150,8 @@ class PoseCommandState(NamedTuple):
     STOP came (final); updated_at (s): the last step's time; attempt: 0 = the first; blend:
     the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor;
     stopped_at (s): the time of the step that stopped (-1 before); aim_shift_W (3,) m: the
-    attempts' aim relative to the nominal contact (raised by blocked approaches).
+    attempts' aim relative to the nominal contact (raised by blocked approaches, set back after
+    a slide).
 
     As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
     started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4),
@@ -170,14 +197,15 @@ class PoseCommandInputs(NamedTuple):
 
 
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
-                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
+                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, retry_edge_margin=None):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
 
     scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
     preprocessing. cutoff_hz: the pose trajectory's low-pass (learning/trajectory.py; the slide
     through the lift only advances, so the lift never pulls the blade back out); None = the
     exact GMR at every query; monotone_slide: the smoothed slide and lift only advance along
-    their main direction (learning/trajectory.py)."""
+    their main direction (learning/trajectory.py); retry_edge_margin (m or None): where a retry
+    after a slide aims (`retry_setback_W`)."""
     if cutoff_hz is None:
         trajectory, mean = skill.pose_regressor.predict, skill.pose_regressor.predict_mean
     else:
@@ -192,7 +220,8 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     profile = None if force_profile is None else np.asarray(force_profile, dtype=float)
     return PoseCommandTables(mean, trajectory, np.asarray(scales, dtype=float), representation, durations,
                              phase_span, skill.time, profile, int(normal_index),
-                             np.array(X_WTc_nominal.p, dtype=float), quaternion_from_rotation(X_WTc_nominal.R))
+                             np.array(X_WTc_nominal.p, dtype=float), quaternion_from_rotation(X_WTc_nominal.R),
+                             retry_setback_W(skill, np.asarray(X_WTc_nominal.R), retry_edge_margin))
 
 
 def initial_state(tables):
@@ -255,6 +284,8 @@ def pose_command_step(rules, tables, state, inputs):
     if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
         if before.primitive == 1:  # blocked on the approach: aim higher from now on
             aim_shift_W = aim_shift_W + np.array([0.0, 0.0, rules.sequencer.blocked_raise])
+        elif tables.retry_setback_W.any():  # the slide lifted nothing: aim nearer the edge from now on
+            aim_shift_W = np.array([tables.retry_setback_W[0], tables.retry_setback_W[1], aim_shift_W[2]])
         touched_z = float(p_WTc[2]) if anchored else None   # the failed attempt's touch: the stack's top
         p_WTc, quat_WTc, anchored, attempt = tables.p_WTc_nominal, tables.quat_WTc_nominal, False, attempt + 1
         if aim_shift_W.any():

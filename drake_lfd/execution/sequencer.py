@@ -61,6 +61,13 @@ class SequencerRules:
     # the believed stack's (the lateral aim stays the nominal one): the touch measured the
     # stack's top, and aiming at a believed height 2 cm off landed retries on the object.
     retry_keeps_height: bool = True
+    # A retry after a slide that lifted nothing aims this far behind the believed stack's near
+    # edge, m, along the slide (None: at the demos' contact again, ablation same-aim-retry). The
+    # shipped demos touch down 9.1 mm behind the edge; an object whose near edge, or a turned
+    # object's corner, comes nearer than that is landed on, and every retry at the same aim
+    # landed on it again. The margin is the believed pose's error (5 mm in the campaigns): at
+    # 3 mm a retry came down in front of the edge, against the stack's side, and never met its top.
+    retry_edge_margin: Optional[float] = 0.005
     # The fingers close this long before the expected end of the slide, s (the switcher's
     # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5

@@ -105,6 +105,7 @@ class GmmHsmm(WithGmmEmissions):
         self._log_end = _log(self.hazard)
         self._log_stay = _log(1.0 - self.hazard)
         self.stay = 1.0 - self.hazard
+        self._stay_head, self._stay_last = self.stay[:, :-1], self.stay[:, -1]
         self.handover = np.where(self.absorbing[:, None], 0.0, self.next_state)   # at a segment's end
         self._log_next = _log(self.handover)
         self._ending_cache = {}
@@ -155,8 +156,8 @@ class GmmHsmm(WithGmmEmissions):
         """p(s_t, d_t | x_..t-1) (K, D) from the normalized α_{t-1} (K, D)."""
         out = np.empty_like(alpha)
         out[:, 0] = (alpha * self.hazard).sum(axis=-1) @ self.handover
-        out[:, 1:] = alpha[:, :-1] * self.stay[:, :-1]
-        out[:, -1] += alpha[:, -1] * self.stay[:, -1]
+        np.multiply(alpha[:, :-1], self._stay_head, out=out[:, 1:])
+        out[:, -1] += alpha[:, -1] * self._stay_last
         return out
 
     # Batch recursions (EM, offline filtering) in the scaled linear domain (Rabiner): the
@@ -237,8 +238,10 @@ class GmmHsmm(WithGmmEmissions):
         e, _ = self.emissions.scaled_density(np.asarray(x, dtype=float))
         if emission_of is not None:
             e = e[emission_of]
-        joint = (self.initial_alpha() if alpha is None else self._predict(np.asarray(alpha))) * e[:, None]
-        return joint / joint.sum()
+        joint = self.initial_alpha() if alpha is None else self._predict(np.asarray(alpha))
+        joint *= e[:, None]
+        joint /= joint.sum()
+        return joint
 
     @property
     def filter_state_shape(self):
@@ -250,9 +253,13 @@ class GmmHsmm(WithGmmEmissions):
 
     def restricted(self, alpha, first):
         """The normalized α conditioned on the state being `first` (0-based) or later."""
-        alpha = np.where((np.arange(self.n_states) >= first)[:, None], alpha, 0.0)
+        alpha = np.array(alpha, dtype=float)
+        alpha[:first] = 0.0
         total = alpha.sum()
-        return alpha / total if total > 0 else self.starting_at(first, 1)
+        if total > 0:
+            alpha /= total
+            return alpha
+        return self.starting_at(first, 1)
 
     def ends_within(self, alpha, state, steps):
         """P(state k's segment ends within the next `steps` samples, given the evidence so far

@@ -22,6 +22,7 @@ decision and the labelled boundary over the training demos (a demo where the dec
 comes counts the rest of its length). Ties go to the threshold nearest 1/2.
 """
 
+import functools
 from typing import NamedTuple, Optional
 
 import numpy as np
@@ -49,13 +50,16 @@ class ThresholdChoice(NamedTuple):
     grid_errors: np.ndarray
 
 
+@functools.lru_cache(maxsize=None)
 def emission_map(n_states, decided, commanded=COMMANDED):
     """(K,) the density each state scores a sample with while `decided` is current: the later
-    states take the current one's when the pending decision is commanded; None: their own."""
+    states take the current one's when the pending decision is commanded; None: their own.
+    Memoized (every decision step asks), so read-only."""
     if decided >= n_states or not commanded[decided - 1]:
         return None
     states = np.arange(n_states)
     states[decided:] = decided - 1
+    states.setflags(write=False)
     return states
 
 

@@ -14,8 +14,9 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from drake_lfd.execution.pose_command import (Pose, PoseCommandInputs, PoseCommandRules, PoseCommandState,
-                                              StartBlend, desired_pose, initial_state, pose_command_step,
-                                              pose_command_tables, pose_covariance, start_pose)
+                                              StartBlend, demo_contact_setback, desired_pose, initial_state,
+                                              pose_command_step, pose_command_tables, pose_covariance,
+                                              retry_setback_W, start_pose)
 from drake_lfd.execution.profiles import minimum_jerk
 from drake_lfd.execution.sequencer import SequencerRules, SequencerState, SupervisorMode
 from drake_lfd.preprocess.orientation import rotation_from_quaternion
@@ -69,8 +70,8 @@ def wrench(normal_force):
     return w
 
 
-def step(state, sensed, mode=SupervisorMode.RUN, force=SLIDE_FORCE, X=None, rules=RULES):
-    return pose_command_step(rules, TABLES, state, PoseCommandInputs(state.updated_at + DT, sensed, mode,
+def step(state, sensed, mode=SupervisorMode.RUN, force=SLIDE_FORCE, X=None, rules=RULES, tables=TABLES):
+    return pose_command_step(rules, tables, state, PoseCommandInputs(state.updated_at + DT, sensed, mode,
                                                                      wrench(force), X))
 
 
@@ -241,6 +242,38 @@ def test_a_retry_from_the_approach_aims_higher_from_then_on():
     plain = step(at(step(initial_state(TABLES), 1, X=X_NOMINAL), 1, 0.98), 1, SupervisorMode.RETRY, X=X_blocked)
     assert plain.attempt == 1 and not plain.aim_shift_W.any()
     np.testing.assert_array_equal(plain.p_WTc, X_NOMINAL.p)
+
+
+def test_a_retry_after_a_slide_aims_nearer_the_stack_edge_from_then_on():
+    # The demos' stack K turned 30 deg, their contact 9 mm behind its near edge (along x_K) and
+    # 2 mm to the side: with a 5 mm margin, a retry after an empty lift aims 4 mm back along the
+    # slide, Tc's horizontal x (here W's x: X_NOMINAL only pitches).
+    yaw = np.radians(30.0)
+    p_BK, x_K, y_K = np.array([0.5, 0.1, 0.4]), np.array([np.cos(yaw), np.sin(yaw), 0.0]), np.array([-np.sin(yaw), np.cos(yaw), 0.0])
+    contact_B = p_BK + 0.009 * x_K + 0.002 * y_K + [0.0, 0.0, 0.001]
+    skill = SimpleNamespace(**vars(SKILL), preprocessing=SimpleNamespace(
+        demo_stack_pose=[*p_BK, 30.0], contact_pose_B=np.r_[contact_B, 1.0, 0.0, 0.0, 0.0]))
+    assert demo_contact_setback(skill) == pytest.approx(0.009, abs=1e-15)
+    back = np.array([-0.004, 0.0, 0.0])
+    tables = pose_command_tables(skill, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None,
+                                 retry_edge_margin=0.005)
+    np.testing.assert_allclose(tables.retry_setback_W, back, rtol=0, atol=1e-15)
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False))
+    state = at(step(initial_state(tables), 2, X=X_MEASURED, rules=rules, tables=tables), 3, 0.2)
+    state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules, tables=tables)
+    np.testing.assert_array_equal(state.aim_shift_W, tables.retry_setback_W)
+    np.testing.assert_allclose(state.p_WTc, X_NOMINAL.p + back, rtol=0, atol=1e-15)
+    # The next retry after a slide keeps it (it does not move on by another 4 mm).
+    state = at(step(at(state, 1, 0.95), 2, X=X_MEASURED, rules=rules, tables=tables), 3, 0.2)
+    state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules, tables=tables)
+    np.testing.assert_allclose(state.p_WTc, X_NOMINAL.p + back, rtol=0, atol=1e-15)
+    # A retry from the approach (blocked: the stack, not the object, was met) is not set back.
+    blocked = step(at(step(initial_state(tables), 1, X=X_NOMINAL, rules=rules, tables=tables), 1, 0.98), 1,
+                   SupervisorMode.RETRY, X=X_NOMINAL, rules=rules, tables=tables)
+    np.testing.assert_array_equal(blocked.p_WTc, X_NOMINAL.p)
+    # No set-back when off, or when the demos touched nearer the edge than the margin.
+    assert not retry_setback_W(skill, X_NOMINAL.R, None).any()
+    assert not retry_setback_W(skill, X_NOMINAL.R, 0.012).any()
 
 
 def test_the_press_integrates_the_normal_force_error():
