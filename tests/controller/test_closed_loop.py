@@ -1,5 +1,6 @@
 """The learned controller against the simulated station, through the contract only."""
 
+import dataclasses as dc
 import re
 
 import numpy as np
@@ -166,6 +167,8 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert not ablated_options("no-monotone", options).monotone_slide
     assert ablated_options("no-press", options).sequencer.press_gain == 0.0
     assert ablated_options("no-retry-hop", options).sequencer.retry_hop == 0.0
+    assert ablated_options("same-aim-retry", options).sequencer.retry_edge_margin is None
+    assert options.sequencer.retry_edge_margin == 0.005
     assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
     assert ablated_options("oracle", options).oracle_switcher
     assert ablated_options("no-start-tare", options).start_tare_s == 0.0 < options.start_tare_s
@@ -214,3 +217,21 @@ def test_the_contact_search_finds_a_stack_higher_than_believed(shipped_skill):
     assert searched.result.success, (searched.result, searched.events)
     assert searched.retries == 1 and "approach blocked" in searched.events[0][2]
     assert run_summary(searched)["stopped_safely"]
+
+
+@pytest.mark.slow
+def test_a_retry_after_an_empty_slide_aims_nearer_the_stack_edge(shipped_skill_file):
+    # The standard spec's seed-1 episode 22: a clamp turned so that its nearest corner lies 6.8 mm
+    # behind the stack's edge, nearer than the demos' touchdown (9.1 mm). The first slide lifts
+    # nothing; aimed again at the demos' contact, every retry lifts nothing too; aimed 5 mm behind
+    # the believed edge, the second attempt picks the clamp.
+    from drake_lfd.app.campaign import draw_episodes, run_spec
+    from drake_lfd.app.campaign_spec import CampaignSpec
+
+    spec = CampaignSpec(skill=str(shipped_skill_file), episodes=23, seed=1)
+    episode = draw_episodes(spec)[22]
+    assert episode.object == "clamp"
+    runs = {name: run_spec(dc.replace(spec, ablation=name), episode) for name in ("full", "same-aim-retry")}
+    assert runs["full"]["success"] and runs["full"]["attempts"] == 2, runs["full"]["events"]
+    assert "slide failed" in runs["full"]["events"][0][2] and runs["full"]["stopped_safely"]
+    assert not runs["same-aim-retry"]["success"] and runs["same-aim-retry"]["attempts"] == 3
