@@ -5,8 +5,8 @@ put back), by name, for campaigns that measure what each rule contributes.
 controller as it ships (the switcher's learned decisions with the contact force guard, the
 trajectory's low-pass and monotone slide, the press, the informed retry (from the approach's
 start, aimed at the height the failed attempt touched, and after a slide nearer the stack's
-edge) with its hop, the guard descent and the
-start tare).
+edge) with its hop, the guard descent, the contact search (a blocked approach retries higher),
+the approach's time limit and the start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
 demonstrated sliding force; it also wanted the contact for 30 ms).
@@ -32,10 +32,10 @@ ABLATIONS = {
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
     "hand-lift-check": ("- the learned failure model of the lift: the hand threshold (0.3 N)", {},
                         dict(learned_lift_check=False)),
-    "contact-search": ("+ the contact search, for a stack whose height is not known within 3 cm: a blocked "
-                       "approach (|F| >= 15 N for 0.1 s) retries 3 cm higher, and the guard descends up to 6 cm",
-                       dict(blocked_raise=0.03, guard_depth=0.06),
-                       dict(supervisor=dict(blocked_force_N=15.0))),
+    "no-contact-search": ("- the contact search, for a stack whose height is not known within 3 cm: no blocked "
+                          "approach (|F| >= 15 N for 0.1 s retries 3 cm higher), and the guard descends 4 cm, not 6",
+                          dict(blocked_raise=0.0, guard_depth=0.04),
+                          dict(supervisor=dict(blocked_force_N=None))),
     "backoff-retry": ("- the informed retry: a retry restarts the approach 1.5 s before its learned end and "
                       "aims at the believed stack's height, not the touched one (the retry up to "
                       "commit f0acfe5)", dict(retry_backoff_s=1.5, retry_keeps_height=False), {}),

@@ -48,7 +48,7 @@ from pydrake.systems.primitives import DiscreteDerivative, SharedPointerSystem, 
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import OracleRules
-from drake_lfd.execution.sequencer import SequencerRules
+from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import TOOL_FRAME, make_controller_plant
@@ -101,6 +101,10 @@ class ControllerOptions:
     # noise, and under the lift check's 0.3 N.
     tare_least_force: float = 0.2
     tare_least_torque: float = 0.01
+    # The approach ends (the supervisor's rule 4c: a retry, or a stop after the retries) once it
+    # has rested this long at the guard descent's full depth without contact, s: contact is
+    # decided within 80 ms of a touch on the stack's top (the campaigns' decision timing).
+    approach_dwell_s: float = 1.0
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -186,11 +190,23 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 
 
 def supervisor_rules(skill, options):
-    """The supervisor's rules: the options', with the skill's failure model of the lift when it
-    has one and the options want it."""
+    """The supervisor's rules: the options', with the approach's time limit from the skill (unless
+    the options set one), a retry settled after the sequencer's lockout, and the skill's failure
+    model of the lift when it has one and the options want it."""
+    rules = options.supervisor
+    if rules.approach_timeout_s is None:
+        rules = dc.replace(rules, approach_timeout_s=approach_time_limit(skill.primitive_durations[0], options))
+    if rules.retry_settle_s is None:
+        rules = dc.replace(rules, retry_settle_s=options.sequencer.retry_lockout_s)
     if skill.lift_load_model is None or not options.learned_lift_check:
-        return options.supervisor
-    return dc.replace(options.supervisor, lift_load_model=tuple(skill.lift_load_model))
+        return rules
+    return dc.replace(rules, lift_load_model=tuple(skill.lift_load_model))
+
+
+def approach_time_limit(approach_s, options):
+    """How long an approach may run without contact, s: the learned approach (approach_s), its
+    guard descent to full depth, and `approach_dwell_s` resting there."""
+    return approach_run_out_s(options.sequencer, float(approach_s)) + options.approach_dwell_s
 
 
 def _add_oracle(builder, period, options):

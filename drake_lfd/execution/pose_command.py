@@ -10,9 +10,9 @@ Every `period` seconds, `pose_command_step`:
 1. STOP is final, whatever the mode says afterwards.
 2. The sequencer steps on the switcher's decisions (execution.sequencer.sequence_step).
 3. Anchor: a retry (the supervisor's RETRY begins) aims at the nominal contact again and
-   starts a new attempt; a retry from the approach itself (a blocked approach: the stack is
-   higher than believed) shifts that aim up by `blocked_raise` (`aim_shift_W`), for this
-   and every later attempt; a retry after a slide (it lifted nothing: the blade came down on
+   starts a new attempt; a retry from the approach itself before it ran out (a blocked
+   approach: the stack is higher than believed) shifts that aim up by `blocked_raise`
+   (`aim_shift_W`), for this and every later attempt; a retry after a slide (it lifted nothing: the blade came down on
    the object, or slid beside it) moves the aim back along the slide, toward the stack's near
    edge, by `retry_setback_W`, for this and every later attempt. The step that enters
    primitive 2 anchors at the measured tool pose, once per attempt.
@@ -46,8 +46,8 @@ from typing import Callable, NamedTuple, Optional
 
 import numpy as np
 
-from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, guard_descent,
-                                           press_step, sequence_step, start_blend_weight)
+from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, approach_run_out_s,
+                                           guard_descent, press_step, sequence_step, start_blend_weight)
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
 from drake_lfd.preprocess.orientation import (quaternion_from_rotation, rotation_from_quaternion, rotation_matrix,
                                              rotvec_from_matrix)
@@ -282,7 +282,8 @@ def pose_command_step(rules, tables, state, inputs):
     measured, aim_shift_W = inputs.X_WT_measured, state.aim_shift_W
     retrying = mode == SupervisorMode.RETRY and before.last_mode != SupervisorMode.RETRY   # as the sequencer's
     if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
-        if before.primitive == 1:  # blocked on the approach: aim higher from now on
+        if before.primitive == 1 and before.elapsed < approach_run_out_s(rules.sequencer, tables.durations[0]):
+            # blocked on the approach (an approach that ran out keeps its aim): aim higher from now on
             aim_shift_W = aim_shift_W + np.array([0.0, 0.0, rules.sequencer.blocked_raise])
         elif tables.retry_setback_W.any():  # the slide lifted nothing: aim nearer the edge from now on
             aim_shift_W = np.array([tables.retry_setback_W[0], tables.retry_setback_W[1], aim_shift_W[2]])

@@ -50,13 +50,15 @@ class SequencerRules:
     retry_hop: float = 0.08
     # Past the learned approach without contact: descend at this speed, m/s ...
     guard_speed: float = 0.02
-    # ... at most this far, m.
-    guard_depth: float = 0.04
-    # A retry from the approach (the supervisor's blocked approach: a stack higher than
-    # believed) aims this much higher for that attempt and every later one, m (0 = never;
-    # the contact search sets it). The learned approach meets a stack up to ~3.3 cm above the
-    # believed on its top (the moved-stack campaign), so one raise of 3 cm doubles that.
-    blocked_raise: float = 0.0
+    # ... at most this far, m (the contact search: a stack 4 cm lower than believed needed 4.1 cm;
+    # ablation no-contact-search: 4 cm).
+    guard_depth: float = 0.06
+    # A retry from the approach before it ran out (the supervisor's blocked approach: a stack
+    # higher than believed) aims this much higher for that attempt and every later one, m (0 =
+    # never; ablation no-contact-search). The learned approach meets a stack up to ~3.3 cm above
+    # the believed on its top (the moved-stack campaign), so one raise of 3 cm doubles that. A
+    # retry from an approach that ran out (the guard descent complete) keeps its aim.
+    blocked_raise: float = 0.03
     # A retry after an attempt that touched the stack aims at the height of that touch instead of
     # the believed stack's (the lateral aim stays the nominal one): the touch measured the
     # stack's top, and aiming at a believed height 2 cm off landed retries on the object.
@@ -143,6 +145,12 @@ def start_blend_weight(state, blend_from, durations, blend_span=None):
     if span <= 0.0:
         return 0.0
     return 1.0 - minimum_jerk((state.elapsed - blend_from) / span)
+
+
+def approach_run_out_s(rules, approach_s):
+    """How far into an approach (s from its start; approach_s: its learned duration) the learned
+    approach and its guard descent have both ended."""
+    return approach_s + (rules.guard_depth / rules.guard_speed if rules.guard_depth > 0.0 else 0.0)
 
 
 def guard_descent(rules, durations, state):

@@ -8,14 +8,21 @@ Rules, in priority order, at every step of `period` seconds:
 3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
    changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
    simulation at rest can be, so pass None there to disable.)
-4. RETRY ends when the switcher reports primitive 2 again -> RUN.
-4b. Blocked approach (off unless `blocked_force_N` is set: the contact search): in primitive 1,
+4. RETRY ends when the switcher reports primitive 2 again, or once the retry's approach has
+   run `retry_settle_s` (the switcher and the pose source have restarted; rules 4b and 4c
+   then watch the retry's approach too) -> RUN.
+4b. Blocked approach (the contact search; off when `blocked_force_N` is None): in primitive 1,
    |F| of the tared, filtered tool force at least `blocked_force_N` for `blocked_s` -> RETRY
    (a retry like the failed slide's, counted against `max_retries`; STOP after them). A
    stack higher than believed meets the blade on its side, which pushes the blade back and
    down without ever pushing it up: the switcher rightly never decides contact, and the
    approach would press on until the force limit or the run's end. The pose source raises its
    aim on such a retry (execution.pose_command).
+4c. The approach ran out (off unless `approach_timeout_s` is set: the controller sets it from
+   the skill): primitive 1 for `approach_timeout_s` since the start or the last retry, without
+   contact -> RETRY, or STOP after `max_retries`. The learned approach and its guard descent
+   have ended and the blade rests where nothing pushes it up (on the stack's edge, against its
+   side): without this rule it waited there until the run's end.
 5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
    wrench, load_sign * F_T[normal_force_index], is the lift's load (an object's weight on the
    blade, pressing along -z_T; without an object the tare leaves ~0). With the skill's failure
@@ -48,11 +55,17 @@ class SupervisorRules:
     load_sign: float = -1.0
     # The skill's failure model (a LiftLoadModel), replacing min_load_N; None: the hand threshold.
     lift_load_model: Optional[tuple] = None
-    # The blocked approach (rule 4b), N: twice the demos' median sliding force (~7 N) and well
-    # under the force limit; None = off.
-    blocked_force_N: Optional[float] = None
+    # The blocked approach (rule 4b, the contact search), N: twice the demos' median sliding force
+    # (~7 N) and well under the force limit; None = off (ablation no-contact-search).
+    blocked_force_N: Optional[float] = 15.0
     # ... held this long, s (contact is decided within ~30 ms of a touch on the stack's top).
     blocked_s: float = 0.1
+    # The approach's time limit (rule 4c), s; None = none (the controller sets it from the skill:
+    # `approach_time_limit`).
+    approach_timeout_s: Optional[float] = None
+    # A RETRY ends this long into the retry's approach, s, if primitive 2 has not ended it first
+    # (None: only primitive 2 does; the controller sets the sequencer's retry lockout).
+    retry_settle_s: Optional[float] = None
 
 
 class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
@@ -62,14 +75,15 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
     lift_elapsed: float = 0.0
     stale_for: float = 0.0
     blocked_for: float = 0.0
+    approach_for: float = 0.0   # s in primitive 1 since the start or the last retry (RUN or RETRY)
 
     def as_vector(self):
-        return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for, self.blocked_for],
-                        dtype=float)
+        return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for, self.blocked_for,
+                         self.approach_for], dtype=float)
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]), float(v[5]))
+        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]), float(v[5]), float(v[6]))
 
 
 def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt):
@@ -91,9 +105,19 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
     if state.mode == SupervisorMode.HOLD:
         state = state._replace(mode=SupervisorMode.RUN)
         decisions.append(("RUN", "watchdog: fresh wrench samples again"))
+    approach_for = state.approach_for + dt if primitive == 1 else 0.0
+    state = state._replace(approach_for=approach_for)
     if state.mode == SupervisorMode.RETRY and primitive == 2:
         state = state._replace(mode=SupervisorMode.RUN)
         decisions.append(("RUN", f"retry {state.retries}: primitive 2 re-entered"))
+    if state.mode == SupervisorMode.RETRY and rules.retry_settle_s is not None and \
+            approach_for >= rules.retry_settle_s - 1e-9:
+        state = state._replace(mode=SupervisorMode.RUN)
+        decisions.append(("RUN", f"retry {state.retries}: the approach runs again ({rules.retry_settle_s} s)"))
+    if primitive == 1 and rules.approach_timeout_s is not None and state.mode == SupervisorMode.RUN and \
+            approach_for >= rules.approach_timeout_s - 1e-9:
+        return _retry_or_stop(rules, state, decisions,
+                              f"approach ran out: no contact {approach_for:.2f} s into the approach")
     if primitive == 1 and rules.blocked_force_N is not None and state.mode == SupervisorMode.RUN:
         tool_force = float(np.linalg.norm(np.asarray(wrench_T)[:3]))
         blocked_for = state.blocked_for + dt if tool_force >= rules.blocked_force_N else 0.0
@@ -118,7 +142,7 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
 def _retry_or_stop(rules, state, decisions, failure):
     """RETRY (one more retry) after `failure`, or STOP once the retries are used up."""
     if state.retries < rules.max_retries:
-        return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1), decisions + [
+        return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1, approach_for=0.0), decisions + [
             ("RETRY", f"{failure}, retry {state.retries + 1} of {rules.max_retries}")]
     return state._replace(mode=SupervisorMode.STOP), decisions + [
         ("STOP", f"{failure} after {state.retries} retries")]

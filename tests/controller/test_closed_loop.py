@@ -172,10 +172,11 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
     assert ablated_options("oracle", options).oracle_switcher
     assert ablated_options("no-start-tare", options).start_tare_s == 0.0 < options.start_tare_s
-    search = ablated_options("contact-search", options)
-    assert search.supervisor.blocked_force_N == 15.0 and options.supervisor.blocked_force_N is None
-    assert search.sequencer.blocked_raise == 0.03 and search.sequencer.guard_depth == 0.06
-    assert search.supervisor.force_limit_N == options.supervisor.force_limit_N   # the rest kept
+    unsearched = ablated_options("no-contact-search", options)
+    assert options.supervisor.blocked_force_N == 15.0 and unsearched.supervisor.blocked_force_N is None
+    assert (options.sequencer.blocked_raise, options.sequencer.guard_depth) == (0.03, 0.06)
+    assert (unsearched.sequencer.blocked_raise, unsearched.sequencer.guard_depth) == (0.0, 0.04)
+    assert unsearched.supervisor.force_limit_N == options.supervisor.force_limit_N   # the rest kept
     assert ablated_options("full", options) == options
     with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
         ablated_options("no-learning", options)
@@ -202,21 +203,26 @@ def test_a_missed_first_slide_is_recovered_by_the_retry(shipped_skill, object_na
 @pytest.mark.slow
 def test_the_contact_search_finds_a_stack_higher_than_believed(shipped_skill):
     # The stack 3.8 cm above where the controller believes it: the blade meets its side. The
-    # shipped controller presses on and never decides contact; the contact search retries 3 cm
-    # higher once (a blocked approach) and picks the book.
+    # shipped controller's contact search retries 3 cm higher once (a blocked approach) and picks
+    # the book. Without it, contact is never decided: the approach runs out (5 s), twice more
+    # after each retry, and the arm stops.
     from drake_lfd.station.sim.station import X_WK_of
 
     scenario = load_scenario(default_scenario_path("book"))
     believed = X_WK_of(scenario)
     scenario.stack_position = [*scenario.stack_position[:2], scenario.stack_position[2] + 0.038]
     runs = {name: run_episode(scenario, shipped_skill, X_WK_believed=believed,
-                              options=ablated_options(name, ControllerOptions()), max_time=12.0)
-            for name in ("full", "contact-search")}
-    assert not runs["full"].result.success and runs["full"].events == []
-    searched = runs["contact-search"]
+                              options=ablated_options(name, ControllerOptions()), max_time=max_time)
+            for name, max_time in (("full", 12.0), ("no-contact-search", 16.5))}
+    searched = runs["full"]
     assert searched.result.success, (searched.result, searched.events)
     assert searched.retries == 1 and "approach blocked" in searched.events[0][2]
     assert run_summary(searched)["stopped_safely"]
+    stalled = runs["no-contact-search"]
+    assert not stalled.result.success and stalled.retries == 2
+    assert [decision for _, decision, _ in stalled.events] == ["RETRY", "RUN", "RETRY", "RUN", "STOP"]
+    assert all("approach ran out" in reason for _, decision, reason in stalled.events if decision != "RUN")
+    assert run_summary(stalled)["stopped_safely"]
 
 
 @pytest.mark.slow

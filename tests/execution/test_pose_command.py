@@ -54,7 +54,7 @@ SKILL = SimpleNamespace(time=TIME, primitive_offsets=OFFSETS, primitive_duration
 TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None)
 # Contact at the first decided step; a retry backs 0.4 s off the approach's end, blends
 # within 0.3 s (both shorter than the hand-made approach) and aims at the nominal contact.
-SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False)
+SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False, blocked_raise=0.0)
 RULES = PoseCommandRules(SEQUENCER, DT)
 
 
@@ -202,11 +202,11 @@ def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
 
 
 def test_a_retry_keeps_the_height_the_failed_attempt_touched_at():
-    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3))   # the default
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.0))
     state = at(step(initial_state(TABLES), 2, X=X_MEASURED, rules=rules), 3, 0.2)   # touched at z 0.19
     state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules)
     np.testing.assert_array_equal(state.p_WTc, [X_NOMINAL.p[0], X_NOMINAL.p[1], X_MEASURED.p[2]])
-    # A retry of an attempt that never touched (blocked on the approach) aims at the nominal.
+    # A retry of an attempt that never touched (blocked on the approach, no raise) aims at the nominal.
     blocked = step(at(step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules), 1, 0.98), 1, SupervisorMode.RETRY,
                    X=X_NOMINAL, rules=rules)
     np.testing.assert_array_equal(blocked.p_WTc, X_NOMINAL.p)
@@ -242,6 +242,13 @@ def test_a_retry_from_the_approach_aims_higher_from_then_on():
     plain = step(at(step(initial_state(TABLES), 1, X=X_NOMINAL), 1, 0.98), 1, SupervisorMode.RETRY, X=X_blocked)
     assert plain.attempt == 1 and not plain.aim_shift_W.any()
     np.testing.assert_array_equal(plain.p_WTc, X_NOMINAL.p)
+    # A retry from an approach that ran out (the learned 1 s and the guard descent's 0.06 / 0.02 s
+    # over) keeps its aim: the blade rested low, on an edge, not against a higher stack.
+    ran_out = at(step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules), 1, 1.0 + 3.0)
+    ran_out = step(ran_out, 1, SupervisorMode.RETRY, X=X_blocked, rules=rules)
+    assert ran_out.attempt == 1 and not ran_out.aim_shift_W.any()
+    still_descending = at(step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules), 1, 1.0 + 2.9)
+    np.testing.assert_array_equal(step(still_descending, 1, SupervisorMode.RETRY, X=X_blocked, rules=rules).aim_shift_W, up)
 
 
 def test_a_retry_after_a_slide_aims_nearer_the_stack_edge_from_then_on():
@@ -267,10 +274,12 @@ def test_a_retry_after_a_slide_aims_nearer_the_stack_edge_from_then_on():
     state = at(step(at(state, 1, 0.95), 2, X=X_MEASURED, rules=rules, tables=tables), 3, 0.2)
     state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules, tables=tables)
     np.testing.assert_allclose(state.p_WTc, X_NOMINAL.p + back, rtol=0, atol=1e-15)
-    # A retry from the approach (blocked: the stack, not the object, was met) is not set back.
+    # A retry from the approach (blocked: the stack, not the object, was met) is not set back
+    # (it is raised: the contact search).
     blocked = step(at(step(initial_state(tables), 1, X=X_NOMINAL, rules=rules, tables=tables), 1, 0.98), 1,
                    SupervisorMode.RETRY, X=X_NOMINAL, rules=rules, tables=tables)
-    np.testing.assert_array_equal(blocked.p_WTc, X_NOMINAL.p)
+    np.testing.assert_allclose(blocked.p_WTc, X_NOMINAL.p + [0.0, 0.0, rules.sequencer.blocked_raise], rtol=0,
+                               atol=1e-15)
     # No set-back when off, or when the demos touched nearer the edge than the margin.
     assert not retry_setback_W(skill, X_NOMINAL.R, None).any()
     assert not retry_setback_W(skill, X_NOMINAL.R, 0.012).any()

@@ -135,3 +135,38 @@ def test_a_blocked_approach_retries_and_only_with_the_contact_search(forced_step
     assert Feed(forced_step, rules).run(2, 30, normal_force=20.0).mode == SupervisorMode.RUN
     off = Feed(forced_step, dataclasses.replace(rules, blocked_force_N=None)).run(1, 30, normal_force=-20.0)
     assert off.mode == SupervisorMode.RUN and off.decisions == []
+
+
+def test_an_approach_that_runs_out_retries_then_stops(forced_step):
+    # No contact 0.3 s into the approach (the rule's limit here): RETRY, counted as a retry; the
+    # retry's approach is watched too once it has settled (0.05 s), and after max_retries: STOP.
+    rules = dataclasses.replace(RULES, approach_timeout_s=0.3, retry_settle_s=0.05, watchdog_timeout_s=None)
+    stalled = Feed(forced_step, rules)
+    stalled.run(1, 29)
+    assert stalled.mode == SupervisorMode.RUN
+    stalled.run(1, 1)
+    assert (stalled.mode, stalled.retries) == (SupervisorMode.RETRY, 1)
+    assert "approach ran out" in stalled.system.events[-1][2]
+    stalled.run(1, 5)
+    assert stalled.mode == SupervisorMode.RUN and "the approach runs again" in stalled.system.events[-1][2]
+    stalled.run(1, 24)
+    assert stalled.mode == SupervisorMode.RUN          # 0.29 s into the retry's approach
+    stalled.run(1, 1).run(1, 30)
+    assert (stalled.mode, stalled.retries) == (SupervisorMode.STOP, 2)
+    assert stalled.decisions == ["RETRY", "RUN", "RETRY", "RUN", "STOP"]
+    # A contact decided within the limit ends the approach: the slide and the lift run on.
+    picked = Feed(forced_step, rules).run(1, 29).run(2, 50).run(3, 50, normal_force=-2.0)
+    assert picked.mode == SupervisorMode.RUN and picked.decisions == ["RUN"]
+    # Without a limit the approach waits (the rule is off unless the controller sets it).
+    assert Feed(forced_step, dataclasses.replace(rules, approach_timeout_s=None)).run(1, 200).decisions == []
+
+
+def test_a_stale_wrench_does_not_run_the_approach_clock(forced_step):
+    rules = dataclasses.replace(RULES, approach_timeout_s=0.3)
+    stale = np.array([0.1, 0.2, -4.9, 0.0, 0.01, 0.0])
+    feed = Feed(forced_step, rules).run(1, 20).run(1, 50, wrench_S=stale)
+    assert feed.mode == SupervisorMode.HOLD
+    feed.run(1, 5)                                     # 0.20 + 0.03 (before HOLD) + 0.05 s
+    assert feed.mode == SupervisorMode.RUN and feed.retries == 0
+    feed.run(1, 5)
+    assert feed.mode == SupervisorMode.RETRY and "approach ran out" in feed.system.events[-1][2]
