@@ -11,19 +11,14 @@ re-run's delay is printed beside the campaign's: they agree when the code is the
 
 import argparse
 import json
-import math
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from drake_lfd.analysis.campaign_report import campaign_results_file
-from drake_lfd.app.ablations import ablated_options
-from drake_lfd.app.campaign import draw_episodes, scenario_of
-from drake_lfd.app.campaign_spec import load_campaign_spec
-from drake_lfd.app.controller import ControllerOptions
-from drake_lfd.app.sim_driver import run_episode
+from drake_lfd.app.campaign import draw_episodes, episode_run
+from drake_lfd.app.campaign_spec import spec_of_results
 from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.io.skill_file import load_skill
 
@@ -38,12 +33,7 @@ def late_episodes(episodes):
 
 def touch_to_decision(spec, draw, skill):
     """(delay ms, true force N from the first touch to the contact decision) of one re-run."""
-    from pydrake.math import RigidTransform, RollPitchYaw
-
-    X_WK = RigidTransform(RollPitchYaw(0, 0, math.radians(draw.believed_stack_yaw_deg)),
-                          list(draw.believed_stack_position))
-    options = ablated_options(spec.ablation, ControllerOptions(first_attempt_offset_W=(0.0, draw.miss_offset_y, 0.0)))
-    run = run_episode(scenario_of(spec, draw), skill, X_WK_believed=X_WK, options=options)
+    run = episode_run(spec, draw, skill)
     t, truth = run.logs["truth_phase"]
     t_primitive, primitive = run.logs["primitive"]
     touch, decided = np.argmax(truth[:, 0] >= TOUCH_FORCE), t_primitive[np.argmax(primitive[:, 0] >= 2)]
@@ -57,10 +47,7 @@ def main(argv=None):
     parser.add_argument("--skill", help="skill file (default: the campaign's)")
     args = parser.parse_args(argv)
     results = json.loads(campaign_results_file(args.folder).read_text())
-    with tempfile.TemporaryDirectory() as tmp:
-        spec_file = Path(tmp) / "spec.yaml"
-        spec_file.write_text(json.dumps(results["spec"]))  # JSON is YAML
-        spec = load_campaign_spec(spec_file)
+    spec = spec_of_results(results)
     skill = load_skill(args.skill or spec.skill)
     draws = {draw.index: draw for draw in draw_episodes(spec)}
     late = late_episodes(results["episodes"])

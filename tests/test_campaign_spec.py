@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from drake_lfd.app.campaign import draw_episodes, scenario_of
-from drake_lfd.app.campaign_spec import CampaignSpec, Perturbations, SensorFaults, load_campaign_spec, with_overrides
+from drake_lfd.app.campaign_spec import (CampaignSpec, Perturbations, SensorFaults, load_campaign_spec, spec_of_results,
+                                         with_overrides)
 from drake_lfd.cli import main
 from drake_lfd.errors import ConfigError
 from drake_lfd.station.scenario import default_scenario_path, load_scenario, parse_objects
@@ -136,3 +137,13 @@ def test_the_command_reports_bad_input_in_one_line_and_writes_nothing(tmp_path, 
     assert main(["campaign", "--skill", "x.npz", "--objects", "book,spoon", "-o", str(out)]) == 2
     assert "--objects 'book,spoon'" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_a_campaigns_results_give_back_its_spec():
+    # benchmarks re-run a campaign's episodes from its results.json: the spec there (JSON: tuples
+    # became lists) loads back to the spec that ran, and so to the same draws.
+    spec = with_overrides(load_campaign_spec(EXAMPLES / "moved_stack.yaml"), episodes=6, seed=4,
+                          ablation="no-contact-search")
+    results = {"spec": json.loads(json.dumps(dc.asdict(spec)))}
+    assert spec_of_results(results) == spec
+    assert draw_episodes(spec_of_results(results)) == draw_episodes(spec)

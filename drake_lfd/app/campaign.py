@@ -128,23 +128,28 @@ _SKILLS = {}
 def run_spec(spec, episode):
     """One episode of a CampaignSpec (in a worker process) with the controller of its ablation
     (app/ablations.py): a plain dict of the draws and the outcome."""
-    from pydrake.math import RigidTransform, RollPitchYaw
-
-    from drake_lfd.app.ablations import ablated_options
-    from drake_lfd.app.controller import ControllerOptions
     from drake_lfd.app.run_loop import run_summary
-    from drake_lfd.app.sim_driver import run_episode
     from drake_lfd.io.skill_file import load_skill
 
     if spec.skill not in _SKILLS:  # once per worker process
         _SKILLS[spec.skill] = load_skill(spec.skill)
-    scenario = scenario_of(spec, episode)
+    return {**dc.asdict(episode), **run_summary(episode_run(spec, episode, _SKILLS[spec.skill]))}
+
+
+def episode_run(spec, episode, skill):
+    """The run (outcome, events and logs: app/sim_driver.run_episode) of one episode of a
+    CampaignSpec with `skill`, on the controller of the spec's ablation."""
+    from pydrake.math import RigidTransform, RollPitchYaw
+
+    from drake_lfd.app.ablations import ablated_options
+    from drake_lfd.app.controller import ControllerOptions
+    from drake_lfd.app.sim_driver import run_episode
+
     X_WK_believed = RigidTransform(RollPitchYaw(0, 0, math.radians(episode.believed_stack_yaw_deg)),
                                    list(episode.believed_stack_position))
     options = ablated_options(spec.ablation, ControllerOptions(first_attempt_offset_W=(0.0, episode.miss_offset_y, 0.0)))
-    run = run_episode(scenario, _SKILLS[spec.skill], X_WK_believed=X_WK_believed, options=options,
-                      max_time=spec.max_time or None)
-    return {**dc.asdict(episode), **run_summary(run)}
+    return run_episode(scenario_of(spec, episode), skill, X_WK_believed=X_WK_believed, options=options,
+                       max_time=spec.max_time or None)
 
 
 def wilson_interval(successes, n, z=1.959963984540054):

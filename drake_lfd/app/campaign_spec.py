@@ -6,6 +6,9 @@ changes, and the defaults are the standard campaign. Lengths in m, angles in deg
 """
 
 import dataclasses as dc
+import json
+import tempfile
+from pathlib import Path
 from typing import Optional
 
 from drake_lfd.app.ablations import ABLATIONS
@@ -122,3 +125,11 @@ def load_campaign_spec(path):
 def with_overrides(spec, where="command line", **fields):
     """The spec with the given fields replaced (those that are not None), validated."""
     return dc.replace(spec, **{name: value for name, value in fields.items() if value is not None}).validate(where)
+
+
+def spec_of_results(results):
+    """The CampaignSpec a campaign's results.json (loaded: a dict) ran, validated as a spec file."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "spec.yaml"
+        path.write_text(json.dumps(results["spec"]))  # JSON is YAML
+        return load_campaign_spec(path)
