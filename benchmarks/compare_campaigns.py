@@ -1,5 +1,6 @@
 """Per-episode comparison of two campaigns' results files (results.json or episodes.json; same spec): outcome, attempts, lift
-height, end time and the supervisor's events, episode by episode, over the episodes both hold.
+height, end time and the supervisor's events, episode by episode, over the episodes both hold; and how many episodes'
+whole records (every field but the wall time: draws, forces, joint margins, switch times, ...) are equal.
 
     python benchmarks/compare_campaigns.py BEFORE/results.json AFTER/results.json
 """
@@ -10,7 +11,7 @@ a = {e["index"]: e for e in json.load(open(sys.argv[1]))["episodes"]}
 b = {e["index"]: e for e in json.load(open(sys.argv[2]))["episodes"]}
 both = sorted(set(a) & set(b))  # the episodes both hold (a shorter campaign of the same spec: its first ones)
 a, b = [a[i] for i in both], [b[i] for i in both]
-same = 0
+same = identical = 0
 for x, y in zip(a, b):
     tx, ty = x.get("sim_time", x.get("time")), y.get("time", y.get("sim_time"))
     keys = ("success", "reason", "attempts", "stopped")
@@ -23,4 +24,6 @@ for x, y in zip(a, b):
           f"lift {x['lift_height']*100:.3f}->{y['lift_height']*100:.3f} cm (d {dl*1e3:.4f} mm) time {tx:.3f}->{ty:.3f} "
           f"decisions same={ev} dt_max={evt:.4f} reasons same={text} {diff or ''}")
     same += (not diff) and ev
+    identical += all(x[k] == y.get(k) for k in x if k != "wall_time")
+print(f"{identical}/{len(a)} episodes whose whole record but the wall time is equal")
 print(f"{same}/{len(a)} episodes with the same outcome, attempts and decisions")

@@ -1,9 +1,7 @@
 """The controller's joint command stage (diff IK every 10 ms, 1 kHz interpolation, clamp) stays
-POSITION_MARGIN_RAD inside the Panda's joint position limits and within its velocity limits, even
-chasing a pose beyond a joint limit; a start inside the margin is refused."""
+within the Panda's joint position and velocity limits, even chasing a pose beyond a joint limit."""
 
 import numpy as np
-import pytest
 from pydrake.common.value import AbstractValue
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -12,14 +10,13 @@ from pydrake.systems.primitives import ConstantValueSource, LogVectorOutput
 from drake_lfd.robot import panda_params
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
-from drake_lfd.errors import ConfigError
-from drake_lfd.systems.diff_ik import POSITION_MARGIN_RAD, VELOCITY_FRACTION, check_start
+from drake_lfd.systems.diff_ik import VELOCITY_FRACTION
 from drake_lfd.systems.joint_command import add_joint_command
 
 ELBOW = 3  # joint 4: upper limit -0.0698 rad (the arm cannot straighten)
 
 
-def test_commands_chasing_a_pose_beyond_the_elbow_limit_stop_the_margin_inside_it():
+def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits():
     robot = make_controller_plant()
     q_start, q_beyond = np.array(Q_SCOOP_READY), np.array(Q_SCOOP_READY)
     q_start[ELBOW], q_beyond[ELBOW] = -0.25, 0.3
@@ -41,25 +38,10 @@ def test_commands_chasing_a_pose_beyond_the_elbow_limit_stop_the_margin_inside_i
     simulator.AdvanceTo(2.0)
     q = log.FindLog(context).data().T
 
-    assert np.all(q >= panda_params.Q_MIN) and np.all(q <= panda_params.Q_MAX)  # exactly (the clamp)
-    # The diff IK keeps the margin to its QP solver's tolerance (~1e-6 rad): it ran up to the
-    # margin (within 7 µrad) and stayed there.
-    tolerance = 1e-6
-    assert np.all(q >= panda_params.Q_MIN + POSITION_MARGIN_RAD - tolerance)
-    assert np.all(q <= panda_params.Q_MAX - POSITION_MARGIN_RAD + tolerance)
-    assert abs(q[-1, ELBOW] - (panda_params.Q_MAX[ELBOW] - POSITION_MARGIN_RAD)) < 1e-4  # at it, not short
+    assert np.all(q >= panda_params.Q_MIN) and np.all(q <= panda_params.Q_MAX)  # exactly
+    assert abs(q[-1, ELBOW] - panda_params.Q_MAX[ELBOW]) < 1e-6  # it ran onto the limit and stayed
     speed = np.abs(np.diff(q, axis=0)) / 0.001
     assert np.all(speed <= panda_params.V_MAX)  # the Panda's limit, with the 10 % margin...
     # ...which the diff IK's QP keeps to its solver's tolerance (~1e-3 relative).
     assert np.all(speed <= VELOCITY_FRACTION * panda_params.V_MAX * (1 + 2e-3))
     assert speed[:, ELBOW].max() > 0.99 * VELOCITY_FRACTION * panda_params.V_MAX[ELBOW]  # at full speed
-
-
-@pytest.mark.parametrize("joint, side", [(ELBOW, "upper"), (5, "lower")])
-def test_a_start_inside_the_margin_is_refused_naming_the_joint(joint, side):
-    q = np.array(Q_SCOOP_READY)
-    limit = panda_params.Q_MAX[joint] if side == "upper" else panda_params.Q_MIN[joint]
-    q[joint] = limit - 0.5 * POSITION_MARGIN_RAD if side == "upper" else limit + 0.5 * POSITION_MARGIN_RAD
-    with pytest.raises(ConfigError, match=f"panda_joint{joint + 1} "):
-        check_start(q)
-    check_start(Q_SCOOP_READY)  # the ready pose is well inside
