@@ -70,6 +70,17 @@ def _switcher_text(skill):
     return text
 
 
+def _press_text(skill):
+    """What the demos say about the press: the contact stiffness (the derived gain's)."""
+    stiffness = skill.preprocessing.contact_stiffness
+    shown = ("no training demo showed one (the blade's depth does not follow its force beyond the noise): "
+             "the derived gain takes the contact as rigid" if stiffness is None else f"{stiffness / 1e3:.1f} N/mm")
+    return ("The contact's stiffness over the training demos' slides (the median of each demo's slope of "
+            f"the normal force on the blade's depth below its contact height): {shown}. With the robot's "
+            "servo it makes the press loop the variant `derived-press-gain` derives its gain from "
+            "(app/press_loop.py; `python benchmarks/press_gain.py` prints the derivation).")
+
+
 def _write_report(path, title, skill, dataset, tables, jumps, figures):
     switcher, regression, integrated, decisions, events, per_object = (
         tables[name] for name in ("switcher_metrics", "gmr_metrics", "integrated_metrics", "switch_decisions",
@@ -123,6 +134,7 @@ def _write_report(path, title, skill, dataset, tables, jumps, figures):
               markdown_table(decisions, [("split", "Set"), ("against", "Against"), ("boundary", "Boundary"), ("commanded", "Commanded"),
                                          ("threshold", "Threshold"), ("mean_error_ms", "Mean |error| (ms)"),
                                          ("max_error_ms", "Max |error| (ms)"), ("undecided", "Undecided")])]
+    parts += ["## The press", _press_text(skill)]
     naive, merged = jumps
     parts += ["## Primitive boundaries",
               "Pose jump (normalized, Euclidean over 6 dims) between the last sample of a primitive and "

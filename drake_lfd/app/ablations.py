@@ -8,7 +8,8 @@ start, aimed at the height the failed attempt touched, and after a slide nearer 
 edge) with its hop, the guard descent, the contact search (a blocked approach retries higher),
 the approach's time limit and the start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
-switcher. "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
+switcher. "derived-press-gain" replaces a hand constant by its derivation
+(app/press_loop.py). "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
 demonstrated sliding force; it also wanted the contact for 30 ms).
 """
 
@@ -40,6 +41,9 @@ ABLATIONS = {
                       "aims at the believed stack's height, not the touched one (the retry up to "
                       "commit f0acfe5)", dict(retry_backoff_s=1.5, retry_keeps_height=False), {}),
     "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
+    "derived-press-gain": ("~ the press gain derived from the loop (the arm's servo and the demos' contact "
+                           "stiffness at the contact pose, the dead time; a gain margin of 2, a phase margin "
+                           "of 60 deg), not the hand 0.005 m/(N*s)", {}, dict(derive_press_gain=True)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
 }

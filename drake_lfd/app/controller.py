@@ -46,8 +46,10 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import DiscreteDerivative, SharedPointerSystem, ZeroOrderHold
 
+from drake_lfd.app.press_loop import controller_press_gain
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import OracleRules
+from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
@@ -105,6 +107,15 @@ class ControllerOptions:
     # has rested this long at the guard descent's full depth without contact, s: contact is
     # decided within 80 ms of a touch on the stack's top (the campaigns' decision timing).
     approach_dwell_s: float = 1.0
+    # The press law's gain derived from the loop it closes (app/press_loop.py: the arm's servo
+    # and the demos' contact stiffness linearized at the contact pose, the loop's dead time, a
+    # gain margin of 2 and a phase margin of 60 deg) instead of the sequencer's hand press_gain
+    # (the variant derived-press-gain)
+    derive_press_gain: bool = False
+    # ... on the robot's position servo (execution.press_gain.ServoGains): None = the driver's
+    # (run_loop.build_run_diagram fills it in: the sim station's PD gains, the hardware
+    # config's joint impedance).
+    servo: Optional[ServoGains] = None
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -118,6 +129,12 @@ def nominal_contact_pose(skill, X_WK_believed):
     return X_WK_believed @ X_WK_demos.inverse() @ X_BTc
 
 
+def press_command_delay(options):
+    """From the switcher's wrench sample to the diff IK's solution for the press it moved being
+    due, s: the pose source's output waits for the pose sample, then `_pose_lookahead`."""
+    return UPDATE_OFFSETS["pose_sample"] - UPDATE_OFFSETS["switcher"] + _pose_lookahead(options)
+
+
 def _pose_lookahead(options):
     """From the pose sample to when the diff IK's solution is due: the sample waits for the
     next solve, whose ramp reaches it one command step before the solve after."""
@@ -129,6 +146,10 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     to the robot's measured q with `initialize_controller`."""
     builder = DiagramBuilder()
     robot_model = make_controller_plant()
+    if options.derive_press_gain:
+        gain = controller_press_gain(skill, robot_model, X_WTc_nominal, q_initial, options.servo,
+                                     press_command_delay(options), hmm_step_period(skill.sample_period, options.time_step))
+        options = dc.replace(options, sequencer=dc.replace(options.sequencer, press_gain=gain.gain))
     SharedPointerSystem.AddToBuilder(builder, robot_model)
     tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.

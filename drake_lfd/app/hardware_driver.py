@@ -17,6 +17,7 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from drake_lfd.app.controller import ControllerOptions
 from drake_lfd.app.run_loop import run_skill
+from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.station.hardware.station import build_hardware_station, make_lcm, wait_for_first_status
 
 LOG_PERIOD = 0.01
@@ -74,6 +75,7 @@ class HardwareDriver:
         self.config, self.lcm = config, lcm
         self.realtime_rate, self.pace_on_status = realtime_rate, pace_on_status
         self.stale_abort_after = config.stale_abort_after
+        self.servo = ServoGains(tuple(config.joint_stiffness), tuple(config.joint_damping))
         self._pacer = None
 
     def build_station(self):

@@ -95,6 +95,8 @@ def build_run_diagram(driver, skill, X_WTc_nominal, options=ControllerOptions())
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", driver.build_station())
     q_initial = np.asarray(driver.initial_positions(), dtype=float)
+    if options.servo is None:
+        options = dc.replace(options, servo=driver.servo)
     controller = builder.AddNamedSystem("controller", build_controller(skill, X_WTc_nominal, q_initial, options))
     connect(builder, station, controller)
     loggers = add_loggers(builder, station, controller, *driver.log_periods)

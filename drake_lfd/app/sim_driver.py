@@ -9,9 +9,10 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from drake_lfd.app.controller import ControllerOptions, nominal_contact_pose
 from drake_lfd.app.run_loop import build_run_diagram, default_duration, run_skill
+from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME
 from drake_lfd.station.sim.ground_truth import judge_lift
-from drake_lfd.station.sim.station import X_WK_of, build_sim_station, seed_sensor_noise
+from drake_lfd.station.sim.station import ARM_KD, ARM_KP, X_WK_of, build_sim_station, seed_sensor_noise
 
 LOG_PERIOD_WRENCH = 0.001
 LOG_PERIOD_STATE = 0.01
@@ -23,6 +24,7 @@ class SimDriver:
     check_period = 0.1
     stale_abort_after = float("inf")  # the sim station has no watchdog
     log_periods = (LOG_PERIOD_WRENCH, LOG_PERIOD_STATE)
+    servo = ServoGains(tuple(ARM_KP), tuple(ARM_KD))  # the station's joint PD gains
 
     def __init__(self, scenario, meshcat=None):
         self.scenario, self.meshcat = scenario, meshcat

@@ -1,4 +1,4 @@
-"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 4).
+"""The skill file: .npz arrays + a JSON header ("drake-lfd-skill", version 5).
 
 A skill is data: the primitive switcher (an explicit-duration GmmHsmm, arrays "hsmm_*", or an
 ordinary GmmHmm, "hmm_transmat", over standardized force features) and its learned decision
@@ -14,8 +14,9 @@ one SkillFileError naming the file and the field. No pickle; writes are atomic.
 Version 2 made the header typed (version 1 held free-form dicts); version 3 added the
 explicit-duration switcher and the decision thresholds; version 4 whether the wrench is free of
 the tool's inertial load (`tool_inertia_compensated`) and, optional, the retry's failure model
-("lift_load_model": learning/lift_check.py). Older files are refused with a request
-to retrain.
+("lift_load_model": learning/lift_check.py); version 5 the contact stiffness the demos
+showed (`preprocessing.contact_stiffness`, the derived press gain's). Older files are refused
+with a request to retrain.
 """
 
 import json
@@ -35,7 +36,7 @@ from drake_lfd.learning.hsmm import GmmHsmm
 from drake_lfd.learning.lift_check import LiftLoadModel
 
 FORMAT = "drake-lfd-skill"
-FORMAT_VERSION = 4
+FORMAT_VERSION = 5
 _HEADER_FIELDS = ("format", "format_version", "feature_names", "preprocessing", "provenance")
 _PROBABILITY_TOLERANCE = 1e-9
 # Of X_FT's and X_ST's rotation: |R^T R - I| and |det R - 1| at most this.

@@ -25,7 +25,7 @@ from typing import Literal, Optional, get_args
 import numpy as np
 
 import drake_lfd
-from drake_lfd.learning.contact_profile import mean_contact_pose, normal_force_profile
+from drake_lfd.learning.contact_profile import demo_contact_stiffness, mean_contact_pose, normal_force_profile
 from drake_lfd.learning.features import WRENCH_POINTS, ForceFeatures
 from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
@@ -218,7 +218,9 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
     [x, y, z (m), yaw (deg)] of the stack frame K in B while recording; normal_force_profile
     (S,): the demonstrated normal force, N, on the skill's time axis; tool_inertia_compensated:
     the tool's inertial load was removed from the wrench with its weight (the switcher then
-    removes it online too, from the measured arm's motion).
+    removes it online too, from the measured arm's motion); contact_stiffness: N/m, how hard
+    the stack pushed back per metre the blade sank into it over the training demos' slides
+    (learning.contact_profile; None: no demo showed it, the contact taken as rigid).
     """
 
     position_scale: float
@@ -236,6 +238,7 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
     demo_stack_pose: np.ndarray
     normal_force_profile: np.ndarray
     tool_inertia_compensated: bool
+    contact_stiffness: Optional[float]
 
     @classmethod
     def from_header(cls, values):
@@ -264,6 +267,8 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
         v["demo_stack_pose"] = _vector("demo_stack_pose", self.demo_stack_pose, length=4)
         v["normal_force_profile"] = _vector("normal_force_profile", self.normal_force_profile)
         v["tool_inertia_compensated"] = _boolean("tool_inertia_compensated", self.tool_inertia_compensated)
+        v["contact_stiffness"] = (None if self.contact_stiffness is None else
+                                  _number("contact_stiffness", self.contact_stiffness, positive=True))
         return v
 
 
@@ -474,7 +479,10 @@ def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
         demo_stack_pose=np.asarray(demo_stack, dtype=float),
         normal_force_profile=normal_force_profile(dataset.wrench[mask], float(dataset.force_scale),
                                                   int(dataset.normal_force_index)),
-        tool_inertia_compensated=bool(dataset.tool_inertia_compensated))
+        tool_inertia_compensated=bool(dataset.tool_inertia_compensated),
+        contact_stiffness=demo_contact_stiffness(
+            dataset.pose[mask], dataset.wrench[mask], dataset.labels[mask], float(dataset.position_scale),
+            float(dataset.force_scale), int(dataset.normal_force_index)))
     names = [str(n) for n in np.asarray(dataset.demo_names)]
     provenance = SkillProvenance.of_training(
         train_demos=[n for n, used in zip(names, mask) if used], demo_names=names, config=config,

@@ -92,20 +92,26 @@ def finger_angle(command):
 def solve_tool_pose(p_WT, pitch_deg, q_guess=Q_SCOOP_READY):
     """Joint positions placing the tool frame T at p_WT, blade heading +x_W pitched
     `pitch_deg` tip-down, nearest `q_guess` (Drake's InverseKinematics on the robot model)."""
+    return solve_tool_transform(RigidTransform(RotationMatrix.MakeYRotation(np.radians(pitch_deg)), p_WT), q_guess)
+
+
+def solve_tool_transform(X_WT, q_guess=Q_SCOOP_READY):
+    """Joint positions placing the tool frame T at X_WT (a RigidTransform), nearest `q_guess`
+    (Drake's InverseKinematics on the robot model); ValueError if none does."""
     from pydrake.multibody.inverse_kinematics import InverseKinematics
     from pydrake.solvers import Solve
 
     plant = make_controller_plant()
     ik = InverseKinematics(plant)
     T = plant.GetFrameByName(TOOL_FRAME)
+    p_WT = X_WT.translation()
     ik.AddPositionConstraint(T, [0, 0, 0], plant.world_frame(), p_WT, p_WT)
-    ik.AddOrientationConstraint(T, RotationMatrix(), plant.world_frame(),
-                                RotationMatrix.MakeYRotation(np.radians(pitch_deg)), 0.0)
+    ik.AddOrientationConstraint(T, RotationMatrix(), plant.world_frame(), X_WT.rotation(), 0.0)
     ik.prog().AddQuadraticErrorCost(np.eye(7), q_guess, ik.q())
     ik.prog().SetInitialGuess(ik.q(), q_guess)
     result = Solve(ik.prog())
     if not result.is_success():
-        raise ValueError(f"no joint configuration puts the tool at {p_WT} pitched {pitch_deg} deg")
+        raise ValueError(f"no joint configuration puts the tool at {p_WT} with R_WT\n{X_WT.rotation().matrix()}")
     return result.GetSolution(ik.q())
 
 

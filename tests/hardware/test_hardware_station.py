@@ -69,6 +69,10 @@ def test_default_config_file_loads_and_bad_values_raise(tmp_path):
     bad.write_text("no_such_field: 1\n")
     with pytest.raises(ConfigError, match="bad.yaml"):
         load_hardware_config(bad)
+    for servo in ("joint_stiffness: [3000.0, 3000.0]\n", "joint_damping: [80, 120, 90, 100, 22, 24, 0]\n"):
+        bad.write_text(servo)
+        with pytest.raises(ConfigError, match="7 positive numbers"):
+            load_hardware_config(bad)
 
 
 def test_limit_joint_command_clamps_then_rate_limits():

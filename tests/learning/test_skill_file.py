@@ -194,6 +194,8 @@ def _rotated_contact(header):
     ("preprocessing.demo_stack_pose", [0.5, 0.0, 0.4], "4 numbers"),
     ("preprocessing.normal_force_profile", [1.0, 2.0], "one force per sample"),
     ("preprocessing.normal_force_profile", [[1.0, 2.0]], "list of numbers"),
+    ("preprocessing.contact_stiffness", 0.0, "positive"),
+    ("preprocessing.contact_stiffness", "stiff", "expected a number"),
     ("preprocessing.unexpected", 1.0, "unexpected field"),
     ("provenance.train_demos", ["nobody"], "names from demo_names"),
     ("provenance.train_demos", [], "non-empty list"),

@@ -42,6 +42,14 @@ class HardwareConfig:
     # watchdog.stale held this long (the arm holding all the while): `drake-lfd run --hardware`
     # gives up and exits non-zero, s.
     stale_abort_after: float = 1.0
+    # The joint stiffness the Panda's position interface runs at, N*m/rad (libfranka's
+    # setJointImpedance; these are libfranka's examples' setDefaultBehavior), and its damping,
+    # N*m*s/rad (Franka does not publish it: these are critical for each joint's own inertia at
+    # the ready pose, 2 sqrt(K M_ii)): the derived press gain's servo
+    # (ControllerOptions.derive_press_gain). Set them to what your driver runs.
+    joint_stiffness: list[float] = dc.field(default_factory=lambda: [3000.0, 3000.0, 3000.0, 2500.0, 2500.0,
+                                                                      2000.0, 2000.0])
+    joint_damping: list[float] = dc.field(default_factory=lambda: [80.0, 120.0, 90.0, 100.0, 22.0, 24.0, 8.5])
     # Where the stack of boxes is believed to be, [x, y, z, yaw_deg] in the robot base frame
     # (m, degrees): the skill's nominal contact pose moves with it. Measure it on the rig;
     # `drake-lfd run --stack X Y Z YAW_DEG` overrides it. Default: the book scenario's stack.
@@ -71,6 +79,10 @@ class HardwareConfig:
                                   f"({2 * self.control_period} s), got {getattr(self, name)}")
         if len(self.stack_pose) != 4:
             raise ConfigError(f"{where}: stack_pose must be [x, y, z, yaw_deg], got {self.stack_pose}")
+        for name, unit in (("joint_stiffness", "N*m/rad"), ("joint_damping", "N*m*s/rad")):
+            values = getattr(self, name)
+            if len(values) != 7 or not all(v > 0.0 for v in values):
+                raise ConfigError(f"{where}: {name} must be 7 positive numbers ({unit}), got {values}")
         if not self.lcm_url.startswith(("udpm://", "memq://")):
             raise ConfigError(f"{where}: lcm_url must be udpm://... or memq://, got {self.lcm_url!r}")
         return self
