@@ -64,7 +64,7 @@ def test_the_stations_press_response_is_the_loop_models(shipped_skill, frequency
     # gains (its desired velocity the command's derivative: the force leads and grows with
     # frequency), the demos' contact stiffness. Measured within 20 % and 10 deg up to 8 Hz
     # (1 Hz: 1851 vs 1620 N/m; 8 Hz: 5019 vs 5201 N/m, 35 vs 32 deg): the gain the derivation
-    # gives is set near 10 Hz, where the model's resonance is ~10 % high (conservative).
+    # gives is set near 10 Hz, where the model runs 12 % high (29 % at 12 Hz: conservative).
     scenario = load_scenario(default_scenario_path("book"))
     X_WTc = nominal_contact_pose(shipped_skill, X_WK_of(scenario))
     loop = contact_loop_at(make_controller_plant(), X_WTc, SimDriver.servo,
