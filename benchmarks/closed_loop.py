@@ -27,14 +27,17 @@ from pydrake.systems.analysis import Simulator
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sim_rtf import station_rtf  # noqa: E402
 
-from drake_lfd.app.controller import build_controller, initialize_controller, nominal_contact_pose  # noqa: E402
-from drake_lfd.app.sim_driver import run_episode  # noqa: E402
+from drake_lfd.app.controller import (ControllerOptions, build_controller, initialize_controller,  # noqa: E402
+                                      nominal_contact_pose)
+from drake_lfd.app.sim_driver import SimDriver, run_episode  # noqa: E402
 from drake_lfd.paths import DATA_DIR  # noqa: E402
 from drake_lfd.robot.robot_model import Q_SCOOP_READY  # noqa: E402
 from drake_lfd.station.scenario import default_scenario_path, load_scenario  # noqa: E402
 from drake_lfd.station.sim.station import X_WK_of  # noqa: E402
 
 TICK = 0.001
+# The controller as the sim driver runs it (its press gain derived for the station's servo).
+SIM_OPTIONS = ControllerOptions(servo=SimDriver.servo)
 SYSTEM_FILES = ("drake_lfd/systems/", "drake_lfd/skill_execution.py")
 
 
@@ -61,7 +64,6 @@ def replay_rtf(scenario, episode):
     from pydrake.trajectories import PiecewisePolynomial
 
     from drake_lfd.app.run_loop import add_station_loggers
-    from drake_lfd.app.sim_driver import SimDriver
 
     driver = SimDriver(scenario)
     builder = DiagramBuilder()
@@ -85,7 +87,7 @@ def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
     """Wall time (ns) of each 1 ms tick of the controller diagram alone: AdvanceTo by one tick
     (its discrete updates) + Eval of panda.position, inputs fixed from the episode's logs."""
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
-    controller = build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0)
+    controller = build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, SIM_OPTIONS)
     simulator = Simulator(controller)
     context = simulator.get_mutable_context()
     state_in, wrench_in = (controller.GetInputPort(n) for n in ("panda.state_estimated", "ft_sensor.wrench"))
@@ -127,7 +129,7 @@ def controller_ticks_in_simulation(skill, scenario, logs, n_ticks):
 
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
     builder = DiagramBuilder()
-    controller = builder.AddSystem(build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0))
+    controller = builder.AddSystem(build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, SIM_OPTIONS))
     for port, name in (("panda.state_estimated", "state"), ("ft_sensor.wrench", "wrench")):
         t, data = logs[name]
         source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(

@@ -37,7 +37,7 @@ def main():
     parser.add_argument("--gains", type=float, nargs="+", default=[0.0025, 0.005, 0.0075, 0.0113])
     args = parser.parse_args()
     skill = load_skill(args.skill)
-    base = ControllerOptions()
+    base = ControllerOptions(derive_press_gain=False)  # each gain as given
     print("| gain, m/(N*s) | object | success | slide force mean / std / max, N | spectral peak, Hz |")
     print("|---|---|---|---|---|")
     rows = []

@@ -77,7 +77,7 @@ def _press_text(skill):
              "the derived gain takes the contact as rigid" if stiffness is None else f"{stiffness / 1e3:.1f} N/mm")
     return ("The contact's stiffness over the training demos' slides (the median of each demo's slope of "
             f"the normal force on the blade's depth below its contact height): {shown}. With the robot's "
-            "servo it makes the press loop the variant `derived-press-gain` derives its gain from "
+            "servo it makes the press loop the controller derives its press gain from "
             "(app/press_loop.py; `python benchmarks/press_gain.py` prints the derivation).")
 
 

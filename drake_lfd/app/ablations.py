@@ -8,8 +8,8 @@ start, aimed at the height the failed attempt touched, and after a slide nearer 
 edge) with its hop, the guard descent, the contact search (a blocked approach retries higher),
 the approach's time limit and the start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
-switcher. "derived-press-gain" replaces a hand constant by its derivation
-(app/press_loop.py). "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
+switcher. "hand-press-gain" puts the press law's hand gain back in place of its derivation
+(app/press_loop.py; the default since commit 5b1afc7's variant became it). "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
 demonstrated sliding force; it also wanted the contact for 30 ms).
 """
 
@@ -26,7 +26,7 @@ ABLATIONS = {
     "no-low-pass": ("- the trajectory's low-pass (and monotone slide): the exact GMR", {},
                     dict(trajectory_cutoff_hz=None)),
     "no-monotone": ("- the monotone slide and lift (the low-pass kept)", {}, dict(monotone_slide=False)),
-    "no-press": ("- the press: the pose alone while sliding", dict(press_gain=0.0), {}),
+    "no-press": ("- the press: the pose alone while sliding", dict(press_gain=0.0), dict(derive_press_gain=False)),
     "no-retry-hop": ("- the retry's hop over the object", dict(retry_hop=0.0), {}),
     "same-aim-retry": ("- the retry's set-back: a retry after a slide aims at the demos' contact again, not "
                        "5 mm behind the believed stack's near edge", dict(retry_edge_margin=None), {}),
@@ -41,9 +41,9 @@ ABLATIONS = {
                       "aims at the believed stack's height, not the touched one (the retry up to "
                       "commit f0acfe5)", dict(retry_backoff_s=1.5, retry_keeps_height=False), {}),
     "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
-    "derived-press-gain": ("~ the press gain derived from the loop (the arm's servo and the demos' contact "
-                           "stiffness at the contact pose, the dead time; a gain margin of 2, a phase margin "
-                           "of 60 deg), not the hand 0.005 m/(N*s)", {}, dict(derive_press_gain=True)),
+    "hand-press-gain": ("~ the press gain by hand, 0.005 m/(N*s), not derived from the loop (the arm's servo "
+                        "and the demos' contact stiffness at the contact pose, the dead time; a gain margin of 2, "
+                        "a phase margin of 60 deg)", {}, dict(derive_press_gain=False)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
 }

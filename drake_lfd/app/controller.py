@@ -1,6 +1,8 @@
 """The learned controller as a Drake diagram, and its wiring to a station (sim or hardware).
 
-`build_controller(skill, X_WTc_nominal, q_initial)` returns a Diagram:
+`build_controller(skill, X_WTc_nominal, q_initial, options)` returns a Diagram (`options.servo`:
+the robot's joint servo gains, from which the press law's gain is derived; `run_loop` fills in
+the driver's):
 
 Input ports:
   panda.state_estimated (14): the station's arm state [q, v].
@@ -109,12 +111,12 @@ class ControllerOptions:
     approach_dwell_s: float = 1.0
     # The press law's gain derived from the loop it closes (app/press_loop.py: the arm's servo
     # and the demos' contact stiffness linearized at the contact pose, the loop's dead time, a
-    # gain margin of 2 and a phase margin of 60 deg) instead of the sequencer's hand press_gain
-    # (the variant derived-press-gain)
-    derive_press_gain: bool = False
+    # gain margin of 2 and a phase margin of 60 deg); False: the sequencer's press_gain as it
+    # is (the hand 0.005 m/(N*s), the ablation hand-press-gain)
+    derive_press_gain: bool = True
     # ... on the robot's position servo (execution.press_gain.ServoGains): None = the driver's
     # (run_loop.build_run_diagram fills it in: the sim station's PD gains, the hardware
-    # config's joint impedance).
+    # config's joint impedance; build_controller alone needs it set).
     servo: Optional[ServoGains] = None
 
 

@@ -24,8 +24,8 @@ stale_abort_after: 1.0
 # The joint stiffness the Panda's position interface runs at, N*m/rad (libfranka's
 # setJointImpedance; these are libfranka's examples' setDefaultBehavior), and its damping,
 # N*m*s/rad (Franka does not publish it: these are critical for each joint's own inertia at the
-# ready pose, 2 sqrt(K M_ii)): the servo of the derived press gain (--ablation
-# derived-press-gain). Set them to what your driver runs.
+# ready pose, 2 sqrt(K M_ii)): the servo the controller's press gain is derived for. Set them
+# to what your driver runs.
 joint_stiffness: [3000.0, 3000.0, 3000.0, 2500.0, 2500.0, 2000.0, 2000.0]
 joint_damping: [80.0, 120.0, 90.0, 100.0, 22.0, 24.0, 8.5]
 # Believed stack pose [x, y, z, yaw_deg] in the robot base frame (m, deg); the nominal

@@ -153,7 +153,8 @@ def test_the_oracle_needs_the_sim_stations_truth(shipped_skill):
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", build_hardware_station(HardwareConfig(lcm_url="memq://")))
     controller = builder.AddNamedSystem("controller", build_controller(
-        shipped_skill, RigidTransform(), np.array(Q_SCOOP_READY), ablated_options("oracle", ControllerOptions())))
+        shipped_skill, RigidTransform(), np.array(Q_SCOOP_READY),
+        ablated_options("oracle", ControllerOptions(derive_press_gain=False))))
     with pytest.raises(ConfigError, match="the oracle switcher needs the sim station's truth.phase"):
         connect(builder, station, controller)
 
@@ -165,7 +166,8 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert ablated_options("slide-timer", options).sequencer.slide_timer
     assert ablated_options("no-low-pass", options).trajectory_cutoff_hz is None
     assert not ablated_options("no-monotone", options).monotone_slide
-    assert ablated_options("no-press", options).sequencer.press_gain == 0.0
+    no_press = ablated_options("no-press", options)
+    assert no_press.sequencer.press_gain == 0.0 and not no_press.derive_press_gain
     assert ablated_options("no-retry-hop", options).sequencer.retry_hop == 0.0
     assert ablated_options("same-aim-retry", options).sequencer.retry_edge_margin is None
     assert options.sequencer.retry_edge_margin == 0.005

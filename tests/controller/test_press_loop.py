@@ -16,6 +16,7 @@ from drake_lfd.app.controller import ControllerOptions, build_controller, nomina
 from drake_lfd.app.press_loop import contact_loop_at, controller_press_gain
 from drake_lfd.app.sim_driver import SimDriver
 from drake_lfd.errors import ConfigError
+from drake_lfd.execution.sequencer import SequencerRules
 from drake_lfd.execution.press_gain import contact_response
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, make_controller_plant, solve_tool_transform
@@ -75,10 +76,10 @@ def test_the_stations_press_response_is_the_loop_models(shipped_skill, frequency
     assert np.degrees(np.angle(measured / model)) == pytest.approx(0.0, abs=10.0)
 
 
-def test_the_variant_runs_the_derived_gain_and_needs_the_servo(shipped_skill):
+def test_the_controller_runs_the_derived_gain_and_needs_the_servo(shipped_skill):
     scenario = load_scenario(default_scenario_path("book"))
     X_WTc = nominal_contact_pose(shipped_skill, X_WK_of(scenario))
-    options = ablated_options("derived-press-gain", ControllerOptions(servo=SimDriver.servo))
+    options = ControllerOptions(servo=SimDriver.servo)
     controller = build_controller(shipped_skill, X_WTc, np.array(Q_SCOOP_READY), options)
     used = controller.GetSubsystemByName("pose_source").rules.press_gain
     expected = controller_press_gain(shipped_skill, make_controller_plant(), X_WTc, np.array(Q_SCOOP_READY),
@@ -88,3 +89,5 @@ def test_the_variant_runs_the_derived_gain_and_needs_the_servo(shipped_skill):
     assert expected.critical_gain == pytest.approx(2 * used) and expected.limited_by == "gain"
     with pytest.raises(ConfigError, match="ControllerOptions.servo"):
         build_controller(shipped_skill, X_WTc, np.array(Q_SCOOP_READY), dc.replace(options, servo=None))
+    hand = build_controller(shipped_skill, X_WTc, np.array(Q_SCOOP_READY), ablated_options("hand-press-gain", options))
+    assert hand.GetSubsystemByName("pose_source").rules.press_gain == SequencerRules().press_gain

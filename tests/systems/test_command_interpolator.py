@@ -8,7 +8,8 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource, ZeroOrderHold
 from pydrake.trajectories import PiecewisePolynomial
 
-from drake_lfd.app.controller import UPDATE_OFFSETS, build_controller
+from drake_lfd.app.controller import UPDATE_OFFSETS, ControllerOptions, build_controller
+from drake_lfd.app.sim_driver import SimDriver
 from drake_lfd.errors import ConfigError
 from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.systems.command_interpolator import hold_at, make_command_interpolator
@@ -44,7 +45,8 @@ def test_the_input_period_must_be_whole_output_periods():
 
 
 def test_each_python_step_has_its_own_millisecond_of_the_cycle(skill):
-    controller = build_controller(skill, RigidTransform([0.5, 0.0, 0.4]), Q_SCOOP_READY)
+    controller = build_controller(skill, RigidTransform([0.5, 0.0, 0.4]), Q_SCOOP_READY,
+                                  ControllerOptions(servo=SimDriver.servo))
     schedule = {}
     for name in ("switcher", "supervisor", "pose_source", "diff_ik"):
         event = controller.GetSubsystemByName(name).GetUniquePeriodicDiscreteUpdateAttribute()

@@ -45,8 +45,8 @@ class HardwareConfig:
     # The joint stiffness the Panda's position interface runs at, N*m/rad (libfranka's
     # setJointImpedance; these are libfranka's examples' setDefaultBehavior), and its damping,
     # N*m*s/rad (Franka does not publish it: these are critical for each joint's own inertia at
-    # the ready pose, 2 sqrt(K M_ii)): the derived press gain's servo
-    # (ControllerOptions.derive_press_gain). Set them to what your driver runs.
+    # the ready pose, 2 sqrt(K M_ii)): the servo the controller's press gain is derived
+    # for (ControllerOptions.derive_press_gain). Set them to what your driver runs.
     joint_stiffness: list[float] = dc.field(default_factory=lambda: [3000.0, 3000.0, 3000.0, 2500.0, 2500.0,
                                                                       2000.0, 2000.0])
     joint_damping: list[float] = dc.field(default_factory=lambda: [80.0, 120.0, 90.0, 100.0, 22.0, 24.0, 8.5])
