@@ -5,6 +5,8 @@ import dataclasses as dc
 
 import numpy as np
 import pytest
+from drake import lcmt_panda_status
+from pydrake.lcm import DrakeLcm
 from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -13,13 +15,16 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from drake_lfd.app.ablations import ablated_options
 from drake_lfd.app.controller import ControllerOptions, build_controller, nominal_contact_pose, press_command_delay
+from drake_lfd.app.hardware_driver import HardwareDriver
 from drake_lfd.app.press_loop import contact_loop_at, controller_press_gain
+from drake_lfd.app.run_loop import build_run_diagram
 from drake_lfd.app.sim_driver import SimDriver
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SequencerRules
 from drake_lfd.execution.press_gain import contact_response
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, make_controller_plant, solve_tool_transform
+from drake_lfd.station.hardware.config import HardwareConfig
 from drake_lfd.station.scenario import default_scenario_path, load_scenario
 from drake_lfd.station.sim.station import X_WK_of, build_sim_station, seed_sensor_noise
 
@@ -91,3 +96,35 @@ def test_the_controller_runs_the_derived_gain_and_needs_the_servo(shipped_skill)
         build_controller(shipped_skill, X_WTc, np.array(Q_SCOOP_READY), dc.replace(options, servo=None))
     hand = build_controller(shipped_skill, X_WTc, np.array(Q_SCOOP_READY), ablated_options("hand-press-gain", options))
     assert hand.GetSubsystemByName("pose_source").rules.press_gain == SequencerRules().press_gain
+
+
+def _status_at(q):
+    status = lcmt_panda_status()
+    status.num_joints = 7
+    status.joint_position = list(q)
+    for field in ("joint_position_desired", "joint_velocity", "joint_velocity_desired", "joint_acceleration_desired",
+                  "joint_torque", "joint_torque_desired", "joint_torque_external"):
+        setattr(status, field, [0.0] * 7)
+    return status
+
+
+def test_each_driver_derives_the_press_gain_for_its_own_servo(shipped_skill):
+    # run_loop fills ControllerOptions.servo from the driver: the sim station's PD gains, or the
+    # hardware config's joint impedance (stiffer: a lower gain for the same margins).
+    scenario = load_scenario(default_scenario_path("book"))
+    X_WTc = nominal_contact_pose(shipped_skill, X_WK_of(scenario))
+    config = HardwareConfig(lcm_url="memq://")
+    lcm = DrakeLcm(config.lcm_url)
+    lcm.Subscribe(config.panda_status_channel, lambda data: None)  # memq queues what a subscriber will read
+    lcm.Publish(config.panda_status_channel, _status_at(Q_SCOOP_READY).encode())
+    gains = {}
+    for name, driver in (("sim", SimDriver(scenario)), ("hardware", HardwareDriver(config, lcm))):
+        _, controller, _, q_initial = build_run_diagram(driver, shipped_skill, X_WTc)
+        options = ControllerOptions(servo=driver.servo)
+        expected = controller_press_gain(shipped_skill, make_controller_plant(), X_WTc, q_initial, driver.servo,
+                                         press_command_delay(options),
+                                         hmm_step_period(shipped_skill.sample_period, options.time_step))
+        gains[name] = controller.GetSubsystemByName("pose_source").rules.press_gain
+        assert gains[name] == pytest.approx(expected.gain)
+    assert HardwareDriver(config, lcm).servo.stiffness == tuple(config.joint_stiffness)
+    assert gains["hardware"] < gains["sim"] < SequencerRules().press_gain
