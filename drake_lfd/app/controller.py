@@ -55,7 +55,7 @@ from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
-from drake_lfd.robot.robot_model import TOOL_FRAME, make_controller_plant
+from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command
@@ -143,15 +143,28 @@ def _pose_lookahead(options):
     return (options.ik_period - UPDATE_OFFSETS["pose_sample"]) + (options.ik_period - options.time_step)
 
 
+def with_derived_press_gain(skill, X_WTc_nominal, options, robot_model=None):
+    """`options` with the press law's gain derived for options.servo (app/press_loop.py) in
+    options.sequencer.press_gain and derive_press_gain then off (done); `options` as they are
+    when it is off. The contact pose's IK starts from the ready pose Q_SCOOP_READY, not the
+    measured joints: the derivation (~0.3 s) needs no robot, so a driver runs it before the
+    robot's first status (`run_loop.build_run_diagram`), and the run's first step follows that
+    status at once (over LCM in lockstep, a start 0.3 s after it jerked the arm)."""
+    if not options.derive_press_gain:
+        return options
+    gain = controller_press_gain(skill, robot_model or make_controller_plant(), X_WTc_nominal,
+                                 np.array(Q_SCOOP_READY), options.servo, press_command_delay(options),
+                                 hmm_step_period(skill.sample_period, options.time_step))
+    return dc.replace(options, derive_press_gain=False,
+                      sequencer=dc.replace(options.sequencer, press_gain=gain.gain))
+
+
 def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions()):
     """The controller Diagram (see the module doc). Before the first step, set its diff IK
     to the robot's measured q with `initialize_controller`."""
     builder = DiagramBuilder()
     robot_model = make_controller_plant()
-    if options.derive_press_gain:
-        gain = controller_press_gain(skill, robot_model, X_WTc_nominal, q_initial, options.servo,
-                                     press_command_delay(options), hmm_step_period(skill.sample_period, options.time_step))
-        options = dc.replace(options, sequencer=dc.replace(options.sequencer, press_gain=gain.gain))
+    options = with_derived_press_gain(skill, X_WTc_nominal, options, robot_model)
     SharedPointerSystem.AddToBuilder(builder, robot_model)
     tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
