@@ -82,8 +82,10 @@ class SequencerRules:
     # learned duration, whatever the switcher decides.
     slide_timer: bool = False
     # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
-    # integrates the normal-force error against the demonstrated profile, m/(N*s): with the
-    # arm's ~2 N/mm contact stiffness, a ~0.1 s time constant (0.02 overshot to 47 N).
+    # integrates the normal-force error against the demonstrated profile, m/(N*s). The
+    # controller replaces this hand value (a ~0.1 s time constant on the arm's ~2 N/mm; 0.02
+    # overshot to 47 N) by the gain derived from the loop (app/press_loop.py,
+    # ControllerOptions.derive_press_gain); it stays for the ablation hand-press-gain.
     press_gain: float = 0.005
     # The press offset stays within [0, press_max], m.
     press_max: float = 0.012
