@@ -17,11 +17,15 @@ from pydrake.lcm import DrakeLcm
 
 from drake_lfd.cli import main
 from drake_lfd.errors import ConfigError
+from drake_lfd.app.controller import nominal_contact_pose
 from drake_lfd.app.hardware_driver import run_on_hardware
+from drake_lfd.io.skill_file import load_skill
 from drake_lfd.station.hardware.command_gate import STALE, WRONG_MODE, PandaCommandGate
 from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
 from drake_lfd.station.hardware.lcm_codecs import cpp_serializer
 from drake_lfd.robot.robot_model import Q_SCOOP_READY
+from drake_lfd.station.scenario import default_scenario_path, load_scenario
+from drake_lfd.station.sim.station import X_WK_of
 from drake_lfd.station.hardware.watchdog import HardwareLinkError
 
 NOW = 1765584000.0
@@ -79,10 +83,13 @@ def test_stack_pose_is_in_the_config(tmp_path):
         load_hardware_config(bad)
 
 
-def test_run_without_a_robot_fails_before_building_the_controller():
+def test_run_without_a_robot_fails_on_the_missing_status(skill):
+    # The press gain is derived before the wait (it needs no robot); then no status: the link error.
     config = HardwareConfig(lcm_url="memq://", first_status_timeout=0.1)
+    learned = load_skill(skill)
+    X_WTc = nominal_contact_pose(learned, X_WK_of(load_scenario(default_scenario_path("book"))))
     with pytest.raises(HardwareLinkError, match="no PANDA_STATUS message on memq://"):
-        run_on_hardware(config, skill=None, X_WTc_nominal=None, lcm=DrakeLcm("memq://"))
+        run_on_hardware(config, learned, X_WTc, lcm=DrakeLcm("memq://"))
 
 
 # Two processes over real LCM: udpm multicast with ttl=0 (never leaves this machine) on a
