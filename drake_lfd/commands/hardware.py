@@ -20,7 +20,9 @@ def register(subparsers):
     emulate.add_argument("--lockstep", action="store_true",
                          help="wait for the controller: one control period per received command "
                               "(pair it with `run --pace-on-status` when this machine cannot keep "
-                              "real time); runs on by the wall clock while no command comes")
+                              "real time); its clock waits at 0 for the first command (the status "
+                              "of time 0 published again meanwhile), and runs on by the wall clock "
+                              "once none came for 1 s")
     emulate.add_argument("--result", type=Path, metavar="FILE",
                          help="when it stops (duration or Ctrl-C/SIGINT), write FILE (JSON): time, "
                               "real-time factor, dropped commands and the ground truth of the pick "

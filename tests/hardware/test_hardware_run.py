@@ -18,7 +18,7 @@ from pydrake.lcm import DrakeLcm
 from drake_lfd.cli import main
 from drake_lfd.errors import ConfigError
 from drake_lfd.app.controller import nominal_contact_pose
-from drake_lfd.app.hardware_driver import run_on_hardware
+from drake_lfd.app.hardware_driver import StatusPacer, run_on_hardware
 from drake_lfd.io.skill_file import load_skill
 from drake_lfd.station.hardware.command_gate import STALE, WRONG_MODE, PandaCommandGate
 from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
@@ -209,7 +209,10 @@ def test_no_command_reaches_the_arm_after_the_watchdog_gives_up(tmp_path, skill)
     with np.load(log) as commands:
         t, q = commands["t"], commands["q"]
     period = hardware.control_period
-    np.testing.assert_allclose(np.diff(t), period, atol=1e-9)  # one step per command received
+    # One step per command received; the first, at time 0 (the emulator's clock waited for it),
+    # drives the steps at 0 and 1 ms, as every lockstep's first tick.
+    assert t[0] == 0.0 and t[1] == pytest.approx(1.5 * period, abs=1e-9)
+    np.testing.assert_allclose(np.diff(t[1:]), period, atol=1e-9)
     cut = t[0] + silent_after
     assert np.max(np.abs(np.diff(q[t < cut], axis=0))) > 0  # the arm was moving before the cut
     # The last status left at cut - 1 ms; the watchdog's update and the limiter's take a period
@@ -222,3 +225,26 @@ def test_no_command_reaches_the_arm_after_the_watchdog_gives_up(tmp_path, skill)
     # its clock (the status no longer paces it): then nothing reaches the arm.
     last = cut + hardware.status_timeout + hardware.stale_abort_after + 2 * PACED_SILENCE + 3 * period
     assert t[-1] <= last, (t[-1], last)
+
+
+def _status_message(utime):
+    status = lcmt_panda_status()
+    status.utime, status.num_joints = utime, 7
+    for field in ("joint_position", "joint_position_desired", "joint_velocity", "joint_velocity_desired",
+                  "joint_acceleration_desired", "joint_torque", "joint_torque_desired", "joint_torque_external"):
+        setattr(status, field, [0.0] * 7)
+    return status.encode()
+
+
+def test_a_paced_run_starts_from_the_newest_status_not_the_first():
+    # The run is built between the first status and its first step (the press gain's
+    # derivation: ~0.3 s); the statuses of that wait are the robot's time at rest. The first
+    # target anchors the newest one, and the next status is one control period later.
+    lcm = DrakeLcm("memq://")
+    first = 1_000_000
+    pacer = StatusPacer(lcm, "PANDA_STATUS", first, silence_after=0.5, tick=0.001)
+    for k in range(1, 301):          # 0.3 s of statuses at 1 kHz, queued while the run was built
+        lcm.Publish("PANDA_STATUS", _status_message(first + 1000 * k))
+    assert pacer.next_target(0.0) == 0.0
+    lcm.Publish("PANDA_STATUS", _status_message(first + 301_000))
+    assert pacer.next_target(0.0) == pytest.approx(0.001 + 0.0005, abs=1e-9)

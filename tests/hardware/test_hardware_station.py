@@ -268,6 +268,38 @@ def test_lockstep_applies_every_command_for_exactly_one_step():
     np.testing.assert_array_equal([q for _, q in lockstep.command_log], targets)
 
 
+def test_lockstep_holds_its_clock_at_zero_until_the_first_command():
+    """A run that subscribes late or takes long to build finds the arm at rest at time 0: before
+    the first command the emulator re-publishes the status and wrench of time 0 (the silenced
+    publishers too), and that command drives the first step, from time 0."""
+    from drake_lfd.station.emulator.station import CommandLockstep
+
+    config = HardwareConfig()
+    for silent_after in (None, 10.0):
+        lcm = DrakeLcm("memq://")
+        emulator = build_emulator(empty_quiet_scenario(), config, lcm, lockstep=True,
+                                  silent_after=None if silent_after is None else float("inf"))
+        simulator = Simulator(emulator)
+        lockstep = CommandLockstep(lcm, config, emulator, silent_after=silent_after)
+        lockstep.hold_empty(simulator.get_mutable_context())
+        simulator.Initialize()
+        stamps, wrenches = [], []
+        lcm.Subscribe(config.panda_status_channel, lambda data: stamps.append(lcmt_panda_status.decode(data).utime))
+        lcm.Subscribe(config.ft_channel, wrenches.append)
+        for _ in range(20):   # 20 status periods of wall time without a command: the clock waits
+            lockstep.advance(simulator, until=1.0)
+        assert simulator.get_context().get_time() == 0.0, silent_after
+        assert len(stamps) >= 10 and set(stamps) == {0}, (silent_after, stamps)
+        assert len(wrenches) >= 10
+        message = lcmt_panda_command()
+        message.utime, message.control_mode_expected = int(time.time() * 1e6), lcmt_panda_status.CONTROL_MODE_POSITION
+        message.num_joint_position, message.joint_position = 7, list(Q_SCOOP_READY)
+        lcm.Publish(config.panda_command_channel, message.encode())
+        lockstep.advance(simulator, until=1.0)
+        assert [t for t, _ in lockstep.command_log] == [0.0]
+        assert simulator.get_context().get_time() == pytest.approx(1.5e-3, abs=1e-9)
+
+
 def test_a_silent_emulator_stops_status_and_wrench_but_still_executes_commands():
     """The lost link (--silent-after): no PANDA_STATUS and no wrench after the time; commands still
     reach the arm."""

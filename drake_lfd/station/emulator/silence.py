@@ -21,7 +21,7 @@ def publishes(t, silent_after):
 class SilencedPublisher(LeafSystem):
     """Input `message` (a C++ lcmtype with `cpp`, else a Python one); every `period` s it is
     published on `channel` of `lcm`, until the numeric parameter silent_at (default
-    `silent_after`, s of emulator time; `silence_at` moves it)."""
+    `silent_after`, s of emulator time; `silence_at` moves it), and on a forced publish."""
 
     def __init__(self, lcm, channel, lcm_type, period, silent_after, cpp=True):
         super().__init__()
@@ -31,6 +31,7 @@ class SilencedPublisher(LeafSystem):
         self.DeclareAbstractInputPort("lcm_message", self._serializer.CreateDefaultValue() if cpp
                                       else AbstractValue.Make(lcm_type()))
         self.DeclarePeriodicPublishEvent(period, 0.0, self._publish)
+        self.DeclareForcedPublishEvent(self._publish)   # the lockstep's waiting for a first command
 
     def _publish(self, context):
         if not publishes(context.get_time(), context.get_numeric_parameter(self._silent_at).GetAtIndex(0)):

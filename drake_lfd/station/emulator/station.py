@@ -160,11 +160,15 @@ class CommandLockstep:
     is fed to the emulator's panda.command input for one control period (the simulation time
     is then the controller's command count: its own clock, and no command is skipped or
     applied twice: each tick ends half a period past a step, so it runs exactly one step
-    whatever the rounding of the times). Before the first command, or once none came for ALONE_AFTER s of wall
-    time (the run ended or died), it runs on alone one control period a tick, no faster than
-    real time, with the last command held (the driver's gate then drops it as stale), so
-    status keeps flowing. A real driver is never paced this way: it is for a controller run
-    with `pace_on_status` on a machine too slow for real time.
+    whatever the rounding of the times). Before the first command the clock waits for it: every
+    status period of wall time the status and wrench of time 0 are published again (a run that
+    subscribes late, or takes long to build, finds the arm at rest at time 0, and its first
+    command drives the first step: had the clock run on alone meanwhile, a paced run's second
+    target would jump by the time it took, into its approach). Once no command came for
+    ALONE_AFTER s of wall time (the run ended or died), it runs on alone one control period a
+    tick, no faster than real time, with the last command held (the driver's gate then drops it
+    as stale), so status keeps flowing. A real driver is never paced this way: it is for a
+    controller run with `pace_on_status` on a machine too slow for real time.
 
     `command_log`: every command applied, as (emulator time it drove the step from, s, the
     commanded joint positions (7)), in order: the emulator's own record of what reached the arm.
@@ -180,9 +184,11 @@ class CommandLockstep:
         self._lcm, self._clock, self._emulator = lcm, clock, emulator
         self._silent_after, self._silent_at = silent_after, None
         self._period, self._silence = config.control_period, ALONE_AFTER
+        self._status_period = config.status_publish_period
         self._serializer = cpp_serializer(lcmt_panda_command)
         self._input = emulator.GetInputPort("panda.command")
         self._queue = collections.deque()
+        self._commanded = False   # a command has driven a step
         self._alone_since = None  # (wall, sim time) when it started running alone
         self.command_log = []
         lcm.Subscribe(config.panda_command_channel, self._queue.append)
@@ -202,6 +208,7 @@ class CommandLockstep:
         self._serializer.Deserialize(raw, value)
         context = simulator.get_mutable_context()
         self._input.FixValue(context, value)
+        self._commanded = True
         self.command_log.append((context.get_time(), list(lcmt_panda_command.decode(raw).joint_position)))
         if self._silent_after is not None and self._silent_at is None:
             self._silent_at = context.get_time() + self._silent_after
@@ -213,6 +220,12 @@ class CommandLockstep:
         return (math.floor(now / self._period + 1e-6) + 1.5) * self._period
 
     def advance(self, simulator, until):
+        if not self._commanded:  # the clock waits for the first command; the arm at rest says so
+            if self._wait_for_command(self._status_period):
+                self._step(simulator, until)
+            else:
+                self._emulator.ForcedPublish(simulator.get_context())
+            return
         now = simulator.get_context().get_time()
         if self._silent_at is not None and now >= self._silent_at:
             timeout = float("inf")
