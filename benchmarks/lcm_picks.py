@@ -9,6 +9,7 @@ commands, wall time) and the count of picks, and writes DIR/lcm_picks.json.
 """
 
 import argparse
+import contextlib
 import json
 import socket
 import subprocess
@@ -26,30 +27,37 @@ def free_port():
         return probe.getsockname()[1]
 
 
-def one_pick(skill, scenario, folder, realtime):
+@contextlib.contextmanager
+def emulator(folder, scenario, flags):
+    """`drake-lfd emulate-robot` on a fresh loopback URL in `folder` with `flags`, until the
+    block ends (SIGINT: it writes folder/result.json): yields the config's path once it is up."""
     config = folder / "loopback.yaml"
     config.write_text(f'lcm_url: "udpm://239.255.76.67:{free_port()}?ttl=0"\n')
-    result = folder / "result.json"
-    emulator_flags = [] if realtime else ["--lockstep"]
-    run_flags = [] if realtime else ["--pace-on-status"]
     with open(folder / "emulator.txt", "w") as emulator_out:
-        emulator = subprocess.Popen([*DRAKE_LFD, "emulate-robot", "--scenario", str(scenario), "--config", str(config),
-                                     "--result", str(result), *emulator_flags], stdout=emulator_out,
-                                    stderr=subprocess.STDOUT, text=True)
+        process = subprocess.Popen([*DRAKE_LFD, "emulate-robot", "--scenario", str(scenario), "--config", str(config),
+                                    "--result", str(folder / "result.json"), *flags], stdout=emulator_out,
+                                   stderr=subprocess.STDOUT, text=True)
         try:
             deadline = time.monotonic() + 60
             while "emulating the Panda" not in (folder / "emulator.txt").read_text():
-                if time.monotonic() > deadline or emulator.poll() is not None:
+                if time.monotonic() > deadline or process.poll() is not None:
                     raise RuntimeError(f"the emulator did not start: {(folder / 'emulator.txt').read_text()}")
                 time.sleep(0.1)
-            start = time.monotonic()
-            run = subprocess.run([*DRAKE_LFD, "run", "--hardware", str(config), "--skill", str(skill),
-                                  "--duration", "40", *run_flags], capture_output=True, text=True, timeout=300)
-            wall = time.monotonic() - start
+            yield config
         finally:
-            emulator.send_signal(2)  # SIGINT: the emulator writes its result at exit
-            emulator.wait(timeout=30)
-    lift = json.loads(result.read_text())
+            process.send_signal(2)  # SIGINT: the emulator writes its result at exit
+            process.wait(timeout=30)
+
+
+def one_pick(skill, scenario, folder, realtime):
+    emulator_flags = [] if realtime else ["--lockstep"]
+    run_flags = [] if realtime else ["--pace-on-status"]
+    with emulator(folder, scenario, emulator_flags) as config:
+        start = time.monotonic()
+        run = subprocess.run([*DRAKE_LFD, "run", "--hardware", str(config), "--skill", str(skill),
+                              "--duration", "40", *run_flags], capture_output=True, text=True, timeout=300)
+        wall = time.monotonic() - start
+    lift = json.loads((folder / "result.json").read_text())
     outcome = run.stdout.strip().splitlines()[-1] if run.stdout.strip() else run.stderr.strip()[-200:]
     first = [line for line in run.stdout.splitlines() if ": attempts" in line]
     return {"run": first[0] if first else outcome, "exit": run.returncode, "wall_s": round(wall, 1),

@@ -34,7 +34,7 @@ class StatusPacer:
 
     The diagram time follows the status stamps: `next_target(now)` pumps `lcm` until a status
     newer than the last one arrives and returns the diagram time it stands for plus half a
-    control period `tick` (the first call anchors the newest status at `now`; the run
+    control period `tick` (the first call puts the anchored status at `now`: `anchor`; the run
     advances to each target, so every tick is computed from the state of its own time, and
     exactly once: a target between two ticks does not depend on how the stamps round). For a robot (or emulator) slower than real
     time: both ends then share the robot's clock. When no status arrives for `silence_after`
@@ -51,16 +51,21 @@ class StatusPacer:
     def _on_status(self, data):
         self._latest = lcmt_panda_status.decode(data).utime
 
+    def anchor(self):
+        """Takes the newest status as the run's start (call just before the run's first step,
+        which sends its first command). The statuses that came while the run was being built
+        (its diagram, a slow start of the process) are the robot's time passing at rest, not
+        time the controller owes it: anchored at the first, the run's second target jumped by
+        that much, and the arm, held still, was commanded a pose of its approach that far in.
+        (Not in the first `next_target`: in lockstep the status answering the first command
+        may already be in, and anchored there the run would wait for one that never comes.)"""
+        while self._lcm.HandleSubscriptions(0) > 0:
+            pass
+        self._consumed = self._latest
+
     def next_target(self, now):
         if self._offset is None:
-            # Anchor at the newest status: those that came while the run was being built (its
-            # diagram, a slow start of the process) are the robot's time passing at rest, not
-            # time the controller owes it. Anchored at the first, the run's second target
-            # jumped by that much, and the arm, held still, was commanded a pose of its
-            # approach that far in (a jerk the switcher read as contact).
-            while self._lcm.HandleSubscriptions(0) > 0:
-                pass
-            self._consumed, self._offset = self._latest, now - self._latest * 1e-6
+            self._offset = now - self._consumed * 1e-6
             return now
         deadline = self._clock() + self._silence_after
         while self._latest == self._consumed and self._clock() < deadline:
@@ -100,6 +105,8 @@ class HardwareDriver:
 
     def configure(self, simulator):
         simulator.set_target_realtime_rate(0.0 if self.pace_on_status else self.realtime_rate)
+        if self._pacer:
+            self._pacer.anchor()
 
     def next_target(self, now):
         return self._pacer.next_target(now) if self._pacer else now + CHECK_PERIOD

@@ -245,6 +245,7 @@ def test_a_paced_run_starts_from_the_newest_status_not_the_first():
     pacer = StatusPacer(lcm, "PANDA_STATUS", first, silence_after=0.5, tick=0.001)
     for k in range(1, 301):          # 0.3 s of statuses at 1 kHz, queued while the run was built
         lcm.Publish("PANDA_STATUS", _status_message(first + 1000 * k))
+    pacer.anchor()
     assert pacer.next_target(0.0) == 0.0
     lcm.Publish("PANDA_STATUS", _status_message(first + 301_000))
     assert pacer.next_target(0.0) == pytest.approx(0.001 + 0.0005, abs=1e-9)
