@@ -2,7 +2,8 @@
 benchmarks/sim_rtf.py), (b) one closed-loop episode (book, default scenario) with its RTF
 against (a) (target ratio >= 0.8) and against (a') the same episode's logged joint and gripper
 commands replayed open loop through the same station from C++ TrajectorySources (first-order
-hold; the same work without the controller: target ratio >= 0.9), (c) the controller's own 1 ms tick, run alone on the
+hold; the same work without the controller: target ratio >= 0.9), both ratios the median of
+interleaved rounds (station, episode, its replay), (c) the controller's own 1 ms tick, run alone on the
 episode's recorded sensor logs (target p99 <= 250 us), both one AdvanceTo per tick from Python
 and inside one AdvanceTo as on the robot, with the median of each millisecond of
 the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
@@ -178,7 +179,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skill", type=Path, help="skill file (default: train one from data/demos)")
     parser.add_argument("--seconds", type=float, default=10.0, help="station-alone simulated time (default 10)")
-    parser.add_argument("--repeats", type=int, default=3, help="runs of (a) and (b) each (default 3)")
+    parser.add_argument("--repeats", type=int, default=3, help="interleaved rounds of (a), (b) and (a') (default 3)")
     parser.add_argument("--ticks", type=int, help="controller ticks timed (default: the whole episode)")
     args = parser.parse_args()
     from drake_lfd.io.skill_file import load_skill
@@ -186,11 +187,18 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         skill = load_skill(args.skill) if args.skill else train_skill(tmp)
     scenario = load_scenario(default_scenario_path("book"))
-    station = [station_rtf(args.seconds)[0] for _ in range(args.repeats)]
-    episodes = [run_episode(scenario, skill) for _ in range(args.repeats)]
+    # Interleaved rounds (station, episode, its replay), each ratio from one round's runs back to
+    # back: a shared machine's load drifts over minutes, and medians of three separate blocks
+    # paired an idle block with a loaded one (0.89 and 0.62 in two runs of the same code).
+    station, episodes, replay = [], [], []
+    for _ in range(args.repeats):
+        station.append(station_rtf(args.seconds)[0])
+        episodes.append(run_episode(scenario, skill))
+        replay.append(replay_rtf(scenario, episodes[-1]))
     closed = [e.time / e.wall_time for e in episodes]
-    replay = [replay_rtf(scenario, e) for e in episodes]
     a, b, c = statistics.median(station), statistics.median(closed), statistics.median(replay)
+    over_station = statistics.median(x / y for x, y in zip(closed, station))
+    over_replay = statistics.median(x / y for x, y in zip(closed, replay))
     n_ticks = args.ticks or int(round(episodes[-1].time / TICK))
     ticks_us = controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3
     p50, p99 = np.percentile(ticks_us, [50, 99])
@@ -200,14 +208,14 @@ def main():
     r = episodes[-1].result
 
     print(f"episode: {scenario.object} {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}), "
-          f"{episodes[-1].time:.2f} s simulated; {args.repeats} runs each, medians\n")
+          f"{episodes[-1].time:.2f} s simulated; {args.repeats} interleaved rounds, medians\n")
     print("| measure | value | target |")
     print("|---|---|---|")
     print(f"| (a) station alone RTF ({args.seconds:g} s) | {a:.3f} ({', '.join(f'{x:.3f}' for x in station)}) | |")
     print(f"| (b) closed loop RTF | {b:.3f} ({', '.join(f'{x:.3f}' for x in closed)}) | |")
-    print(f"| (b)/(a) | {b / a:.3f} | >= 0.8 {'ok' if b / a >= 0.8 else 'MISSED'} |")
+    print(f"| (b)/(a), the median of the rounds' | {over_station:.3f} | >= 0.8 {'ok' if over_station >= 0.8 else 'MISSED'} |")
     print(f"| (a') the episode's commands replayed open loop, RTF | {c:.3f} ({', '.join(f'{x:.3f}' for x in replay)}) | |")
-    print(f"| (b)/(a') | {b / c:.3f} | >= 0.9 {'ok' if b / c >= 0.9 else 'MISSED'} |")
+    print(f"| (b)/(a'), the median of the rounds' | {over_replay:.3f} | >= 0.9 {'ok' if over_replay >= 0.9 else 'MISSED'} |")
     print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
           f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
     print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot) | {r50:.0f} / {r99:.0f} / "
