@@ -159,8 +159,15 @@ def run_pick(tmp_path, skill, emulator_flags, run_flags):
 def test_two_processes_pick_the_book_over_udpm_in_lockstep(tmp_path, skill):
     # The emulator keeps ~0.75 of real time in contact on this machine's 2 cores: in lockstep
     # (one step per command, the run paced on status) both share the emulator's clock.
-    out, emulator_out, result = run_pick(tmp_path, skill, ["--lockstep"], ["--pace-on-status"])
-    assert re.search(r"lift complete: attempts \d, furthest primitive 3", out), out
+    log = tmp_path / "commands.npz"
+    out, emulator_out, result = run_pick(tmp_path, skill, ["--lockstep", "--command-log", str(log)],
+                                         ["--pace-on-status"])
+    # The run's process starts seconds after the emulator (imports): the emulator's clock waited
+    # at 0 for its first command, so the run starts where the in-process episode does, whatever
+    # its start took, and picks at the first attempt.
+    with np.load(log) as commands:
+        assert commands["t"][0] == 0.0, commands["t"][:3]
+    assert re.search(r"lift complete: attempts 1, furthest primitive 3", out), out
     # Ground truth from the emulator's plant: the book rides on the scoop, >= 5 cm up.
     assert result["lift"]["success"] and result["lift"]["on_scoop"], result
     assert result["lift"]["lift_height"] >= 0.05, result
