@@ -224,37 +224,44 @@ def _closing(model, rules, decided, model_state):
 
 def switcher_step(rules, model, state, inputs):
     """One filter tick (module doc, 1-5): (new SwitcherState, its SwitcherOutputs)."""
+    state = switcher_update(rules, model, state, inputs)
+    return state, switcher_outputs(model, state)
+
+
+def switcher_update(rules, model, state, inputs):
+    """One filter tick (module doc, 1-5): the new SwitcherState alone (what the LeafSystem
+    keeps; its output ports compute the outputs when they are read)."""
     if inputs.time < rules.settle_s:
-        return state, switcher_outputs(model, state)
+        return state
     load_free_S = model.wrench.load_free_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS, inputs.A_WGcm_W)
     tare_total, tared = state.tare_total, state.tared
     if tared < rules.tare_ticks:
         tare_total, tared = tare_total + load_free_S, tared + 1
-    offset_S = start_tare(tare_total, tared, rules.tare_least_force, rules.tare_least_torque)
-    wrench_T = model.wrench.to_tool(load_free_S - offset_S if offset_S.any() else load_free_S)
-    state = state._replace(tare_total=tare_total, tared=tared)
+    if tared:
+        offset_S = start_tare(tare_total, tared, rules.tare_least_force, rules.tare_least_torque)
+        if offset_S.any():
+            load_free_S = load_free_S - offset_S
+    wrench_T = model.wrench.to_tool(load_free_S)
+    tick = state.tick
     if rules.prefiltered:
         filtered, filter_state = wrench_T, state.filter_state   # tared at the current pose
     else:
         filtered, filter_state = model.wrench.filter_step(wrench_T, state.filter_state)
-    tick = state.tick
-    if not rules.prefiltered and tick % rules.ticks_per_step:
-        state = state._replace(filter_state=filter_state, wrench_T=filtered, tick=tick + 1)
-        return state, switcher_outputs(model, state)
+        if tick % rules.ticks_per_step:
+            return state._replace(filter_state=filter_state, wrench_T=filtered, tick=tick + 1,
+                                  tare_total=tare_total, tared=tared)
     mode = int(inputs.mode)
     since_retry = state.since_retry
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
         since_retry = 0
     if 0 <= since_retry <= rules.lockout_steps:
         restarted = model.hmm.starting_at(0, rules.restart_elapsed_steps + since_retry)
-        state = SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,
-                              since_retry + 1 if since_retry < rules.lockout_steps else -1, False, tare_total, tared)
-        return state, switcher_outputs(model, state)
+        return SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,
+                             since_retry + 1 if since_retry < rules.lockout_steps else -1, False, tare_total, tared)
     held = state.decided == 1 and float(filtered[model.normal_index]) < model.contact_force
     decision = decision_step(model.hmm, model.thresholds, DecisionState(_model_state(model, state), state.decided),
                              model.wrench(filtered), model.commanded, may_decide=not held)
     guarding = held and decision.pending >= model.thresholds[0]
     closing = state.closing or _closing(model, rules, decision.decided, decision.filter_state)
-    state = SwitcherState(filter_state, filtered, np.asarray(decision.filter_state).reshape(-1), decision.decided,
-                          closing, tick + 1, mode, -1, guarding, tare_total, tared)
-    return state, switcher_outputs(model, state)
+    return SwitcherState(filter_state, filtered, decision.filter_state.reshape(-1), decision.decided,
+                         closing, tick + 1, mode, -1, guarding, tare_total, tared)

@@ -42,7 +42,8 @@ class OnlineWrenchFeatures:
         # The shift S -> T as one 6x6 map of [f; tau] (shift_wrench is linear), and the tool's
         # weight moment arm: precomputed, so a sample costs a few small products.
         self._shift = shift_wrench(np.eye(6), self.X_ST).T
-        self._p_SGcm_S = np.asarray(rig.p_SGcm_S, dtype=float)
+        self._p_SGcm_S = tuple(float(v) for v in rig.p_SGcm_S)
+        self._gravity_W = np.array([0.0, 0.0, gravity])
         self.scales = pre.wrench_scale_vector
         self.features = skill.features
         self.tare_tool_weight = tare_tool_weight
@@ -74,12 +75,13 @@ class OnlineWrenchFeatures:
             # tool_load_wrench_S for one sample: f_S = R_SW m (g_W - a_W), g_W = -gravity z_W,
             # tau_S = p_SGcm_S x f_S - I_SGcm_S R_SW alpha_W.
             R_WS = np.asarray(R_WS, dtype=float)
+            # (Python floats for the moment's six products: numpy scalars cost more, same IEEE result.)
             if self.compensates_inertia:
                 A = np.asarray(A_WGcm_W, dtype=float)
-                fx, fy, fz = R_WS.T @ (-rig.TOOL_MASS * (np.array([0.0, 0.0, self.gravity]) + A[3:]))
+                fx, fy, fz = (R_WS.T @ (-rig.TOOL_MASS * (self._gravity_W + A[3:]))).tolist()
                 spin = rig.I_SGcm_S @ (R_WS.T @ A[:3])
             else:
-                fx, fy, fz = -rig.TOOL_MASS * self.gravity * R_WS[2]
+                fx, fy, fz = (-rig.TOOL_MASS * self.gravity * R_WS[2]).tolist()
                 spin = 0.0
             px, py, pz = self._p_SGcm_S
             F_S_S = F_S_S - np.array([fx, fy, fz, py * fz - pz * fy, pz * fx - px * fz, px * fy - py * fx])

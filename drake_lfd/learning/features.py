@@ -11,6 +11,7 @@ shifting it), whose pitch torque carries the contact force's lever arm.
 """
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -69,6 +70,11 @@ class ForceFeatures:
         std = selected.std(axis=0)
         return cls(np.asarray(indices), selected.mean(axis=0), np.where(std > 0, std, 1.0), shift)
 
+    @functools.cached_property
+    def _selection_T(self):
+        """(6, D): the shift's selected rows, transposed (the online switcher asks every step)."""
+        return self.shift[self.indices].T
+
     def __call__(self, wrench):
         """Features of wrench (..., 6) → (..., D)."""
-        return ((np.asarray(wrench) @ self.shift[self.indices].T) - self.mean) / self.std
+        return ((np.asarray(wrench) @ self._selection_T) - self.mean) / self.std

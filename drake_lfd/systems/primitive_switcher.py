@@ -9,12 +9,12 @@ from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
 from drake_lfd.execution.switcher import (COUNTERS, COUNTERS_GROUP, MODEL_STATE_GROUP, SwitcherInputs, SwitcherRules,
                                           SwitcherState, filter_ticks, initial_state, switcher_belief, switcher_model,
-                                          switcher_step)
+                                          switcher_update)
 
 
 class PrimitiveSwitcher(LeafSystem):
     """The skill's switcher and its decisions from the F/T sensor: ports and state around
-    `execution.switcher.switcher_step` (its module doc has the rules).
+    `execution.switcher.switcher_update` (its module doc has the rules).
 
     Every filter tick (1 / filter_rate_hz, the first at `offset`) the sensor wrench is tared at
     the orientation of X_WT_measured (W's z up), shifted to T and low-passed causally; every
@@ -116,6 +116,6 @@ class PrimitiveSwitcher(LeafSystem):
             R_WT=self._X_WT.Eval(context).rotation().matrix(),
             mode=int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN,
             A_WGcm_W=self._acceleration(context))
-        state, _ = switcher_step(self.rules, self.model, self._read(context), inputs)
+        state = switcher_update(self.rules, self.model, self._read(context), inputs)
         for group, value in zip(self._groups, state.as_groups()):
             discrete_state.set_value(group, value)
