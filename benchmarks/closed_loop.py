@@ -5,7 +5,7 @@ commands replayed open loop through the same station from C++ TrajectorySources 
 hold; the same work without the controller: target ratio >= 0.9), both ratios the median of
 interleaved rounds (station, episode, its replay), (c) the controller's own 1 ms tick, run alone on the
 episode's recorded sensor logs (target p99 <= 250 us), both one AdvanceTo per tick from Python
-and inside one AdvanceTo as on the robot, with the median of each millisecond of
+and inside one AdvanceTo as on the robot, with the median and p99 of each millisecond of
 the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
 per-system cProfile breakdown.
 
@@ -220,8 +220,10 @@ def main():
           f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
     print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot) | {r50:.0f} / {r99:.0f} / "
           f"{running_us.max():.0f} us | p99 <= 250 us {'ok' if r99 <= 250 else 'MISSED'} |")
-    cycle = [np.median(ticks_us[np.arange(n_ticks) % 10 == k]) for k in range(10)]
-    print(f"\nmedian tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{x:.0f}' for x in cycle)}")
+    of_ms = [ticks_us[np.arange(n_ticks) % 10 == k] for k in range(10)]
+    print(f"\nmedian tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{np.median(x):.0f}' for x in of_ms)}")
+    print(f"p99 of each millisecond, us: {' / '.join(f'{np.percentile(x, 99):.0f}' for x in of_ms)} "
+          f"(ms 0: the diff IK's solve, Drake's C++)")
     print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
     print("| callback | us / tick | calls / tick |")
     print("|---|---|---|")

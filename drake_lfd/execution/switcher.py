@@ -114,7 +114,7 @@ class SwitcherState(NamedTuple):
 
     @classmethod
     def from_groups(cls, filter_state, wrench_T, model_state, tare_total, counters):
-        decided, closing, tick, last_mode, since_retry, guarding, tared = map(int, counters)
+        decided, closing, tick, last_mode, since_retry, guarding, tared = map(int, np.asarray(counters).tolist())
         return cls(np.array(filter_state, dtype=float), np.array(wrench_T, dtype=float),
                    np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry,
                    bool(guarding), np.array(tare_total, dtype=float), tared)

@@ -116,6 +116,6 @@ def start_tare(total_S, count, least_force, least_torque):
     """
     if count <= 0:
         return np.zeros(6)
-    mean = [float(v) / count for v in total_S]   # six floats: plain Python is the cheaper per tick
+    mean = [v / count for v in np.asarray(total_S, dtype=float).tolist()]   # six floats: plain Python is the cheaper per tick
     least = (least_force,) * 3 + (least_torque,) * 3
     return np.array([m if abs(m) >= bound else 0.0 for m, bound in zip(mean, least)])
