@@ -20,6 +20,15 @@ def require_ray():
     return ray
 
 
+def start_local_cluster(workers=None):
+    """Starts the local Ray cluster a campaign runs on: `workers` CPUs (default: the machine's
+    cores), no dashboard, the workers at normal priority. (Ray nices its workers to 15 by
+    default: beside any other load on the machine, its own daemons included, they then ran an
+    episode 10-15x slower than the process pool's. A campaign's workers are the job.)"""
+    require_ray().init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, log_to_driver=False,
+                       _system_config={"worker_niceness": 0})
+
+
 def iter_ray_episodes(spec, episodes, workers=None, address=None):
     """Yields the episodes' records as their tasks finish."""
     ray = require_ray()
@@ -28,10 +37,7 @@ def iter_ray_episodes(spec, episodes, workers=None, address=None):
     if started and address:
         ray.init(address=address, log_to_driver=False)
     elif started:
-        # Ray nices its workers to 15 by default: beside any other load on the machine they then
-        # ran an episode 10-15x slower than the process pool's. A campaign's workers are the job.
-        ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False, log_to_driver=False,
-                 _system_config={"worker_niceness": 0})
+        start_local_cluster(workers)
     task = ray.remote(num_cpus=1, max_retries=3)(run_spec)
     spec_ref = ray.put(spec)
     pending = [task.remote(spec_ref, episode) for episode in episodes]

@@ -37,6 +37,7 @@ The outputs are functions of the state alone (`switcher_outputs`): the decided p
 belief p(primitive | wrench so far), closing and the filtered tool wrench.
 """
 
+import functools
 from typing import NamedTuple, Optional
 
 import numpy as np
@@ -113,11 +114,14 @@ class SwitcherState(NamedTuple):
                           self.tared], dtype=float))
 
     @classmethod
-    def from_groups(cls, filter_state, wrench_T, model_state, tare_total, counters):
+    def from_groups(cls, filter_state, wrench_T, model_state, tare_total, counters, copy=True):
+        """The state of `as_groups`' groups; copy=False keeps float arrays as they are (the
+        LeafSystem's read-only views of its context: `switcher_update` replaces, never writes)."""
         decided, closing, tick, last_mode, since_retry, guarding, tared = map(int, np.asarray(counters).tolist())
-        return cls(np.array(filter_state, dtype=float), np.array(wrench_T, dtype=float),
-                   np.array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry,
-                   bool(guarding), np.array(tare_total, dtype=float), tared)
+        array = np.array if copy else np.asarray
+        return cls(array(filter_state, dtype=float), array(wrench_T, dtype=float),
+                   array(model_state, dtype=float), decided, bool(closing), tick, last_mode, since_retry,
+                   bool(guarding), array(tare_total, dtype=float), tared)
 
 
 # The counters group of SwitcherState.as_groups(), by field: what an output port reads alone.
@@ -222,6 +226,17 @@ def _closing(model, rules, decided, model_state):
     return expected >= model.thresholds[last - 2]
 
 
+@functools.lru_cache(maxsize=64)
+def _tare_offset(total_S, count, least_force, least_torque):
+    """start_tare of the sum `total_S` (a tuple of 6 floats), None when it is zero. Memoized: once
+    the start tare is done it is the same every tick; so read-only."""
+    offset_S = start_tare(np.array(total_S), count, least_force, least_torque)
+    if not offset_S.any():
+        return None
+    offset_S.setflags(write=False)
+    return offset_S
+
+
 def switcher_step(rules, model, state, inputs):
     """One filter tick (module doc, 1-5): (new SwitcherState, its SwitcherOutputs)."""
     state = switcher_update(rules, model, state, inputs)
@@ -238,8 +253,8 @@ def switcher_update(rules, model, state, inputs):
     if tared < rules.tare_ticks:
         tare_total, tared = tare_total + load_free_S, tared + 1
     if tared:
-        offset_S = start_tare(tare_total, tared, rules.tare_least_force, rules.tare_least_torque)
-        if offset_S.any():
+        offset_S = _tare_offset(tuple(tare_total.tolist()), tared, rules.tare_least_force, rules.tare_least_torque)
+        if offset_S is not None:
             load_free_S = load_free_S - offset_S
     wrench_T = model.wrench.to_tool(load_free_S)
     tick = state.tick

@@ -98,10 +98,6 @@ class PrimitiveSwitcher(LeafSystem):
         model_state = context.get_discrete_state(self._groups[MODEL_STATE_GROUP]).value()
         output.SetFromVector(switcher_belief(self.model, model_state, tick))
 
-    def _read(self, context):
-        groups = context.get_discrete_state()
-        return SwitcherState.from_groups(*(groups.value(g) for g in self._groups))
-
     def _acceleration(self, context):
         if not self.model.wrench.compensates_inertia:
             return None
@@ -116,6 +112,9 @@ class PrimitiveSwitcher(LeafSystem):
             R_WT=self._X_WT.Eval(context).rotation().matrix(),
             mode=int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN,
             A_WGcm_W=self._acceleration(context))
-        state = switcher_update(self.rules, self.model, self._read(context), inputs)
-        for group, value in zip(self._groups, state.as_groups()):
-            discrete_state.set_value(group, value)
+        groups = context.get_discrete_state()
+        views = [groups.value(g) for g in self._groups]   # read-only
+        state = switcher_update(self.rules, self.model, SwitcherState.from_groups(*views, copy=False), inputs)
+        for group, value, view in zip(self._groups, state.as_groups(), views):
+            if value is not view:  # discrete_state comes holding the current values
+                discrete_state.set_value(group, value)
