@@ -14,17 +14,18 @@ from pathlib import Path
 
 from drake_lfd.app.campaign import draw_episodes
 from drake_lfd.app.campaign_backends import iter_episodes
+from drake_lfd.app.campaign_ray import start_local_cluster
 from drake_lfd.app.campaign_spec import CampaignSpec
 
 
 def rate(spec, episodes, backend, workers):
     """(episodes per minute, outcomes by index) of one pass over the episodes. A Ray cluster of
-    `workers` CPUs is started before the clock and stopped after; the pool's (and Ray's) worker
-    processes start, and load the skill, on the clock."""
+    `workers` CPUs is started as a campaign starts it (`start_local_cluster`) before the clock and
+    stopped after; the pool's (and Ray's) worker processes start, and load the skill, on the clock."""
     if backend == "ray":
         import ray
 
-        ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+        start_local_cluster(workers)
     try:
         started = time.perf_counter()
         records = list(iter_episodes(spec, episodes, backend, workers))
