@@ -5,7 +5,7 @@ commands replayed open loop through the same station from C++ TrajectorySources 
 hold; the same work without the controller: target ratio >= 0.9), both ratios the median of
 interleaved rounds (station, episode, its replay), (c) the controller's own 1 ms tick, run alone on the
 episode's recorded sensor logs (target p99 <= 250 us), both one AdvanceTo per tick from Python
-and inside one AdvanceTo as on the robot, with the median and p99 of each millisecond of
+and inside one AdvanceTo as on the robot (each `--repeats` passes, interleaved: the medians of the passes'), with the median and p99 of each millisecond of
 the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
 per-system cProfile breakdown.
 
@@ -200,10 +200,15 @@ def main():
     over_station = statistics.median(x / y for x, y in zip(closed, station))
     over_replay = statistics.median(x / y for x, y in zip(closed, replay))
     n_ticks = args.ticks or int(round(episodes[-1].time / TICK))
-    ticks_us = controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3
-    p50, p99 = np.percentile(ticks_us, [50, 99])
-    running_us = controller_ticks_in_simulation(skill, scenario, episodes[-1].logs, n_ticks)[1:] / 1e3
-    r50, r99 = np.percentile(running_us, [50, 99])
+    # The ticks, `repeats` passes each way, interleaved: each figure the median of the passes'
+    # (a shared machine's load moves one pass's p99 by 100 us), the passes' p99 listed.
+    passes, running = [], []
+    for _ in range(args.repeats):
+        passes.append(controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3)
+        running.append(controller_ticks_in_simulation(skill, scenario, episodes[-1].logs, n_ticks)[1:] / 1e3)
+    p50, p99, top = (statistics.median(np.percentile(t, q) for t in passes) for q in (50, 99, 100))
+    r50, r99, r_top = (statistics.median(np.percentile(t, q) for t in running) for q in (50, 99, 100))
+    ticks_us = passes[int(np.argsort([np.percentile(t, 99) for t in passes])[len(passes) // 2])]  # the median pass
     profiled_total, rows = system_breakdown(skill, scenario, episodes[-1].logs, n_ticks)
     r = episodes[-1].result
 
@@ -216,12 +221,14 @@ def main():
     print(f"| (b)/(a), the median of the rounds' | {over_station:.3f} | >= 0.8 {'ok' if over_station >= 0.8 else 'MISSED'} |")
     print(f"| (a') the episode's commands replayed open loop, RTF | {c:.3f} ({', '.join(f'{x:.3f}' for x in replay)}) | |")
     print(f"| (b)/(a'), the median of the rounds' | {over_replay:.3f} | >= 0.9 {'ok' if over_replay >= 0.9 else 'MISSED'} |")
-    print(f"| controller tick p50 / p99 / max ({n_ticks} ticks) | {p50:.0f} / {p99:.0f} / "
-          f"{ticks_us.max():.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
-    print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot) | {r50:.0f} / {r99:.0f} / "
-          f"{running_us.max():.0f} us | p99 <= 250 us {'ok' if r99 <= 250 else 'MISSED'} |")
+    print(f"| controller tick p50 / p99 / max ({n_ticks} ticks; p99 of each pass: "
+          f"{', '.join(f'{np.percentile(t, 99):.0f}' for t in passes)}) | {p50:.0f} / {p99:.0f} / "
+          f"{top:.0f} us | p99 <= 250 us {'ok' if p99 <= 250 else 'MISSED'} |")
+    print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot; "
+          f"{', '.join(f'{np.percentile(t, 99):.0f}' for t in running)}) | {r50:.0f} / {r99:.0f} / "
+          f"{r_top:.0f} us | p99 <= 250 us {'ok' if r99 <= 250 else 'MISSED'} |")
     of_ms = [ticks_us[np.arange(n_ticks) % 10 == k] for k in range(10)]
-    print(f"\nmedian tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{np.median(x):.0f}' for x in of_ms)}")
+    print(f"\nthe median pass's median tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{np.median(x):.0f}' for x in of_ms)}")
     print(f"p99 of each millisecond, us: {' / '.join(f'{np.percentile(x, 99):.0f}' for x in of_ms)} "
           f"(ms 0: the diff IK's solve, Drake's C++)")
     print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
