@@ -1,5 +1,7 @@
-"""The README's closed-loop tables are the committed result files, regenerated."""
+"""The README's closed-loop tables are the committed result files, regenerated, and its speed
+figures are the committed benchmark runs."""
 
+import json
 from pathlib import Path
 
 import pytest
@@ -45,3 +47,27 @@ def test_the_readme_campaign_tables_are_their_reports(folder):
 
 def test_the_readme_fault_table_is_the_fault_campaigns():
     assert _table_from(RESULTS / "faults_seed0_50" / "faults.md", "| condition |") in _text(ROOT / "README.md")
+
+
+def _measured_row(first):
+    """The README's row of the targets table ("The open issues' targets") that starts with `first`."""
+    return next(line for line in _text(ROOT / "README.md").splitlines() if line.startswith(first))
+
+
+def _cells(text, first):
+    """The cells of the markdown row of `text` that starts with `first`."""
+    line = next(line for line in text.splitlines() if line.startswith(first))
+    return [cell.strip() for cell in line.strip("|").split("|")]
+
+
+def test_the_readme_speed_figures_are_the_committed_benchmark_runs():
+    closed_loop = (RESULTS / "benchmarks" / "closed_loop.txt").read_text()
+    replay_ratio = _cells(closed_loop, "| (b)/(a'), the median of the rounds' |")[1]
+    stepped = _cells(closed_loop, "| controller tick p50 / p99 / max")[1].split(" / ")[1]
+    inside = _cells(closed_loop, "| the same, in one AdvanceTo")[1].split(" / ")[1]
+    assert f"**{replay_ratio}**" in _measured_row("| closed loop / the same episode replayed open loop |")
+    tick_row = _measured_row("| controller tick p99 ")
+    assert f"**{stepped} µs** stepped from Python" in tick_row and f"**{inside} µs** inside one" in tick_row
+    rows = json.loads((RESULTS / "campaign_throughput" / "campaign_throughput.json").read_text())["rows"]
+    efficiency = {r["backend"]: r["episodes_per_minute"] for r in rows if r["workers"] == "2 vs 1"}
+    assert f"**{efficiency['local']:.2f} / {efficiency['ray']:.2f}**" in _measured_row("| 2-worker scaling, ")
