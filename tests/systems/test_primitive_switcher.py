@@ -1,6 +1,6 @@
 """PrimitiveSwitcher alone: the online pipeline equals the batch one (tare, shift, causal
-filter, features, the skill's decision rule), the periodic timing, the retry's restart and bad
-periods."""
+filter, features, the skill's decision rule), its state is the pure step's bit for bit, the
+periodic timing, the retry's restart and bad periods."""
 
 import dataclasses
 
@@ -16,6 +16,7 @@ from drake_lfd.errors import ConfigError
 from drake_lfd.learning.skill import SkillHeaderError
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
+from drake_lfd.execution.switcher import SwitcherInputs, initial_state, switcher_step
 from drake_lfd.learning.switch_thresholds import DecisionState, decision_step
 
 SCALE = 20.0          # the synthetic skill's wrench scale
@@ -155,3 +156,37 @@ def test_nothing_is_read_while_the_sensor_settles(skill, forced_step):
     after = [context.get_discrete_state(i).value() for i in range(context.num_discrete_state_groups())]
     for b, a in zip(before, after):
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("prefiltered", [False, True])
+def test_the_leaf_system_keeps_exactly_the_pure_steps_state(skill, synthetic_dataset, forced_step, prefiltered):
+    # Bit for bit: the LeafSystem reads its state as the context's views and writes back only
+    # the groups that changed; an untared sensor offset (above the least offsets) runs the
+    # start tare's memoized offset, and a retry the model's restart.
+    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06)
+    switcher = PrimitiveSwitcher(skill, settle_s=0.0, prefiltered=prefiltered, rules=rules,
+                                 start_tare=(0.05, 0.2, 0.01))
+    context = switcher.CreateDefaultContext()
+    tick_period = switcher.period if prefiltered else switcher.filter_period
+    assert switcher.rules.tare_ticks > 1
+    A_WGcm_W = np.zeros(6) if switcher.model.wrench.compensates_inertia else None
+    if A_WGcm_W is not None:
+        switcher.GetInputPort("A_WGcm_measured").FixValue(context, A_WGcm_W)
+    bias = np.array([0.6, -0.4, 0.3, 0.02, -0.015, 0.0])
+    d = synthetic_dataset
+    wrench_T = np.repeat(d.wrench[0] * SCALE, TICKS, axis=0)
+    state = initial_state(switcher.model)
+    for k, w in enumerate(wrench_T):
+        X_WT = tool_pose(k)
+        mode = SupervisorMode.RETRY if len(wrench_T) // 2 <= k < len(wrench_T) // 2 + 8 else SupervisorMode.RUN
+        reading = sensor_reading(np.zeros(6) if k < switcher.rules.tare_ticks else w, X_WT) + bias
+        context.SetTime(k * tick_period)
+        switcher.GetInputPort("ft_sensor.wrench").FixValue(context, reading)
+        switcher.GetInputPort("X_WT_measured").FixValue(context, X_WT)
+        switcher.GetInputPort("supervisor_mode").FixValue(context, [float(mode)])
+        forced_step(switcher, context)
+        state, _ = switcher_step(switcher.rules, switcher.model, state, SwitcherInputs(
+            k * tick_period, reading, X_WT.rotation().matrix(), mode, A_WGcm_W))
+        for group, expected in enumerate(state.as_groups()):
+            np.testing.assert_array_equal(context.get_discrete_state(group).value(), expected)
+    assert state.tared == switcher.rules.tare_ticks and state.since_retry == -1 and state.decided > 1
