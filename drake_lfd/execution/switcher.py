@@ -3,7 +3,7 @@ sensed wrench, and its decisions. Pure numpy (the wrench pipeline is execution.w
 the decision rule learning.switch_thresholds), no Drake; `systems.primitive_switcher.
 PrimitiveSwitcher` is its LeafSystem.
 
-Every filter tick, `switcher_step`:
+Every filter tick, `switcher_update` (the new state; `switcher_step` adds its outputs):
 1. Settle: before `settle_s` seconds the inputs are ignored and the state is kept (before its
    first sample a sensor driver, and the simulated plant before its first step, reports zeros).
 2. Tare and shift: the sensor wrench F_S_S is tared of the tool's weight at the sensor's
