@@ -6,6 +6,7 @@ error) and in closed loop (a campaign of the held-out object only).
     python benchmarks/held_out_objects.py [--episodes 20] [--seed 0] [--work /tmp/held_out]
         [--out benchmarks/results/held_out_objects] [--demos DIR (default: the shipped demos)]
         [--failed-attempts DIR (default: the shipped ones; `none`: no failure model)]
+        [--hmm-reg-covar F (the switcher's emission floor; default: the training default)]
 
 Each skill is the quickstart's recipe (the failed attempts' failure model, `drake-lfd train
 --components 15`) on its own split; a held-out object's failed attempts are left out too.
@@ -32,7 +33,8 @@ OFFLINE = [("object", "object"), ("demos", "test demos"), ("online_truth", "onli
            ("position_rmse_mm", "position RMSE (mm)"), ("orientation_rmse_deg", "orientation RMSE (deg)")]
 
 
-def skill_for(split_config, work, demos_dir=DEMOS_DIR, failures_dir=FAILED_ATTEMPTS_DIR):
+def skill_for(split_config, work, demos_dir=DEMOS_DIR, failures_dir=FAILED_ATTEMPTS_DIR,
+              training=TrainingConfig(components=15)):
     """Preprocesses the demos of demos_dir (and the failed attempts of failures_dir, None: none;
     not those of a held-out object) with the split and trains the quickstart's skill on it
     -> (skill, dataset)."""
@@ -42,7 +44,7 @@ def skill_for(split_config, work, demos_dir=DEMOS_DIR, failures_dir=FAILED_ATTEM
         failures = [p for p in failures if json.loads(Path(p + ".json").read_text())["object"] != split_config.test_object]
     work.mkdir(parents=True, exist_ok=True)
     result = preprocess_bags(demos, split_config, work / "dataset.npz", progress=False, failure_paths=failures)
-    skill = train_skill_file(work / "dataset.npz", TrainingConfig(components=15), work / "skill.npz",
+    skill = train_skill_file(work / "dataset.npz", training, work / "skill.npz",
                              DEFAULT_DEMO_STACK)
     return skill, result.dataset
 
@@ -60,16 +62,20 @@ def main():
     parser.add_argument("--demos", type=Path, default=DEMOS_DIR, help="the demos' folder (default: the shipped)")
     parser.add_argument("--failed-attempts", default=str(FAILED_ATTEMPTS_DIR),
                         help="the failed attempts' folder (default: the shipped; none: no failure model)")
+    parser.add_argument("--hmm-reg-covar", type=float, default=TrainingConfig.hmm_reg_covar,
+                        help="the switcher's emission floor (default: the training default)")
     args = parser.parse_args()
+    training = TrainingConfig(components=15, hmm_reg_covar=args.hmm_reg_covar)
     failures_dir = None if args.failed_attempts == "none" else Path(args.failed_attempts)
     args.out.mkdir(parents=True, exist_ok=True)
 
-    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified", args.demos, failures_dir)
+    skill, dataset = skill_for(PreprocessConfig(split="stratified"), args.work / "stratified", args.demos, failures_dir,
+                               training)
     stratified = test_rows(skill, dataset)
     held_out = []
     for name in OBJECTS:
         config = PreprocessConfig(split="leave-out-object", test_object=name)
-        skill, dataset = skill_for(config, args.work / name, args.demos, failures_dir)
+        skill, dataset = skill_for(config, args.work / name, args.demos, failures_dir, training)
         offline = next(r for r in test_rows(skill, dataset) if r["object"] == name)
         spec = CampaignSpec(skill=str(args.work / name / "skill.npz"), objects=[name], episodes=args.episodes,
                             seed=args.seed).validate()
