@@ -178,10 +178,12 @@ class PoseCommandState(NamedTuple):
 
     @classmethod
     def from_vector(cls, v):
-        v = np.array(v, dtype=float)  # a copy: the arrays below are views of it
-        return cls(SequencerState.from_vector(v[0:5]), bool(v[5]), bool(v[6]), float(v[7]), int(round(v[8])),
-                   StartBlend(bool(v[9]), float(v[10]), v[11:14], v[14:17], float(v[17])), float(v[18]),
-                   v[19:22], v[22:26], float(v[26]), v[27:30])
+        v = np.array(v, dtype=float)  # a copy: the arrays below are views of it, read-only
+        v.setflags(write=False)
+        x = v.tolist()  # the scalars as Python floats, the same values (one call, not one per field)
+        return cls(SequencerState.from_vector(x[0:5]), bool(x[5]), bool(x[6]), x[7], int(round(x[8])),
+                   StartBlend(bool(x[9]), x[10], v[11:14], v[14:17], x[17]), x[18],
+                   v[19:22], v[22:26], x[26], v[27:30])
 
 
 class PoseCommandInputs(NamedTuple):

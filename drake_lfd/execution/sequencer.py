@@ -21,6 +21,8 @@ import dataclasses as dc
 import enum
 from typing import NamedTuple, Optional
 
+import numpy as np
+
 from drake_lfd.execution.profiles import minimum_jerk
 
 
@@ -103,7 +105,8 @@ class SequencerState(NamedTuple):  # a tuple: updated every 10 ms, _replace is c
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(round(v[0])), float(v[1]), int(round(v[2])), float(v[3]), bool(v[4]))
+        x = v.tolist() if isinstance(v, np.ndarray) else [float(f) for f in v]
+        return cls(int(round(x[0])), x[1], int(round(x[2])), x[3], bool(x[4]))
 
 
 def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):

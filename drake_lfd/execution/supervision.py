@@ -83,7 +83,8 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
 
     @classmethod
     def from_vector(cls, v):
-        return cls(int(v[0]), int(v[1]), bool(v[2]), float(v[3]), float(v[4]), float(v[5]), float(v[6]))
+        x = np.asarray(v, dtype=float).tolist()  # Python floats, the same values
+        return cls(int(x[0]), int(x[1]), bool(x[2]), x[3], x[4], x[5], x[6])
 
 
 def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt):

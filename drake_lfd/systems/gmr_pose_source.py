@@ -73,6 +73,7 @@ class GmrPoseSource(LeafSystem):
         self._wrench_T = self.DeclareVectorInputPort("wrench_T", 6)
         self._closing = self.DeclareVectorInputPort("closing", 1)
         self._state = self.DeclareDiscreteState(initial_state(self.tables).as_vector())
+        self._read_key, self._read_state = None, None
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         state = {self.discrete_state_ticket(self._state)}
@@ -87,7 +88,14 @@ class GmrPoseSource(LeafSystem):
                                      prerequisites_of_calc=state)
 
     def _read(self, context):
-        return PoseCommandState.from_vector(context.get_discrete_state(self._state).value())
+        """The context's PoseCommandState, parsed once per value: the step and the output ports
+        read the same state up to four times a period (memoized by the vector's bytes, so it holds
+        for any context; the state's arrays are read-only)."""
+        vector = context.get_discrete_state(self._state).value()
+        key = vector.tobytes()
+        if key != self._read_key:
+            self._read_key, self._read_state = key, PoseCommandState.from_vector(vector)
+        return self._read_state
 
     def _update(self, context, discrete_state):
         inputs = PoseCommandInputs(

@@ -168,3 +168,19 @@ def test_smoothed_trajectory_stays_close_to_the_gmr(skill):
         a = smooth.tables.trajectory(t)[0] * SCALES
         b = np.atleast_2d(exact.tables.trajectory(t)[0])[0] * SCALES
         np.testing.assert_allclose(a[:3], b[:3], atol=0.01)       # within 1 cm of the GMR mean
+
+
+def test_two_contexts_of_one_source_read_their_own_state(skill, source, forced_step):
+    """The parsed state is memoized by the vector's value: interleaved reads of two contexts (a
+    campaign's, a test's) each give that context's pose, and the state's arrays are read-only."""
+    system, first = source
+    second = system.CreateDefaultContext()
+    dt = skill.sample_period
+    run(system, first, forced_step, 1, 10)
+    run(system, second, forced_step, 1, 25)
+    for _ in range(2):
+        assert_same_pose(desired(system, first), expected_pose(skill, 10 * dt, X_WTc_NOMINAL))
+        assert_same_pose(desired(system, second), expected_pose(skill, 25 * dt, X_WTc_NOMINAL))
+    state = system._read(second)
+    with pytest.raises(ValueError):
+        state.p_WTc[0] = 1.0
