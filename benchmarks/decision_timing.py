@@ -5,7 +5,9 @@
 
 From each campaign's results file (results.json, or the older episodes.json): the contact
 decision after the blade's first touch (ms: median, range and 95th percentile over the
-decisions that came after it, how many within 30 ms of all compared, how many in the air), the
+decisions that came after it, how many within 30 ms of all compared, how many before the touch
+and how many of those once the blade had touched the object: "-" for campaigns made before that
+was logged), the
 lift after the object came to rest on the blade (s; the learned slide plays its remainder first;
 how many lifted before), how many episodes the contact force guard held back, and the switcher's
 belief against the true phase on every logged frame (pooled accuracy, the worst episode's; then

@@ -55,7 +55,7 @@ def test_the_report_holds_the_switches_against_the_true_phase(tmp_path):
                "true_touch_s": 2.0, "executed_slide_s": 2.02, "true_on_blade_s": 3.0, "executed_lift_s": 4.1,
                "contact_guard_s": 0.0, "true_phase_confusion": [[200, 0, 0], [2, 150, 8], [0, 0, 240]]}
     text = write_campaign_report(tmp_path, summarize([episode]), COLUMNS, {}, [episode])[0].read_text()
-    assert "| this campaign | 1 | 20 (20 … 20) | 20 | 1 (100 %) | 0 (0 %) | 1.10 (1.10 … 1.10) | 0 | 0 | 0.983 (0.983) |" in text  # 590 of 600 frames
+    assert "| this campaign | 1 | 20 (20 … 20) | 20 | 1 (100 %) | 0 (0 %) | - | 1.10 (1.10 … 1.10) | 0 | 0 | 0.983 (0.983) |" in text  # 590 of 600 frames
     assert "| 2 | 2 | 150 | 8 |" in text
 
 

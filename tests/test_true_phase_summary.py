@@ -22,5 +22,15 @@ def test_the_belief_is_scored_per_frame_and_attempt():
     assert summary["hmm_frame_accuracy"] == 9 / 12
 
 
+def test_the_first_touch_of_the_object_is_its_own_time():
+    t = np.round(np.arange(6) * 0.01, 2)
+    logs = {"truth_phase": (t, np.zeros((6, 2))), "primitive": (t, np.ones((6, 1))),
+            "truth_object_contact": (t, np.array([[0.0], [0.2], [0.7], [4.0], [0.0], [0.0]]))}
+    summary = true_phase_summary(logs)
+    assert summary["true_object_touch_s"] == 0.02 and summary["true_touch_s"] is None   # 0.5 N: a touch
+    del logs["truth_object_contact"]
+    assert "true_object_touch_s" not in true_phase_summary(logs)    # older logs: no field
+
+
 def test_a_hardware_run_has_no_true_phase():
     assert true_phase_summary({"primitive": (np.zeros(1), np.ones((1, 1)))}) == {}

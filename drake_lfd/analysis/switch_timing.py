@@ -5,7 +5,9 @@ events; campaigns made before these fields were logged have none).
 The contact decision is compared with the blade's first touch of the stack in every episode
 whose first decision belongs to its first attempt (it precedes the first RETRY; a blocked
 approach retried before any decision is left out): a decision before the touch is decided in the
-air, whatever the later attempts did. The lift is compared with the object coming to rest on
+air, whatever the later attempts did; of those, the ones made once the blade had touched the
+object (`true_object_touch_s`: it came down on the object's top, not in the air; campaigns made
+before it was logged show "-") are counted apart. The lift is compared with the object coming to rest on
 the blade on first attempts that never retried (a retry's lift belongs to a later slide). The switcher's
 belief is scored against the true phase on every logged frame of every episode that logged it
 (`true_phase_confusion`, app/run_loop.true_phase_summary).
@@ -20,8 +22,9 @@ CONTACT_WITHIN_S = 0.030  # issue #12's target: the contact decided within 30 ms
 
 class SwitchTiming(NamedTuple):
     """contact_delay_s: decision - first touch, per compared episode (negative: in the air;
-    -inf: the blade never touched); lift_delay_s: lift - object on the blade, per first attempt
-    without a retry; guarded: episodes the contact force guard held; frame_accuracy: the
+    -inf: the blade never touched); on_object: of the decisions before the touch, those made once
+    the blade had touched the object (None: no episode logged it); lift_delay_s: lift - object on
+    the blade, per first attempt without a retry; guarded: episodes the contact force guard held; frame_accuracy: the
     belief's per episode, and confusion the frames pooled by [true phase - 1][decoded - 1]
     (empty and None: no episode logged it)."""
     contact_delay_s: np.ndarray
@@ -29,6 +32,7 @@ class SwitchTiming(NamedTuple):
     guarded: int
     frame_accuracy: np.ndarray = np.zeros(0)
     confusion: Optional[np.ndarray] = None
+    on_object: Optional[int] = None
 
 
 def _first_retry_s(episode):
@@ -46,10 +50,13 @@ def switch_timing(episodes) -> Optional[SwitchTiming]:
     lifts = np.array([e["executed_lift_s"] - e["true_on_blade_s"] for e in logged
                       if e["attempts"] == 1 and e.get("executed_lift_s") is not None
                       and e.get("true_on_blade_s") is not None])
+    early = [e for e, delay in zip(compared, contact) if delay < 0]
+    on_object = (sum(e.get("true_object_touch_s") is not None and e["true_object_touch_s"] <= e["executed_slide_s"]
+                     for e in early) if any("true_object_touch_s" in e for e in compared) else None)
     guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
     scored = [np.asarray(e["true_phase_confusion"]) for e in episodes if "true_phase_confusion" in e]
     accuracy = np.array([np.trace(c) / c.sum() for c in scored])
-    return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None)
+    return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None, on_object)
 
 
 def timing_row(name, timing):
@@ -64,12 +71,13 @@ def timing_row(name, timing):
     lift = f"{np.median(lifts):.2f} ({lifts.min():.2f} … {lifts.max():.2f})" if len(lifts) else "-"
     frames = "-" if timing.confusion is None else (
         f"{np.trace(timing.confusion) / timing.confusion.sum():.3f} ({timing.frame_accuracy.min():.3f})")
+    on_object = "-" if timing.on_object is None else str(timing.on_object)
     return (f"| {name} | {n} | {delays} | {within} ({100.0 * within / n:.0f} %) | {in_air} ({100.0 * in_air / n:.0f} %) | "
-            f"{lift} | {int(np.sum(lifts < 0))} | {timing.guarded} | {frames} |")
+            f"{on_object} | {lift} | {int(np.sum(lifts < 0))} | {timing.guarded} | {frames} |")
 
 
 TIMING_HEADER = ("| campaign | episodes compared | contact decided after the touch, ms: median (min … max) | p95 (ms) | "
-                 "within 30 ms | decided before the touch (in the air) | "
+                 "within 30 ms | decided before the touch | of them, on the object (touched first) | "
                  "lift after the object rests on the blade, s: median (min … max) | lifted before it rests | "
                  "episodes the contact force guard held | belief's frame accuracy vs the true phase: pooled (worst episode) |"
-                 "\n|---|---|---|---|---|---|---|---|---|---|")
+                 "\n|---|---|---|---|---|---|---|---|---|---|---|")

@@ -183,7 +183,8 @@ def run_summary(run):
 
 def true_phase_summary(logs, events=()):
     """From a sim run's logs (else {}): when the blade first touched the stack
-    (`true_touch_s`) and the object first rested on the blade (`true_on_blade_s`), and when the
+    (`true_touch_s`), first touched the object (`true_object_touch_s`, when logged) and the object
+    first rested on the blade (`true_on_blade_s`), and when the
     executed primitive first became 2 and 3 (`executed_slide_s`, `executed_lift_s`), s (None:
     never); the switcher's belief against the true phase at every logged frame
     (station.sim.true_phase.true_phase_labels): its most probable primitive, as `evaluate`'s
@@ -198,6 +199,9 @@ def true_phase_summary(logs, events=()):
     t_primitive, primitive = logs["primitive"]
     summary = {"true_touch_s": first(t, truth[:, 0] >= TOUCH_FORCE), "true_on_blade_s": first(t, truth[:, 1] > 0.5),
                "executed_slide_s": first(t_primitive, primitive[:, 0] >= 2),
+               **({"true_object_touch_s": first(logs["truth_object_contact"][0],
+                                                logs["truth_object_contact"][1][:, 0] >= TOUCH_FORCE)}
+                  if "truth_object_contact" in logs else {}),
                "executed_lift_s": first(t_primitive, primitive[:, 0] >= 3)}
     if "belief" in logs:
         t_belief, belief = logs["belief"]

@@ -36,7 +36,8 @@ class SimDriver:
         return self.scenario.q_initial or Q_SCOOP_READY
 
     def add_loggers(self, builder, station):
-        loggers = {"truth_phase": LogVectorOutput(station.GetOutputPort("truth.phase"), builder, LOG_PERIOD_STATE)}
+        loggers = {name.replace(".", "_"): LogVectorOutput(station.GetOutputPort(name), builder, LOG_PERIOD_STATE)
+                   for name in ("truth.phase", "truth.object_contact")}
         if self.scenario.object:
             loggers["object"] = LogVectorOutput(station.GetOutputPort("truth.object_state"), builder, LOG_PERIOD_STATE)
         return loggers

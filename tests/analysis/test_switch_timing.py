@@ -24,7 +24,21 @@ def test_an_attempt_that_retried_still_counts_its_first_decision():
     np.testing.assert_allclose(timing.lift_delay_s, [1.0])              # first attempts without a retry only
     assert timing.guarded == 1
     row = timing_row("c", timing)
-    assert "| c | 4 | 35 (20 … 50) | 48 | 1 (25 %) | 2 (50 %) | 1.00 (1.00 … 1.00) | 0 | 1 | - |" == row
+    assert "| c | 4 | 35 (20 … 50) | 48 | 1 (25 %) | 2 (50 %) | - | 1.00 (1.00 … 1.00) | 0 | 1 | - |" == row
+
+
+def test_a_decision_after_the_blade_touched_the_object_is_counted_apart():
+    """Of the decisions before the stack's touch, those made once the blade touched the object
+    (it came down on its top) against those made in the air."""
+    episodes = [
+        dict(episode(1.90, 7.80, attempts=3, retries_at=(4.2,)), true_object_touch_s=1.88),  # on the object
+        dict(episode(1.86, None, attempts=3, retries_at=(4.2,)), true_object_touch_s=1.86),  # the same instant
+        dict(episode(1.50, 2.00), true_object_touch_s=2.40),           # in the air: the object came later
+        dict(episode(2.02, 2.00), true_object_touch_s=None),           # after the touch: not counted
+    ]
+    timing = switch_timing(episodes)
+    assert timing.on_object == 2
+    assert "| 3 (75 %) | 2 |" in timing_row("c", timing)
 
 
 def test_the_belief_is_scored_on_every_frame_of_every_episode_that_logged_it():

@@ -51,3 +51,23 @@ def test_pressing_on_the_stack_sensor_equals_contact_force():
                                atol=0.05 * np.linalg.norm(f_tool_W))
     # The arm feels it too: external joint torques are no longer zero.
     assert np.linalg.norm(station.GetOutputPort("panda.torque_external").Eval(context)) > 0.1
+
+
+def test_a_blade_on_the_objects_top_touches_the_object_not_the_stack():
+    """The truth tells a touch on the object (a blade come down on its top) from one on the stack:
+    truth.object_contact is the scoop-object force, truth.phase's stack force stays 0."""
+    from drake_lfd.station.objects import OBJECT_SPECS
+    from drake_lfd.station.sim.station import X_WO_initial
+
+    scenario = quiet_scenario("book")
+    p_WO = X_WO_initial(scenario).translation()
+    top = p_WO[2] + OBJECT_SPECS["book"].height / 2
+    q_press = solve_tool_pose(np.array([p_WO[0], p_WO[1], top - 0.003]), pitch_deg=4.0)
+    station = build_sim_station(scenario)
+    simulator = holding_simulator(station, q_press)
+    simulator.AdvanceTo(0.5)
+    context = simulator.get_context()
+    stack_force, _ = station.GetOutputPort("truth.phase").Eval(context)
+    object_force = station.GetOutputPort("truth.object_contact").Eval(context)[0]
+    assert stack_force == 0.0
+    assert object_force > 2.0, "the blade should press on the book's top"

@@ -13,6 +13,7 @@ Output ports:
   truth.contact_results (sim only): the plant's ContactResults.
   truth.phase (2, sim only): the true phase's evidence [scoop-stack contact force N, object
     on the blade 0/1] (station/sim/true_phase.py; the oracle ablation's input).
+  truth.object_contact (1, sim only): the scoop-object contact force, N.
 The arm is held by joint PD with gravity compensation from the robot's own model (what
 the Panda's controller does); the commanded positions go through a discrete derivative
 to give the desired velocities.
@@ -196,14 +197,14 @@ def _add_wrench_sensor(builder, plant, robot, scenario):
 
 
 def _add_true_phase(builder, plant, robot, scenario, obj):
-    """The TruePhaseSensor on the plant's contacts and poses. Returns its output port."""
+    """The TruePhaseSensor on the plant's contacts and poses. Returns it."""
     object_body = plant.GetBodyByName(scenario.object, obj) if obj is not None else None
     sensor = builder.AddNamedSystem("truth.phase", TruePhaseSensor(
         plant, plant.GetBodyByName("scoop_base", robot.gripper), plant.GetBodyByName("box_stack"),
         plant.GetFrameByName(TOOL_FRAME), object_body))
     builder.Connect(plant.get_contact_results_output_port(), sensor.GetInputPort("contact_results"))
     builder.Connect(plant.get_body_poses_output_port(), sensor.GetInputPort("body_poses"))
-    return sensor.get_output_port()
+    return sensor
 
 
 def build_sim_station(scenario, meshcat=None):
@@ -224,7 +225,9 @@ def build_sim_station(scenario, meshcat=None):
     if obj is not None:
         builder.ExportOutput(plant.get_state_output_port(obj), "truth.object_state")
     builder.ExportOutput(plant.get_contact_results_output_port(), "truth.contact_results")
-    builder.ExportOutput(_add_true_phase(builder, plant, robot, scenario, obj), "truth.phase")
+    truth = _add_true_phase(builder, plant, robot, scenario, obj)
+    for name in ("truth.phase", "truth.object_contact"):
+        builder.ExportOutput(truth.GetOutputPort(name), name)
 
     if meshcat is not None:
         from pydrake.visualization import AddDefaultVisualization

@@ -1,11 +1,13 @@
 """The true phase of a pick, from the simulator's state (sim only; the oracle switcher's input).
 
 What the teacher's sidecars call the phases, measured on the plant: the approach ends when the
-blade touches the stack top (the scoop and the stack in contact, `blade_stack_force`); the
+blade touches the stack top (the scoop and the stack in contact, `contact_force`); the
 slide has done its work once the object rests on the blade (`object_on_blade`: its centre of
 mass over the blade's top face, behind the tip). `TruePhaseSensor` is the
 LeafSystem the sim station exports as `truth.phase`; no controller reads it but the oracle
-ablation's. `true_phase_labels` turns its log into the phase of each logged frame, as the
+ablation's. It also exports the scoop's contact force on the object (`truth.object_contact`):
+a blade that comes down on the object's top touches it before the stack, which tells a contact
+decided on the object from one decided in the air. `true_phase_labels` turns its log into the phase of each logged frame, as the
 sidecars label a demonstration's samples, to score the switcher's belief in closed loop.
 """
 
@@ -23,8 +25,8 @@ MAX_REST_HEIGHT = 0.08
 SUPPORT_MARGIN = 0.01
 
 
-def blade_stack_force(contact_results, pairs):
-    """|contact force| between the scoop and the stack, N: hydroelastic surfaces whose geometry
+def contact_force(contact_results, pairs):
+    """|contact force| between two bodies (the scoop and the stack, or the object), N: hydroelastic surfaces whose geometry
     pair is in `pairs.geometries` (frozensets of two GeometryIds) and point contacts whose body
     pair is in `pairs.bodies` (frozensets of two BodyIndex)."""
     total = 0.0
@@ -75,13 +77,14 @@ def true_phase_labels(t, contact_force, executed, retry_times=(), touch_force=TO
 
 
 class ContactPairs:
-    """The scoop's and the stack's collision geometries and bodies, as unordered pairs."""
+    """Two bodies' (the scoop's and the stack's, or the object's) collision geometries and bodies,
+    as unordered pairs."""
 
-    def __init__(self, plant, scoop_body, stack_body):
+    def __init__(self, plant, scoop_body, other_body):
         scoop = plant.GetCollisionGeometriesForBody(scoop_body)
-        stack = plant.GetCollisionGeometriesForBody(stack_body)
-        self.geometries = {frozenset((a, b)) for a in scoop for b in stack}
-        self.bodies = {frozenset((scoop_body.index(), stack_body.index()))}
+        other = plant.GetCollisionGeometriesForBody(other_body)
+        self.geometries = {frozenset((a, b)) for a in scoop for b in other}
+        self.bodies = {frozenset((scoop_body.index(), other_body.index()))}
 
 
 class TruePhaseSensor(LeafSystem):
@@ -92,6 +95,7 @@ class TruePhaseSensor(LeafSystem):
       body_poses (abstract list of RigidTransform): the plant's, by BodyIndex.
     Output ports:
       truth.phase (2): [the scoop-stack contact force, N; 1 if the object rests on the blade].
+      truth.object_contact (1): the scoop-object contact force, N (0 without an object).
     """
 
     def __init__(self, plant, scoop_body, stack_body, tool_frame, object_body=None):
@@ -100,15 +104,21 @@ class TruePhaseSensor(LeafSystem):
         self._tool_body = tool_frame.body().index()
         self._X_BT = tool_frame.GetFixedPoseInBodyFrame()
         self._object = None if object_body is None else object_body.index()
+        self._object_pairs = None if object_body is None else ContactPairs(plant, scoop_body, object_body)
         self._contacts = self.DeclareAbstractInputPort("contact_results", AbstractValue.Make(ContactResults()))
         self._poses = self.DeclareAbstractInputPort("body_poses", plant.get_body_poses_output_port().Allocate())
         self.DeclareVectorOutputPort("truth.phase", 2, self._calc)
+        self.DeclareVectorOutputPort("truth.object_contact", 1, self._calc_object_contact)
 
     def _calc(self, context, output):
-        force = blade_stack_force(self._contacts.Eval(context), self._pairs)
+        force = contact_force(self._contacts.Eval(context), self._pairs)
         on_blade = 0.0
         if self._object is not None:
             poses = self._poses.Eval(context)
             X_WT = poses[int(self._tool_body)] @ self._X_BT
             on_blade = float(object_on_blade(X_WT.inverse() @ poses[int(self._object)].translation()))
         output.SetFromVector([force, on_blade])
+
+    def _calc_object_contact(self, context, output):
+        force = 0.0 if self._object_pairs is None else contact_force(self._contacts.Eval(context), self._object_pairs)
+        output.SetAtIndex(0, force)
