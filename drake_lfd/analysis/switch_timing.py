@@ -39,20 +39,37 @@ def _first_retry_s(episode):
     return min((float(t) for t, decision, _ in episode.get("events", []) if decision == "RETRY"), default=np.inf)
 
 
+def _logged(episodes):
+    return [e for e in episodes if "true_touch_s" in e and e.get("executed_slide_s") is not None]
+
+
+def _compared(episodes):
+    """The episodes whose first contact decision belongs to their first attempt."""
+    return [e for e in _logged(episodes) if e["executed_slide_s"] < _first_retry_s(e)]
+
+
+def _contact_delay_s(episode):
+    touch = episode["true_touch_s"]
+    return episode["executed_slide_s"] - touch if touch is not None else -np.inf
+
+
+def decided_before_the_touch(episodes):
+    """The compared episodes (module doc) whose contact was decided before the blade touched the stack."""
+    return [e for e in _compared(episodes) if _contact_delay_s(e) < 0]
+
+
 def switch_timing(episodes) -> Optional[SwitchTiming]:
     """The campaign's SwitchTiming; None when no episode carries the true phase."""
-    logged = [e for e in episodes if "true_touch_s" in e and e.get("executed_slide_s") is not None]
-    compared = [e for e in logged if e["executed_slide_s"] < _first_retry_s(e)]
+    logged, compared = _logged(episodes), _compared(episodes)
     if not compared:
         return None
-    contact = np.array([e["executed_slide_s"] - e["true_touch_s"] if e["true_touch_s"] is not None else -np.inf
-                        for e in compared])
+    contact = np.array([_contact_delay_s(e) for e in compared])
     lifts = np.array([e["executed_lift_s"] - e["true_on_blade_s"] for e in logged
                       if e["attempts"] == 1 and e.get("executed_lift_s") is not None
                       and e.get("true_on_blade_s") is not None])
-    early = [e for e, delay in zip(compared, contact) if delay < 0]
     on_object = (sum(e.get("true_object_touch_s") is not None and e["true_object_touch_s"] <= e["executed_slide_s"]
-                     for e in early) if any("true_object_touch_s" in e for e in compared) else None)
+                     for e in decided_before_the_touch(episodes))
+                 if any("true_object_touch_s" in e for e in compared) else None)
     guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
     scored = [np.asarray(e["true_phase_confusion"]) for e in episodes if "true_phase_confusion" in e]
     accuracy = np.array([np.trace(c) / c.sum() for c in scored])

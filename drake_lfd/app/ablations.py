@@ -16,6 +16,7 @@ demonstrated sliding force; it also wanted the contact for 30 ms).
 import dataclasses as dc
 
 from drake_lfd.errors import ConfigError
+from drake_lfd.execution.push_back import PushBackRules
 
 ABLATIONS = {
     "full": ("the controller as it ships", {}, {}),
@@ -46,6 +47,9 @@ ABLATIONS = {
                         "a phase margin of 60 deg)", {}, dict(derive_press_gain=False)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
+    "push-retry": ("+ the push back (a variant, not shipped): before a retry after a slide that lifted nothing, "
+                   "the tip pushes the object behind the believed stack's edge (execution/push_back.py)",
+                   dict(retry_push=PushBackRules()), {}),
 }
 
 

@@ -52,7 +52,7 @@ from drake_lfd.app.press_loop import controller_press_gain
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import OracleRules
 from drake_lfd.execution.press_gain import ServoGains
-from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s
+from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s, retry_push_s
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
@@ -234,6 +234,7 @@ def supervisor_rules(skill, options):
         rules = dc.replace(rules, approach_timeout_s=approach_time_limit(skill.primitive_durations[0], options))
     if rules.retry_settle_s is None:
         rules = dc.replace(rules, retry_settle_s=options.sequencer.retry_lockout_s)
+    rules = dc.replace(rules, retry_push_s=retry_push_s(options.sequencer))
     if skill.lift_load_model is None or not options.learned_lift_check:
         return rules
     return dc.replace(rules, lift_load_model=tuple(skill.lift_load_model))

@@ -31,7 +31,7 @@ from drake_lfd.app.controller import (ControllerOptions, build_controller, conne
                                       with_derived_press_gain)
 from drake_lfd.app.run_safety import safety_summary
 from drake_lfd.execution.oracle import TOUCH_FORCE
-from drake_lfd.execution.sequencer import SupervisorMode
+from drake_lfd.execution.sequencer import SupervisorMode, retry_push_s
 from drake_lfd.station.sim.true_phase import true_phase_labels
 
 # How long the lift must have run past its learned duration before the run ends, s.
@@ -110,7 +110,7 @@ def build_run_diagram(driver, skill, X_WTc_nominal, options=ControllerOptions())
 def default_duration(skill, options):
     """Long enough for the learned motion plus every allowed retry, s."""
     per_try = float(np.asarray(skill.primitive_durations).sum()) + 1.0
-    return per_try * (1 + options.supervisor.max_retries)
+    return per_try * (1 + options.supervisor.max_retries) + retry_push_s(options.sequencer) * options.supervisor.max_retries
 
 
 def run_skill(driver, skill, X_WTc_nominal, options=ControllerOptions(), duration=None, on_start=None):

@@ -80,7 +80,9 @@ def _inverse_minimum_jerk(s):
     return 0.5 * (lo + hi)
 
 
-def _X_KT(x, y, z, pitch_deg):
+def tool_frame_in_stack(x, y, z, pitch_deg):
+    """X_KT: the tool frame T at (x, y, z) in the stack frame K, the blade heading +x_K pitched
+    `pitch_deg` tip-down."""
     return RigidTransform(RotationMatrix.MakeYRotation(np.radians(pitch_deg)), [x, y, z])
 
 
@@ -99,14 +101,14 @@ def scoop_keyframes(scenario, X_WT_start, motion=ScoopMotion(), X_WK=None, t0=0.
     low = -m.press_depth
     tilted = m.pitch_deg - m.tilt_back_deg
     steps = [
-        (m.approach_duration, _X_KT(m.touch_offset, y, m.descend_height, m.pitch_deg)),
-        (m.descend_duration, _X_KT(m.touch_offset, y, low, m.pitch_deg)),
-        (m.settle_duration, _X_KT(m.touch_offset, y, low, m.pitch_deg)),
-        (m.slide_duration, _X_KT(slide_end_x, y, low, m.pitch_deg)),
-        (m.close_duration, _X_KT(slide_end_x, y, low, m.pitch_deg)),
-        (m.first_lift_duration, _X_KT(slide_end_x, y, low + m.first_lift, m.pitch_deg)),
-        (m.lift_duration, _X_KT(slide_end_x - 0.01, y, m.lift_height, tilted)),
-        (m.hold_duration, _X_KT(slide_end_x - 0.01, y, m.lift_height, tilted)),
+        (m.approach_duration, tool_frame_in_stack(m.touch_offset, y, m.descend_height, m.pitch_deg)),
+        (m.descend_duration, tool_frame_in_stack(m.touch_offset, y, low, m.pitch_deg)),
+        (m.settle_duration, tool_frame_in_stack(m.touch_offset, y, low, m.pitch_deg)),
+        (m.slide_duration, tool_frame_in_stack(slide_end_x, y, low, m.pitch_deg)),
+        (m.close_duration, tool_frame_in_stack(slide_end_x, y, low, m.pitch_deg)),
+        (m.first_lift_duration, tool_frame_in_stack(slide_end_x, y, low + m.first_lift, m.pitch_deg)),
+        (m.lift_duration, tool_frame_in_stack(slide_end_x - 0.01, y, m.lift_height, tilted)),
+        (m.hold_duration, tool_frame_in_stack(slide_end_x - 0.01, y, m.lift_height, tilted)),
     ]
     times, poses = [t0], [X_WT_start]
     for duration, X_KT in steps:

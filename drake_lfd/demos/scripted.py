@@ -73,6 +73,12 @@ def run_scripted_scoop(scenario, motion=ScoopMotion(), X_WK_believed=None, hand=
     plan = scoop_keyframes(scenario, tool_pose(make_controller_plant(), q0), motion, X_WK_believed)
     if hand is not None:
         plan = plan.with_hand(hand, motion.press_depth)
+    return run_scripted_plan(scenario, plan, motion, q0)
+
+
+def run_scripted_plan(scenario, plan, motion, q0):
+    """Simulates a ScoopPlan (its keyframes, the fingers closing to motion.finger_closure) from the
+    joint positions q0; returns logs and the verdict."""
     diagram, ik, loggers = build_scripted_diagram(scenario, plan, q0, motion)
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()

@@ -46,6 +46,7 @@ from typing import Callable, NamedTuple, Optional
 
 import numpy as np
 
+from drake_lfd.execution.push_back import push_end_pose, push_plan, push_pose, pushing
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, approach_run_out_s,
                                            guard_descent, press_step, sequence_step, start_blend_weight)
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ, smoothed_trajectory
@@ -92,7 +93,7 @@ class PoseCommandTables(NamedTuple):
     primitive's reference samples (floats); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
     force; normal_index: the wrench component of the normal force; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
     nominal contact pose; retry_setback_W (3,) m: a retry after a slide moves the aim by this
-    (`retry_setback_W`).
+    (`retry_setback_W`); edge_W (3,) m, slide_W (3,): where a push back goes (execution/push_back.py).
     """
     mean: Callable
     trajectory: Callable
@@ -106,6 +107,8 @@ class PoseCommandTables(NamedTuple):
     p_WTc_nominal: np.ndarray
     quat_WTc_nominal: np.ndarray
     retry_setback_W: np.ndarray = _ZERO3
+    edge_W: np.ndarray = _ZERO3    # the believed stack's near edge on the nominal slide line, m
+    slide_W: np.ndarray = _ZERO3   # the unit horizontal slide direction
 
 
 def demo_contact_setback(skill):
@@ -130,6 +133,13 @@ def retry_setback_W(skill, R_WTc, edge_margin):
     return _frozen(-back * slide / np.linalg.norm(slide))
 
 
+def slide_direction(R_WTc):
+    """(3,) the unit horizontal slide direction: the x axis of the nominal contact frame Tc
+    (R_WTc (3, 3)) in the horizontal plane."""
+    slide = np.array([R_WTc[0, 0], R_WTc[1, 0], 0.0])
+    return _frozen(slide / np.linalg.norm(slide))
+
+
 class StartBlend(NamedTuple):
     """The pose the approach starts from: started (set at all), elapsed_at_start (s, the
     approach's elapsed time at the (re)start), p_W (3,) m the measured position, rotvec_W (3,)
@@ -142,7 +152,7 @@ class StartBlend(NamedTuple):
     span: float = 0.0
 
 
-STATE_SIZE = 30
+STATE_SIZE = 32
 
 
 class PoseCommandState(NamedTuple):
@@ -151,11 +161,12 @@ class PoseCommandState(NamedTuple):
     the start blend; press (m along -z_T); p_WTc (3,) m, quat_WTc (4,) wxyz: the anchor;
     stopped_at (s): the time of the step that stopped (-1 before); aim_shift_W (3,) m: the
     attempts' aim relative to the nominal contact (raised by blocked approaches, set back after
-    a slide).
+    a slide); push_z (m): the height the failed attempt touched, for this retry's push back (nan:
+    none); push_aborted_at (s into the push, inf: not).
 
     As a vector (STATE_SIZE,): [sequence (5), anchored, stopped, updated_at, attempt,
     started, elapsed_at_start, p_W (3), rotvec_W (3), span, press, p_WTc (3), quat_WTc (4),
-    stopped_at, aim_shift_W (3)].
+    stopped_at, aim_shift_W (3), push_z, push_aborted_at].
     """
     sequence: SequencerState = SequencerState()
     anchored: bool = False
@@ -168,13 +179,16 @@ class PoseCommandState(NamedTuple):
     quat_WTc: np.ndarray = _IDENTITY_QUATERNION
     stopped_at: float = -1.0
     aim_shift_W: np.ndarray = _ZERO3
+    push_z: float = float("nan")
+    push_aborted_at: float = float("inf")
 
     def as_vector(self):
         b = self.blend
         return np.concatenate([self.sequence.as_vector(),
                                [float(self.anchored), float(self.stopped), self.updated_at, float(self.attempt),
                                 float(b.started), b.elapsed_at_start], b.p_W, b.rotvec_W, [b.span, self.press],
-                               self.p_WTc, self.quat_WTc, [self.stopped_at], self.aim_shift_W])
+                               self.p_WTc, self.quat_WTc, [self.stopped_at], self.aim_shift_W,
+                               [self.push_z, self.push_aborted_at]])
 
     @classmethod
     def from_vector(cls, v):
@@ -183,7 +197,7 @@ class PoseCommandState(NamedTuple):
         x = v.tolist()  # the scalars as Python floats, the same values (one call, not one per field)
         return cls(SequencerState.from_vector(x[0:5]), bool(x[5]), bool(x[6]), x[7], int(round(x[8])),
                    StartBlend(bool(x[9]), x[10], v[11:14], v[14:17], x[17]), x[18],
-                   v[19:22], v[22:26], x[26], v[27:30])
+                   v[19:22], v[22:26], x[26], v[27:30], x[30], x[31])
 
 
 class PoseCommandInputs(NamedTuple):
@@ -199,7 +213,7 @@ class PoseCommandInputs(NamedTuple):
 
 
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
-                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, retry_edge_margin=None):
+                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, retry_edge_margin=None, push_back=False):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
 
     scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
@@ -207,7 +221,8 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     through the lift only advances, so the lift never pulls the blade back out); None = the
     exact GMR at every query; monotone_slide: the smoothed slide and lift only advance along
     their main direction (learning/trajectory.py); retry_edge_margin (m or None): where a retry
-    after a slide aims (`retry_setback_W`)."""
+    after a slide aims (`retry_setback_W`); push_back: where a push back goes (edge_W, slide_W;
+    zero without)."""
     if cutoff_hz is None:
         trajectory, mean = skill.pose_regressor.predict, skill.pose_regressor.predict_mean
     else:
@@ -220,10 +235,14 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     phase_span = tuple((float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
                        for k in range(len(durations)))
     profile = None if force_profile is None else np.asarray(force_profile, dtype=float)
+    p_WTc = np.array(X_WTc_nominal.p, dtype=float)
+    slide = slide_direction(np.asarray(X_WTc_nominal.R)) if push_back else _ZERO3
+    edge = _frozen(p_WTc - demo_contact_setback(skill) * slide) if push_back else _ZERO3
     return PoseCommandTables(mean, trajectory, np.asarray(scales, dtype=float), representation, durations,
                              phase_span, skill.time, profile, int(normal_index),
-                             np.array(X_WTc_nominal.p, dtype=float), quaternion_from_rotation(X_WTc_nominal.R),
-                             retry_setback_W(skill, np.asarray(X_WTc_nominal.R), retry_edge_margin))
+                             p_WTc, quaternion_from_rotation(X_WTc_nominal.R),
+                             retry_setback_W(skill, np.asarray(X_WTc_nominal.R), retry_edge_margin),
+                             edge, slide)
 
 
 def initial_state(tables):
@@ -253,8 +272,9 @@ def _attempt_offset(rules, state):
 
 
 def _start_blend(sequence, X_WT, span):
-    """The StartBlend from the measured Pose X_WT at `sequence`'s phase."""
-    return StartBlend(True, sequence.elapsed, np.array(X_WT.p, dtype=float),
+    """The StartBlend from the measured Pose X_WT at `sequence`'s phase (a retry waiting for its
+    push back blends from the approach's start, elapsed 0)."""
+    return StartBlend(True, max(sequence.elapsed, 0.0), np.array(X_WT.p, dtype=float),
                       rotvec_from_matrix(X_WT.R), span)
 
 
@@ -282,6 +302,7 @@ def pose_command_step(rules, tables, state, inputs):
     after = sequence_step(rules.sequencer, tables.durations, before, sensed, mode, rules.period, inputs.closing)
     anchored, attempt, p_WTc, quat_WTc = state.anchored, state.attempt, state.p_WTc, state.quat_WTc
     measured, aim_shift_W = inputs.X_WT_measured, state.aim_shift_W
+    push_z, push_aborted_at = state.push_z, state.push_aborted_at
     retrying = mode == SupervisorMode.RETRY and before.last_mode != SupervisorMode.RETRY   # as the sequencer's
     if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
         if before.primitive == 1 and before.elapsed < approach_run_out_s(rules.sequencer, tables.durations[0]):
@@ -295,6 +316,10 @@ def pose_command_step(rules, tables, state, inputs):
             p_WTc = p_WTc + aim_shift_W
         if rules.sequencer.retry_keeps_height and touched_z is not None:
             p_WTc = np.array([p_WTc[0], p_WTc[1], touched_z])
+        # A push back after a slide that lifted nothing, from the height it touched.
+        slid = rules.sequencer.retry_push is not None and before.primitive >= 2 and touched_z is not None
+        push_z, push_aborted_at = (touched_z if slid else float("nan")), float("inf")
+    push_aborted_at = _push_abort(rules.sequencer.retry_push, after, push_z, push_aborted_at, inputs.wrench_T)
     if after.primitive == 2 and before.primitive == 1 and not anchored and measured is not None:
         p_WTc, quat_WTc, anchored = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R), True
     blend = state.blend
@@ -305,7 +330,44 @@ def pose_command_step(rules, tables, state, inputs):
     stopped_at = state.stopped_at if state.stopped else (float(inputs.time) if stopped else -1.0)
     return PoseCommandState(after, anchored, stopped, float(inputs.time),
                             attempt, blend, _next_press(rules, tables, state.press, after, inputs.wrench_T),
-                            p_WTc, quat_WTc, stopped_at, aim_shift_W)
+                            p_WTc, quat_WTc, stopped_at, aim_shift_W, push_z, push_aborted_at)
+
+
+def _push_abort(push, sequence, push_z, aborted_at, wrench_T):
+    """The push's abort time (s into it): set once the tool force reaches the push's limit while
+    it pushes (execution/push_back.py)."""
+    if push is None or np.isnan(push_z) or aborted_at != np.inf or wrench_T is None or \
+            sequence.primitive != 1 or sequence.elapsed >= 0.0:
+        return aborted_at
+    tau = sequence.elapsed + push.total_s
+    if pushing(push, tau) and float(np.linalg.norm(np.asarray(wrench_T)[:3])) >= push.abort_force_N:
+        return tau
+    return aborted_at
+
+
+def _push_plan(push, tables, state):
+    blend = state.blend
+    R_push = rotation_from_quaternion(tables.quat_WTc_nominal)
+    return push_plan(push, blend.p_W, rotation_matrix(blend.rotvec_W, "rotvec"), state.push_z, tables.edge_W,
+                     tables.slide_W, R_push)
+
+
+def _blend_start(rules, tables, state):
+    """(p_W, R) where the start blend starts: the measured pose at the (re)start, or where this
+    attempt's push back ended."""
+    push, blend = rules.sequencer.retry_push, state.blend
+    if push is not None and blend.span and not np.isnan(state.push_z):
+        return push_end_pose(push, _push_plan(push, tables, state), state.push_aborted_at)
+    return blend.p_W, rotation_matrix(blend.rotvec_W, "rotvec")
+
+
+def _waiting_pose(rules, tables, state, elapsed):
+    """The pose while a retry waits for its approach (elapsed < 0): the push back's, or the
+    pose it started from (no push: a retry that did not follow a slide)."""
+    push = rules.sequencer.retry_push
+    if np.isnan(state.push_z):
+        return state.blend.p_W, rotation_matrix(state.blend.rotvec_W, "rotvec")
+    return push_pose(push, _push_plan(push, tables, state), elapsed + push.total_s, state.push_aborted_at)
 
 
 def running_sequence(rules, state, time):
@@ -323,15 +385,20 @@ def desired_pose(rules, tables, state, time):
     """The desired tool Pose in W at `time` (module doc)."""
     sequencer, blend = rules.sequencer, state.blend
     sequence = running_sequence(rules, state, time)
+    if sequence.primitive == 1 and sequence.elapsed < 0.0 and blend.started:   # a retry waiting for the push
+        p, R = _waiting_pose(rules, tables, state, sequence.elapsed)
+        if state.stopped:
+            p = p + retreat_fraction(rules, state, time) * rules.retreat_W
+        return Pose(p, R)
     p_WT, R_WT = skill_pose(tables, sequence, state.p_WTc, state.quat_WTc)
     w = start_blend_weight(sequence, blend.elapsed_at_start, tables.durations, blend.span or None) \
         if blend.started else 0.0
     p_WT = p_WT + _attempt_offset(rules, state)  # the injected miss, first attempt only
     R, p = R_WT, p_WT
     if w:
-        R_start = rotation_matrix(blend.rotvec_W, "rotvec")
+        p_start, R_start = _blend_start(rules, tables, state)
         R = rotation_matrix(w * rotvec_from_matrix(R_start @ R_WT.T), "rotvec") @ R_WT
-        p = p_WT + w * (blend.p_W - p_WT)
+        p = p_WT + w * (p_start - p_WT)
     hop = 4.0 * w * (1.0 - w) * sequencer.retry_hop if blend.span else 0.0  # retries hop over
     descent = guard_descent(sequencer, tables.durations, sequence)
     p = p - state.press * R[:, 2]

@@ -7,7 +7,8 @@ model and its learned thresholds):
   the lift's trajectory then starts where the slide's phase is (`lead`: the slide's remaining
   time, when it ends early), so the command does not jump;
 - the fingers close when the switcher says (`closing`, latched), and for the lift;
-- a supervisor RETRY restarts the end of the approach (a little before the learned contact).
+- a supervisor RETRY restarts the approach (from its start, or a little before the learned
+  contact), `retry_push_s` later with a push back: the approach's elapsed time runs from minus that.
 Past the end of the learned approach without contact (a stack lower than believed), the
 pose keeps descending slowly, at most `guard_depth`.
 
@@ -24,6 +25,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from drake_lfd.execution.profiles import minimum_jerk
+from drake_lfd.execution.push_back import PushBackRules
 
 
 class SupervisorMode(enum.IntEnum):
@@ -91,6 +93,15 @@ class SequencerRules:
     press_gain: float = 0.005
     # The press offset stays within [0, press_max], m.
     press_max: float = 0.012
+    # Before a retry's approach, push the object back (execution/push_back.py; None = never, the
+    # default; variant push-retry): after a slide that lifted nothing, the tip pushes it behind the
+    # believed edge; every retry's approach then starts `retry_push_s` later.
+    retry_push: Optional[PushBackRules] = None
+
+
+def retry_push_s(rules):
+    """How long a retry waits for the push back before its approach, s (0 without one)."""
+    return 0.0 if rules.retry_push is None else rules.retry_push.total_s
 
 
 class SequencerState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
@@ -116,7 +127,7 @@ def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
     if mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
         return state._replace(last_mode=mode)
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
-        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0), mode)
+        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0) - retry_push_s(rules), mode)
     elapsed = state.elapsed + dt
     if state.primitive == 1:
         return SequencerState(2, 0.0, mode) if sensed >= 2 else SequencerState(1, elapsed, mode)

@@ -53,6 +53,7 @@ class SwitcherRules(NamedTuple):
     low-passed (every tick is a step); settle_s (s): nothing is read before this time;
     restart_elapsed_steps: the approach's elapsed steps where a retry restarts it;
     lockout_steps: steps after a retry's start during which the model stays restarted;
+    push_steps: of those, the first ones a push back takes before the approach restarts;
     close_lead_steps: how far ahead the fingers' closing looks, steps; tare_ticks: ticks the
     start tare averages (0 = no tare); tare_least_force (N), tare_least_torque (N*m): offsets
     below these are not tared."""
@@ -65,6 +66,7 @@ class SwitcherRules(NamedTuple):
     tare_ticks: int = 0
     tare_least_force: float = 0.0
     tare_least_torque: float = 0.0
+    push_steps: int = 0
 
 
 class SwitcherModel(NamedTuple):
@@ -270,7 +272,7 @@ def switcher_update(rules, model, state, inputs):
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
         since_retry = 0
     if 0 <= since_retry <= rules.lockout_steps:
-        restarted = model.hmm.starting_at(0, rules.restart_elapsed_steps + since_retry)
+        restarted = model.hmm.starting_at(0, rules.restart_elapsed_steps + since_retry - rules.push_steps)
         return SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,
                              since_retry + 1 if since_retry < rules.lockout_steps else -1, False, tare_total, tared)
     held = state.decided == 1 and float(filtered[model.normal_index]) < model.contact_force

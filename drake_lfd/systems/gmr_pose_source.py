@@ -66,7 +66,8 @@ class GmrPoseSource(LeafSystem):
         profile = pre.normal_force_profile
         normal = pre.normal_force_index
         self.tables = pose_command_tables(skill, _pose(X_WTc_nominal), scales, representation, profile, normal,
-                                          trajectory_cutoff_hz, monotone_slide, rules.retry_edge_margin)
+                                          trajectory_cutoff_hz, monotone_slide, rules.retry_edge_margin,
+                                          push_back=rules.retry_push is not None)
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)

@@ -6,7 +6,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
 from drake_lfd.errors import ConfigError
-from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
+from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode, retry_push_s
 from drake_lfd.execution.switcher import (COUNTERS, COUNTERS_GROUP, MODEL_STATE_GROUP, SwitcherInputs, SwitcherRules,
                                           SwitcherState, filter_ticks, initial_state, switcher_belief, switcher_model,
                                           switcher_update)
@@ -66,10 +66,11 @@ class PrimitiveSwitcher(LeafSystem):
         tick_period = self.period if prefiltered else self.filter_period
         self.rules = SwitcherRules(self.ticks_per_step, self.prefiltered, self.settle_s,
                                    restart_elapsed_steps=max(int(round(restart_s / self.period)), 1),
-                                   lockout_steps=int(round(rules.retry_lockout_s / self.period)),
+                                   lockout_steps=int(round((rules.retry_lockout_s + retry_push_s(rules)) / self.period)),
                                    close_lead_steps=int(round(rules.close_lead_s / self.period)),
                                    tare_ticks=int(round(tare_s / tick_period)), tare_least_force=tare_least_force,
-                                   tare_least_torque=tare_least_torque)
+                                   tare_least_torque=tare_least_torque,
+                                   push_steps=int(round(retry_push_s(rules) / self.period)))
         self.model = switcher_model(skill, 1.0 / self.filter_period, tare_tool_weight, rules.contact_force_fraction)
         self._core = self.model.wrench
 
