@@ -3,7 +3,9 @@
 A slide that lifted nothing because the blade came down on the object's top (an object that
 overhangs the stack's near edge, or comes nearer it than the touchdown) fails the same way at
 every retry aimed at the stack's top. Before such a retry's approach, the tip pushes the object
-back: it rises, goes to `in_front` in front of the believed stack's near edge, comes down to
+back: it rises `over_height` above the touched height (clear of the tallest object beside a slide
+that touched the stack's top), goes over to `in_front` in front of the believed stack's near edge,
+comes down to
 `below_top` under the height the failed attempt touched (the object's top: every object of the
 thesis stands at least 12 mm, so the tip passes over the stack's top), pushes along the slide
 direction until it is `behind` the edge, and rises again; the approach then comes back from its
@@ -34,10 +36,13 @@ class PushBackRules:
     in_front: float = 0.03
     # ... and pushes until it is this far behind it, m (the demos' objects lay 20 mm behind it).
     behind: float = 0.025
-    # It rises this much before going over and after the push, m.
+    # The way over runs at least this far above the touched height, m (the retry's hop: the
+    # wooden block stands 5 cm; 2.4 cm over a slide beside a block swept it off the stack) ...
+    over_height: float = 0.08
+    # ... and after the push (or its abort) the tip rises this much, m.
     clearance: float = 0.03
     # The segments' durations, s: rise, over to the point in front, down, push, rise.
-    durations: tuple = (1.0, 1.5, 0.6, 1.5, 0.4)
+    durations: tuple = (1.0, 1.5, 1.0, 1.5, 0.4)
     # A tool force at least this large while pushing stops the push, N (the objects slide at 1-3 N).
     abort_force_N: float = 10.0
 
@@ -65,9 +70,10 @@ def push_plan(rules, p_start_W, R_start, touched_z, edge_W, slide_W, R_push):
     line = touched_z - rules.below_top
     up = line + rules.clearance
     p_start = np.asarray(p_start_W, dtype=float)
+    over = max(p_start[2], touched_z + rules.over_height)
     front = np.asarray(edge_W, dtype=float) - rules.in_front * np.asarray(slide_W, dtype=float)
     behind = np.asarray(edge_W, dtype=float) + rules.behind * np.asarray(slide_W, dtype=float)
-    keyframes = np.array([p_start, [p_start[0], p_start[1], max(p_start[2], up)], [front[0], front[1], up],
+    keyframes = np.array([p_start, [p_start[0], p_start[1], over], [front[0], front[1], over],
                           [front[0], front[1], line], [behind[0], behind[1], line], [behind[0], behind[1], up]])
     return PushPlan(keyframes, np.asarray(R_start, dtype=float), np.asarray(R_push, dtype=float))
 

@@ -23,15 +23,20 @@ def test_the_path_goes_over_in_front_of_the_edge_and_pushes_below_the_touch():
     ends = np.cumsum(RULES.durations)
     line = 0.415 - RULES.below_top
     np.testing.assert_allclose(push_pose(RULES, p, 0.0)[0], [0.68, 0.02, 0.43])
-    np.testing.assert_allclose(push_pose(RULES, p, ends[0])[0], [0.68, 0.02, line + RULES.clearance])   # up first
-    np.testing.assert_allclose(push_pose(RULES, p, ends[1])[0], [0.47, 0.02, line + RULES.clearance])   # over, in front
+    over = 0.415 + RULES.over_height
+    np.testing.assert_allclose(push_pose(RULES, p, ends[0])[0], [0.68, 0.02, over])   # up first
+    np.testing.assert_allclose(push_pose(RULES, p, ends[1])[0], [0.47, 0.02, over])   # over, in front
     np.testing.assert_allclose(push_pose(RULES, p, ends[2])[0], [0.47, 0.02, line])                     # down
     np.testing.assert_allclose(push_pose(RULES, p, ends[3])[0], [0.525, 0.02, line])                    # pushed
     np.testing.assert_allclose(push_end_pose(RULES, p)[0], [0.525, 0.02, line + RULES.clearance])
     # The orientation turns to the contact's over the first two segments and stays.
     np.testing.assert_allclose(push_pose(RULES, p, ends[1])[1], R_PUSH, atol=1e-12)
     np.testing.assert_allclose(push_pose(RULES, p, ends[3])[1], R_PUSH, atol=1e-12)
-    # The push line never goes under the stack's top for an object of 12 mm or more.
+    # The way over clears the tallest object (the wooden block, 5 cm) standing on the stack's top
+    # beside a slide that touched that top; the push line never goes under the stack's top for an
+    # object of 12 mm or more.
+    assert over > EDGE[2] + 0.05
+    assert push_pose(RULES, plan(start=(0.68, 0.02, 0.60)), ends[1])[0][2] == pytest.approx(0.60)   # never down first
     assert line > EDGE[2] + 0.012 - RULES.below_top - 1e-12
     assert [pushing(RULES, t) for t in (ends[2] - 0.01, ends[2] + 0.01, ends[3] - 0.01, ends[3] + 0.01)] == \
         [False, True, True, False]
