@@ -5,18 +5,20 @@ put back), by name, for campaigns that measure what each rule contributes.
 controller as it ships (the switcher's learned decisions with the contact force guard, the
 trajectory's low-pass and monotone slide, the press, the informed retry (from the approach's
 start, aimed at the height the failed attempt touched, and after a slide nearer the stack's
-edge) with its hop, the guard descent, the contact search (a blocked approach retries higher),
-the approach's time limit and the start tare).
+edge) with its hop and, after a slide that lifted nothing, the push back before it, the guard
+descent, the contact search (a blocked approach retries higher), the approach's time limit and
+the start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "hand-press-gain" puts the press law's hand gain back in place of its derivation
-(app/press_loop.py; the default since commit 5b1afc7's variant became it). "slide-timer" is the first version's decisions (the force guard was its gate, at 25 % of the
-demonstrated sliding force; it also wanted the contact for 30 ms).
+(app/press_loop.py; the default since commit 5b1afc7's variant became it). "slide-timer" is the
+first version's decisions (the force guard was its gate, at 25 % of the demonstrated sliding
+force; it also wanted the contact for 30 ms). The folders made with the variants
+`derived-press-gain` (5b1afc7) and `push-retry` (be5f10a) are today's `full`.
 """
 
 import dataclasses as dc
 
 from drake_lfd.errors import ConfigError
-from drake_lfd.execution.push_back import PushBackRules
 
 ABLATIONS = {
     "full": ("the controller as it ships", {}, {}),
@@ -47,9 +49,8 @@ ABLATIONS = {
                         "a phase margin of 60 deg)", {}, dict(derive_press_gain=False)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
-    "push-retry": ("+ the push back (a variant, not shipped): before a retry after a slide that lifted nothing, "
-                   "the tip pushes the object behind the believed stack's edge (execution/push_back.py)",
-                   dict(retry_push=PushBackRules()), {}),
+    "no-push-back": ("- the push back before a retry after a slide that lifted nothing: the retry aims at the "
+                     "stack's top again (the controller up to commit be5f10a)", dict(retry_push=None), {}),
 }
 
 

@@ -8,7 +8,8 @@ model and its learned thresholds):
   time, when it ends early), so the command does not jump;
 - the fingers close when the switcher says (`closing`, latched), and for the lift;
 - a supervisor RETRY restarts the approach (from its start, or a little before the learned
-  contact), `retry_push_s` later with a push back: the approach's elapsed time runs from minus that.
+  contact); after a slide (the executed primitive >= 2: a push back follows) `retry_push_s`
+  later: the approach's elapsed time runs from minus that.
 Past the end of the learned approach without contact (a stack lower than believed), the
 pose keeps descending slowly, at most `guard_depth`.
 
@@ -93,10 +94,11 @@ class SequencerRules:
     press_gain: float = 0.005
     # The press offset stays within [0, press_max], m.
     press_max: float = 0.012
-    # Before a retry's approach, push the object back (execution/push_back.py; None = never, the
-    # default; variant push-retry): after a slide that lifted nothing, the tip pushes it behind the
-    # believed edge; every retry's approach then starts `retry_push_s` later.
-    retry_push: Optional[PushBackRules] = None
+    # Before a retry's approach, push the object back (execution/push_back.py; None = never:
+    # ablation no-push-back): after a slide that lifted nothing, the tip pushes it behind the
+    # believed edge (an object lying on the stack's edge, where every retry aimed at the stack's
+    # top lands on it again); every retry's approach then starts `retry_push_s` later.
+    retry_push: Optional[PushBackRules] = PushBackRules()
 
 
 def retry_push_s(rules):
@@ -127,7 +129,8 @@ def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
     if mode in (SupervisorMode.HOLD, SupervisorMode.STOP):
         return state._replace(last_mode=mode)
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
-        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0) - retry_push_s(rules), mode)
+        push_s = retry_push_s(rules) if state.primitive >= 2 else 0.0   # a push back follows a slide
+        return SequencerState(1, max(durations[0] - rules.retry_backoff_s, 0.0) - push_s, mode)
     elapsed = state.elapsed + dt
     if state.primitive == 1:
         return SequencerState(2, 0.0, mode) if sensed >= 2 else SequencerState(1, elapsed, mode)

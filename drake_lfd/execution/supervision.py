@@ -66,8 +66,9 @@ class SupervisorRules:
     # A RETRY ends this long into the retry's approach, s, if primitive 2 has not ended it first
     # (None: only primitive 2 does; the controller sets the sequencer's retry lockout).
     retry_settle_s: Optional[float] = None
-    # A retry's approach starts this long after its onset (the sequencer's push back, s; 0 = at
-    # once): its time in primitive 1 counts from then (rules 4, 4c); the controller sets it.
+    # A retry after a slide that lifted nothing starts its approach this long after its onset
+    # (the sequencer's push back, s; 0 = at once): its time in primitive 1 counts from then
+    # (rules 4, 4c); the controller sets it.
     retry_push_s: float = 0.0
 
 
@@ -140,14 +141,16 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
     empty, judgement = _lift_judgement(rules, load)
     if not empty:
         return state, decisions + [("RUN", f"lift carries a load: {judgement}")]
-    return _retry_or_stop(rules, state, decisions, f"slide failed: load {judgement} at lift")
+    return _retry_or_stop(rules, state, decisions, f"slide failed: load {judgement} at lift",
+                          wait_s=rules.retry_push_s)
 
 
-def _retry_or_stop(rules, state, decisions, failure):
-    """RETRY (one more retry) after `failure`, or STOP once the retries are used up."""
+def _retry_or_stop(rules, state, decisions, failure, wait_s=0.0):
+    """RETRY (one more retry) after `failure`, its approach `wait_s` later (the push back after a
+    slide), or STOP once the retries are used up."""
     if state.retries < rules.max_retries:
         return state._replace(mode=SupervisorMode.RETRY, retries=state.retries + 1,
-                              approach_for=-rules.retry_push_s), decisions + [
+                              approach_for=-wait_s), decisions + [
             ("RETRY", f"{failure}, retry {state.retries + 1} of {rules.max_retries}")]
     return state._replace(mode=SupervisorMode.STOP), decisions + [
         ("STOP", f"{failure} after {state.retries} retries")]

@@ -53,7 +53,8 @@ class SwitcherRules(NamedTuple):
     low-passed (every tick is a step); settle_s (s): nothing is read before this time;
     restart_elapsed_steps: the approach's elapsed steps where a retry restarts it;
     lockout_steps: steps after a retry's start during which the model stays restarted;
-    push_steps: of those, the first ones a push back takes before the approach restarts;
+    push_steps: of those, the first ones a push back takes before the approach restarts (a
+    retry after a decided slide; any other retry starts its lockout that far in);
     close_lead_steps: how far ahead the fingers' closing looks, steps; tare_ticks: ticks the
     start tare averages (0 = no tare); tare_least_force (N), tare_least_torque (N*m): offsets
     below these are not tared."""
@@ -270,7 +271,7 @@ def switcher_update(rules, model, state, inputs):
     mode = int(inputs.mode)
     since_retry = state.since_retry
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
-        since_retry = 0
+        since_retry = 0 if state.decided >= 2 else rules.push_steps   # a push back follows a slide only
     if 0 <= since_retry <= rules.lockout_steps:
         restarted = model.hmm.starting_at(0, rules.restart_elapsed_steps + since_retry - rules.push_steps)
         return SwitcherState(filter_state, filtered, restarted.reshape(-1), 1, False, tick + 1, mode,

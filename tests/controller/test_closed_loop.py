@@ -249,9 +249,9 @@ def test_a_retry_after_an_empty_slide_aims_nearer_the_stack_edge(shipped_skill_f
 @pytest.mark.slow
 def test_a_push_back_retry_picks_a_book_over_the_stacks_edge(shipped_skill_file):
     # The moved-stack spec's episode 70: a book turned 7 degrees, a corner 7 mm over the stack's
-    # edge, the stack 1.5 cm lower than believed. Every attempt of the shipped controller comes down
-    # on the book's top and lifts nothing; with the push back (the variant push-retry) the first
-    # retry pushes the book 2 cm back and the second attempt picks it, safely.
+    # edge, the stack 1.5 cm lower than believed. Without the push back every attempt comes down on
+    # the book's top and lifts nothing; with it the first retry pushes the book back and the second
+    # attempt picks it, safely.
     from drake_lfd.app.campaign import draw_episodes, run_spec
     from drake_lfd.app.campaign_spec import load_campaign_spec
 
@@ -259,8 +259,8 @@ def test_a_push_back_retry_picks_a_book_over_the_stacks_edge(shipped_skill_file)
                       skill=str(shipped_skill_file), episodes=71)
     episode = draw_episodes(spec)[70]
     assert episode.object == "book"
-    runs = {name: run_spec(dc.replace(spec, ablation=name), episode) for name in ("full", "push-retry")}
-    assert not runs["full"]["success"] and runs["full"]["true_touch_s"] is None
-    pushed = runs["push-retry"]
+    runs = {name: run_spec(dc.replace(spec, ablation=name), episode) for name in ("no-push-back", "full")}
+    assert not runs["no-push-back"]["success"] and runs["no-push-back"]["true_touch_s"] is None
+    pushed = runs["full"]
     assert pushed["success"] and pushed["attempts"] == 2 and pushed["stopped_safely"], pushed["events"]
     assert pushed["true_touch_s"] is not None   # the second attempt met the stack, in front of the book

@@ -61,3 +61,12 @@ def test_a_retry_starts_its_approach_after_the_push(push):
     state = sequence_step(rules, durations, state, 3, SupervisorMode.RETRY, 0.01)
     assert state.primitive == 1 and state.elapsed == pytest.approx(-retry_push_s(rules))
     assert retry_push_s(rules) == (0.0 if push is None else sum(RULES.durations))
+
+
+def test_only_a_retry_after_a_slide_waits_for_the_push():
+    # A retry from the approach (it ran out, or was blocked) has no push back: its approach, the
+    # supervisor's approach timer and the switcher's lockout start at once.
+    rules = SequencerRules(retry_push=RULES)
+    durations = np.array([2.0, 1.5, 2.0])
+    state = sequence_step(rules, durations, SequencerState(1, 2.5, SupervisorMode.RUN), 1, SupervisorMode.RETRY, 0.01)
+    assert state.primitive == 1 and state.elapsed == 0.0

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, executed_primitive,
-                                           finger_closure, guard_descent, sequence_step)
+                                           finger_closure, guard_descent, retry_push_s, sequence_step)
 
 RULES = SequencerRules()
 DURATIONS = [1.7, 1.8, 1.8]
@@ -58,7 +58,8 @@ def test_the_fingers_close_when_the_switcher_says_and_stay_closed():
 def test_a_retry_restarts_the_approach_opens_and_waits_for_contact_again():
     state = SequencerState(3, 0.6, closing=True)
     state = advance(state, sensed=3, mode=SupervisorMode.RETRY)
-    assert (state.primitive, state.elapsed, state.closing) == (1, 0.0, False)   # from the approach's start
+    # from the approach's start, after the push back (execution/push_back.py)
+    assert (state.primitive, state.elapsed, state.closing) == (1, -retry_push_s(RULES), False)
     state = advance(state, sensed=1, mode=SupervisorMode.RETRY, steps=20)
     assert state.primitive == 1
     state = advance(state, sensed=2, mode=SupervisorMode.RETRY)
@@ -71,7 +72,7 @@ def test_the_backoff_retry_restarts_the_approach_before_its_end():
 
     rules = ablated_options("backoff-retry", ControllerOptions()).sequencer
     state = advance(SequencerState(3, 0.6, closing=True), sensed=3, mode=SupervisorMode.RETRY, rules=rules)
-    assert (state.primitive, state.elapsed) == (1, pytest.approx(DURATIONS[0] - 1.5))
+    assert (state.primitive, state.elapsed) == (1, pytest.approx(DURATIONS[0] - 1.5 - retry_push_s(rules)))
 
 
 def test_hold_and_stop_freeze():

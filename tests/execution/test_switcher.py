@@ -150,6 +150,21 @@ def test_a_retry_restarts_the_model_in_primitive_one_through_the_lockout():
     assert outputs.primitive == 1 and state.since_retry == 1
 
 
+def test_a_push_back_lengthens_the_lockout_of_a_retry_after_a_slide_only():
+    # With a push back of 5 steps: after a decided slide the model stays restarted through the
+    # push and the lockout, at the approach's phase minus the push's steps; a retry from the
+    # approach skips the push's part (its approach starts at once).
+    rules = SwitcherRules(prefiltered=True, restart_elapsed_steps=7, lockout_steps=8, push_steps=5)
+    for decided, locked in ((3, 9), (1, 4)):
+        state = initial_state(MODEL)._replace(model_state=np.eye(3)[decided - 1], decided=decided, tick=5)
+        times = iter(np.arange(0.12, 1.0, 0.02))
+        for k in range(locked):
+            state, outputs = step(rules, state, next(times), wrench_T=SLIDE_T, mode=SupervisorMode.RETRY)
+            assert outputs.primitive == 1
+            np.testing.assert_array_equal(model_state(state), HMM.starting_at(0, 7 + k + 9 - locked - 5))
+        assert state.since_retry == -1, decided
+
+
 def test_the_fingers_close_when_the_lift_is_expected_within_the_lead():
     rules = SwitcherRules(prefiltered=True, close_lead_steps=10)
     state = initial_state(MODEL)._replace(model_state=np.eye(3)[1], decided=2, tick=5)

@@ -98,7 +98,7 @@ def test_periodic_updates_in_a_simulator(skill):
 
 
 def test_a_retry_restarts_the_model_in_the_approach(skill, forced_step):
-    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06)
+    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06, retry_push=None)
     switcher, context = make(skill, filter_rate_hz=50.0, rules=rules)   # one filter tick per step
     restart = int(round((skill.primitive_durations[0] - 0.5) / switcher.period))
     assert switcher.rules.restart_elapsed_steps == restart and switcher.rules.lockout_steps == 3
@@ -163,7 +163,7 @@ def test_the_leaf_system_keeps_exactly_the_pure_steps_state(skill, synthetic_dat
     # Bit for bit: the LeafSystem reads its state as the context's views and writes back only
     # the groups that changed; an untared sensor offset (above the least offsets) runs the
     # start tare's memoized offset, and a retry the model's restart.
-    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06)
+    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06, retry_push=None)
     switcher = PrimitiveSwitcher(skill, settle_s=0.0, prefiltered=prefiltered, rules=rules,
                                  start_tare=(0.05, 0.2, 0.01))
     context = switcher.CreateDefaultContext()

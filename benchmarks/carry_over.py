@@ -1,0 +1,107 @@
+"""A campaign folder re-made on today's code, running again only the episodes a change can reach.
+
+The episodes of an earlier campaign folder whose supervisor events match --rerun (a regular
+expression over "KIND: reason"; by default any retry: the push back follows a slide that lifted
+nothing, and every retry's approach waits for its time) or that ran out of time (the run's
+duration counts the pushes) run again on today's code. The others are carried over
+from the folder; --verify N of them (evenly spaced) run again as well and must equal their
+records in every field both hold but the wall time (fields logged since are new), or nothing is
+written. The new results.json names the folder, the commit and the episodes carried
+("carried_over" in its header, "carried_from" in each carried record), then the report as
+`drake-lfd campaign` writes it.
+
+    python benchmarks/carry_over.py OLD_FOLDER OUT_FOLDER --skill report/skill.npz [--ablation NAME] [--verify 2]
+
+The spec and draws come from OLD_FOLDER/results.json (its ablation too, unless --ablation: the
+folders made with 5b1afc7's variant `derived-press-gain` are today's `full`).
+"""
+
+import argparse
+import dataclasses as dc
+import json
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from drake_lfd.analysis.campaign_report import COLUMNS, campaign_results_file, write_campaign_report
+from drake_lfd.app.campaign import draw_episodes, summarize
+from drake_lfd.app.campaign_backends import iter_episodes
+from drake_lfd.app.campaign_spec import spec_of_results
+from drake_lfd.errors import ConfigError
+from drake_lfd.io.campaign_results import RESULTS_FILE, write_results
+from drake_lfd.io.provenance import file_sha256, git_commit
+
+ANY_RETRY = r"^RETRY: "
+
+
+def reached(record, pattern):
+    """The episode's record has a supervisor event matching `pattern` ("KIND: reason"), or its
+    run ended at the run's duration."""
+    return record["outcome"] == "duration" or \
+        any(re.search(pattern, f"{kind}: {reason}") for _, kind, reason in record["events"])
+
+
+def differing_fields(old, new):
+    """The fields both records hold (but the wall time) whose values differ."""
+    return [key for key in old if key in new and key != "wall_time" and old[key] != new[key]]
+
+
+def evenly_spaced(indices, n):
+    """n of `indices` (sorted), evenly spaced; all of them when there are no more than n."""
+    indices = sorted(indices)
+    if len(indices) <= n:
+        return indices
+    return [indices[int(round(k))] for k in np.linspace(0, len(indices) - 1, n)]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("old", type=Path, help="the earlier campaign folder (results.json)")
+    parser.add_argument("out", type=Path, help="the folder to write")
+    parser.add_argument("--skill", help="skill file (default: the campaign's)")
+    parser.add_argument("--ablation", help="the controller's ablation (default: the campaign's)")
+    parser.add_argument("--rerun", default=ANY_RETRY, help=f"events that make an episode run again ({ANY_RETRY!r})")
+    parser.add_argument("--verify", type=int, default=2, help="carried episodes run again and checked equal (2)")
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args(argv)
+    old = json.loads(campaign_results_file(args.old).read_text())
+    if args.ablation:
+        old["spec"]["ablation"] = args.ablation
+    spec = spec_of_results(old)
+    if args.skill:
+        spec = dc.replace(spec, skill=args.skill)
+    records = {record["index"]: record for record in old["episodes"]}
+    if sorted(records) != list(range(spec.episodes)):
+        raise ConfigError(f"{args.old}: not a complete campaign ({len(records)} of {spec.episodes} episodes)")
+    rerun = sorted(i for i, record in records.items() if reached(record, args.rerun))
+    verified = evenly_spaced(set(records) - set(rerun), args.verify)
+    draws = {draw.index: draw for draw in draw_episodes(spec)}
+    fresh = {record["index"]: record for record in
+             iter_episodes(spec, [draws[i] for i in rerun + verified], workers=args.workers)}
+    for i in verified:
+        differ = differing_fields(records[i], fresh[i])
+        if differ:
+            raise ConfigError(f"{args.old}: episode {i} is not what its record says on today's code "
+                              f"({', '.join(differ)} differ): nothing written")
+    old_code = old.get("code") or {}
+    episodes = [fresh[i] if i in rerun else {**records[i], "carried_from": old_code.get("commit")}
+                for i in sorted(records)]
+    header = {"code": git_commit(), "skill": {"path": spec.skill, "sha256": file_sha256(spec.skill)},
+              "spec": json.loads(json.dumps(dc.asdict(spec))),
+              "carried_over": {"folder": str(args.old), "code": old_code, "skill": old.get("skill"),
+                               "rerun_pattern": args.rerun, "rerun": rerun, "verified": verified}}
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows = summarize(episodes)
+    write_results(args.out / RESULTS_FILE, header, episodes, complete=True)
+    write_campaign_report(args.out, rows, COLUMNS, header, episodes)
+    before = sum(bool(records[i]["success"]) for i in records)
+    after = sum(bool(e["success"]) for e in episodes)
+    print(f"{args.out}: ran {len(rerun)} episodes again ({rerun}), verified {len(verified)} carried ones "
+          f"({verified}) equal; success {before} -> {after} of {len(episodes)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
