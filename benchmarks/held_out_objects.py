@@ -10,6 +10,8 @@ error) and in closed loop (a campaign of the held-out object only).
 
 Each skill is the quickstart's recipe (the failed attempts' failure model, `drake-lfd train
 --components 15`) on its own split; a held-out object's failed attempts are left out too.
+`--report-only` writes the report again from --out's files (the offline rows of its JSON, the
+closed loop of its without_OBJECT/ folders: after a folder was re-made), training nothing.
 """
 
 import argparse
@@ -18,7 +20,9 @@ import sys
 from pathlib import Path
 
 from drake_lfd.analysis.campaign_folder import run_campaign_to_folder
+from drake_lfd.app.campaign import summarize
 from drake_lfd.app.campaign_spec import CampaignSpec
+from drake_lfd.io.campaign_results import read_results
 from drake_lfd.app.jobs import preprocess_bags, train_skill_file
 from drake_lfd.io.tables import markdown_table
 from drake_lfd.learning.evaluation import integrated_runs, object_rows
@@ -53,6 +57,30 @@ def test_rows(skill, dataset):
     return [r for r in object_rows(skill, integrated_runs(skill, dataset), dataset) if r["split"] == "test"]
 
 
+def closed_loop(folder):
+    """The closed-loop columns of a held-out object's campaign folder (its "all" row)."""
+    _, episodes = read_results(folder / "results.json")
+    row = next(r for r in summarize(episodes) if r["object"] == "all")
+    return {key: row[key] for key in ("episodes", "successes", "success_rate", "wilson_lo", "wilson_hi", "failures")}
+
+
+def write_report(out, stratified, held_out, episodes, seed):
+    """held_out_objects.md and .json in `out`; the held-out rows' closed loop from their folders."""
+    held_out = [{**row, **closed_loop(out / f"without_{row['object']}")} for row in held_out]
+    text = ("# Every object tested\n\n## Stratified split (one test demo per object), offline\n\n"
+            + markdown_table(stratified, OFFLINE)
+            + "\n\n## Leave one object out: trained on the other four objects' demos\n\n"
+            + markdown_table(held_out, [("object", "held-out object"), ("train_demos", "train demos")] + OFFLINE[1:]
+                             + [("successes", "closed loop successes"), ("episodes", "episodes"),
+                                ("wilson_lo", "95 % lo"), ("wilson_hi", "95 % hi"), ("failures", "failures")])
+            + f"\n\nClosed loop: `drake-lfd campaign --objects OBJECT --episodes {episodes} --seed {seed}` "
+              "with the held-out skill (folders without_OBJECT/).\n")
+    (out / "held_out_objects.md").write_text(text)
+    (out / "held_out_objects.json").write_text(json.dumps({"stratified": stratified, "leave_one_out": held_out,
+                                                           "episodes": episodes, "seed": seed}, indent=1))
+    return text
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=20)
@@ -64,7 +92,12 @@ def main():
                         help="the failed attempts' folder (default: the shipped; none: no failure model)")
     parser.add_argument("--hmm-reg-covar", type=float, default=TrainingConfig.hmm_reg_covar,
                         help="the switcher's emission floor (default: the training default)")
+    parser.add_argument("--report-only", action="store_true", help="the report again from --out's files")
     args = parser.parse_args()
+    if args.report_only:
+        found = json.loads((args.out / "held_out_objects.json").read_text())
+        print(write_report(args.out, found["stratified"], found["leave_one_out"], found["episodes"], found["seed"]))
+        return 0
     training = TrainingConfig(components=15, hmm_reg_covar=args.hmm_reg_covar)
     failures_dir = None if args.failed_attempts == "none" else Path(args.failed_attempts)
     args.out.mkdir(parents=True, exist_ok=True)
@@ -79,25 +112,10 @@ def main():
         offline = next(r for r in test_rows(skill, dataset) if r["object"] == name)
         spec = CampaignSpec(skill=str(args.work / name / "skill.npz"), objects=[name], episodes=args.episodes,
                             seed=args.seed).validate()
-        summary, _ = run_campaign_to_folder(spec, args.out / f"without_{name}", workers=2)
-        closed = next(r for r in summary if r["object"] == "all")
-        held_out.append({**offline, "train_demos": int((dataset.split == "train").sum()),
-                         "episodes": closed["episodes"], "successes": closed["successes"],
-                         "success_rate": closed["success_rate"], "wilson_lo": closed["wilson_lo"],
-                         "wilson_hi": closed["wilson_hi"], "failures": closed["failures"]})
+        run_campaign_to_folder(spec, args.out / f"without_{name}", workers=2)
+        held_out.append({**offline, "train_demos": int((dataset.split == "train").sum())})
         print(name, held_out[-1], flush=True)
-    text = ("# Every object tested\n\n## Stratified split (one test demo per object), offline\n\n"
-            + markdown_table(stratified, OFFLINE)
-            + "\n\n## Leave one object out: trained on the other four objects' demos\n\n"
-            + markdown_table(held_out, [("object", "held-out object"), ("train_demos", "train demos")] + OFFLINE[1:]
-                             + [("successes", "closed loop successes"), ("episodes", "episodes"),
-                                ("wilson_lo", "95 % lo"), ("wilson_hi", "95 % hi"), ("failures", "failures")])
-            + f"\n\nClosed loop: `drake-lfd campaign --objects OBJECT --episodes {args.episodes} --seed {args.seed}` "
-              "with the held-out skill (folders without_OBJECT/).\n")
-    (args.out / "held_out_objects.md").write_text(text)
-    (args.out / "held_out_objects.json").write_text(json.dumps({"stratified": stratified, "leave_one_out": held_out,
-                                                                "episodes": args.episodes, "seed": args.seed}, indent=1))
-    print(text)
+    print(write_report(args.out, stratified, held_out, args.episodes, args.seed))
     return 0
 
 
