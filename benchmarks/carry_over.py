@@ -44,7 +44,9 @@ def reached(record, pattern):
 
 
 def differing_fields(old, new):
-    """The fields both records hold (but the wall time) whose values differ."""
+    """The fields both records hold (but the wall time) whose values differ, as JSON values (a
+    fresh record's tuples are the file's lists)."""
+    new = json.loads(json.dumps(new))
     return [key for key in old if key in new and key != "wall_time" and old[key] != new[key]]
 
 
