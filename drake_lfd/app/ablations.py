@@ -42,7 +42,8 @@ ABLATIONS = {
                           dict(supervisor=dict(blocked_force_N=None))),
     "backoff-retry": ("- the informed retry: a retry restarts the approach 1.5 s before its learned end and "
                       "aims at the believed stack's height, not the touched one (the retry up to "
-                      "commit f0acfe5)", dict(retry_backoff_s=1.5, retry_keeps_height=False), {}),
+                      "commit f0acfe5, without the push back)",
+                      dict(retry_backoff_s=1.5, retry_keeps_height=False, retry_push=None), {}),
     "no-start-tare": ("- the start tare: the sensor's offset is not measured at rest", {}, dict(start_tare_s=0.0)),
     "hand-press-gain": ("~ the press gain by hand, 0.005 m/(N*s), not derived from the loop (the arm's servo "
                         "and the demos' contact stiffness at the contact pose, the dead time; a gain margin of 2, "

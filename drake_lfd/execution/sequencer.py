@@ -25,6 +25,7 @@ from typing import NamedTuple, Optional
 
 import numpy as np
 
+from drake_lfd.errors import ConfigError
 from drake_lfd.execution.profiles import minimum_jerk
 from drake_lfd.execution.push_back import PushBackRules
 
@@ -99,6 +100,13 @@ class SequencerRules:
     # believed edge (an object lying on the stack's edge, where every retry aimed at the stack's
     # top lands on it again); every retry's approach then starts `retry_push_s` later.
     retry_push: Optional[PushBackRules] = PushBackRules()
+
+    def __post_init__(self):
+        if self.retry_push is not None and np.isfinite(self.retry_backoff_s):
+            # The push plays while the approach's elapsed time runs up to 0: a restart later in
+            # the approach would skip the push's start (a jump in the command).
+            raise ConfigError(f"SequencerRules: the push back (retry_push) restarts the approach from its start; "
+                              f"retry_backoff_s must be inf, got {self.retry_backoff_s}")
 
 
 def retry_push_s(rules):

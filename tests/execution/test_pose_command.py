@@ -216,7 +216,7 @@ def test_a_retry_keeps_the_height_the_failed_attempt_touched_at():
 def test_a_retry_from_the_approach_aims_higher_from_then_on():
     # (aiming at the nominal height: a touched height would replace the raise after a lift)
     rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.03,
-                                                    retry_keeps_height=False))
+                                                    retry_keeps_height=False, retry_push=None))
     up = np.array([0.0, 0.0, 0.03])
     state = step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules)
     state = at(state, 1, 0.98)                                        # blocked near the approach's end

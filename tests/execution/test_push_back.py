@@ -70,3 +70,13 @@ def test_only_a_retry_after_a_slide_waits_for_the_push():
     durations = np.array([2.0, 1.5, 2.0])
     state = sequence_step(rules, durations, SequencerState(1, 2.5, SupervisorMode.RUN), 1, SupervisorMode.RETRY, 0.01)
     assert state.primitive == 1 and state.elapsed == 0.0
+
+
+def test_the_push_back_wants_the_retry_from_the_approachs_start():
+    # The push plays while the approach's elapsed time runs up to 0; a backed-off restart would
+    # skip its start (the backoff-retry ablation takes the push out).
+    from drake_lfd.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="retry_backoff_s must be inf"):
+        SequencerRules(retry_backoff_s=1.5)
+    assert SequencerRules(retry_backoff_s=1.5, retry_push=None).retry_push is None
