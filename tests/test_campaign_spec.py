@@ -100,6 +100,7 @@ def _write(tmp_path, text):
     ("episodes: 0\n", "spec.yaml: episodes: expected a positive number, got 0"),
     ("objects: [book, spoon]\n", r"spec.yaml: objects: expected names of book, .*got \['book', 'spoon'\]"),
     ("ablation: no-brakes\n", "spec.yaml: ablation: expected one of full, .*got 'no-brakes'"),
+    ("ablation: no-push-back+no-brakes\n", "spec.yaml: ablation: expected one of full, .*joined by '\\+'.*"),
     ("perturbations:\n  friction_scale: [1.2, 0.8]\n", r"spec.yaml: perturbations.friction_scale: expected \[lo, hi\]"),
     ("perturbations:\n  stack_stiffness_scale: [0.0, 3.0]\n", "spec.yaml: perturbations.stack_stiffness_scale must be > 0"),
     ("sensor_faults:\n  noise_scale: -1\n", "spec.yaml: sensor_faults.noise_scale must be >= 0"),

@@ -55,12 +55,28 @@ ABLATIONS = {
 }
 
 
-def ablated_options(name, options):
-    """The ControllerOptions of ablation `name` applied to `options`; ConfigError if unknown."""
-    if name not in ABLATIONS:
-        raise ConfigError(f"--ablation: expected one of {', '.join(ABLATIONS)}, got {name!r}")
+def ablation_error(name):
+    """None if `name` names an ablation, or several joined by "+" (applied in that order), else
+    what is wrong, in words."""
+    if all(part in ABLATIONS for part in name.split("+")):
+        return None
+    return f"expected one of {', '.join(ABLATIONS)} (or several joined by '+'), got {name!r}"
+
+
+def _applied(name, options):
     _, sequencer, controller = ABLATIONS[name]
     supervisor = dc.replace(options.supervisor, **controller.get("supervisor", {}))
     controller = {key: value for key, value in controller.items() if key != "supervisor"}
     return dc.replace(options, sequencer=dc.replace(options.sequencer, **sequencer), supervisor=supervisor,
                       **controller)
+
+
+def ablated_options(name, options):
+    """The ControllerOptions of ablation `name` (or of several joined by "+", e.g.
+    "no-push-back+same-aim-retry") applied to `options`; ConfigError if unknown."""
+    error = ablation_error(name)
+    if error:
+        raise ConfigError(f"--ablation: {error}")
+    for part in name.split("+"):
+        options = _applied(part, options)
+    return options

@@ -11,7 +11,7 @@ import tempfile
 from pathlib import Path
 from typing import Optional
 
-from drake_lfd.app.ablations import ABLATIONS
+from drake_lfd.app.ablations import ablation_error
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.yaml_config import load_typed_yaml
 from drake_lfd.station.scenario import OBJECTS
@@ -75,7 +75,8 @@ class CampaignSpec:
     max_time: float = 0.0
     # Shift every first slide beside the object (measures the retry).
     inject_miss: bool = False
-    # The controller with one hand rule removed or put back (app/ablations.py).
+    # The controller with one hand rule removed or put back (app/ablations.py; several joined
+    # by "+", applied in that order).
     ablation: str = "full"
     # How each episode's scene is drawn.
     perturbations: Perturbations = dc.field(default_factory=Perturbations)
@@ -90,8 +91,8 @@ class CampaignSpec:
             raise ConfigError(f"{where}: seed: expected a number >= 0, got {self.seed}")
         if self.episodes < 1:
             raise ConfigError(f"{where}: episodes: expected a positive number, got {self.episodes}")
-        if self.ablation not in ABLATIONS:
-            raise ConfigError(f"{where}: ablation: expected one of {', '.join(ABLATIONS)}, got {self.ablation!r}")
+        if ablation_error(self.ablation):
+            raise ConfigError(f"{where}: ablation: {ablation_error(self.ablation)}")
         if self.max_time < 0:
             raise ConfigError(f"{where}: max_time must be >= 0 s, got {self.max_time}")
         _check_ranges(self.perturbations, where, "perturbations")

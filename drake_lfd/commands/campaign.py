@@ -33,8 +33,9 @@ def register(subparsers):
                              "after Ctrl-C or a lost worker)")
     parser.add_argument("--inject-miss", action="store_true", default=None,
                         help="shift every first slide beside the object, to measure the retry")
-    parser.add_argument("--ablation", choices=list(ABLATIONS),
-                        help="the controller with one hand rule removed or put back: " +
+    parser.add_argument("--ablation", metavar="NAME[+NAME...]",
+                        help="the controller with one hand rule removed or put back (several joined by '+', "
+                             "applied in that order): " +
                              "; ".join(f"{name}: {text}" for name, (text, _, _) in ABLATIONS.items()))
     parser.add_argument("-o", "--out", type=Path, default=Path("runs/campaign"), help="report folder")
     parser.set_defaults(func=run)

@@ -16,7 +16,8 @@ seed: 0
 max_time: 0.0
 # true: every first slide is shifted beside the object (measures the retry).
 inject_miss: false
-# The controller: full, or one of app/ablations.py's names (drake-lfd campaign --help lists them).
+# The controller: full, or one of app/ablations.py's names (drake-lfd campaign --help lists them),
+# or several joined by "+" (applied in that order, e.g. no-push-back+same-aim-retry).
 ablation: full
 perturbations:
   # Stack moved uniformly within +- this in x and y, m.

@@ -232,18 +232,21 @@ def test_the_contact_search_finds_a_stack_higher_than_believed(shipped_skill):
 def test_a_retry_after_an_empty_slide_aims_nearer_the_stack_edge(shipped_skill_file):
     # The standard spec's seed-1 episode 22: a clamp turned so that its nearest corner lies 6.8 mm
     # behind the stack's edge, nearer than the demos' touchdown (9.1 mm). The first slide lifts
-    # nothing; aimed again at the demos' contact, every retry lifts nothing too; aimed 5 mm behind
-    # the believed edge, the second attempt picks the clamp.
+    # nothing; without the push back, aimed again at the demos' contact, every retry lifts nothing
+    # too; aimed 5 mm behind the believed edge, the second attempt picks the clamp (and so does the
+    # shipped controller, which also pushes the clamp back first).
     from drake_lfd.app.campaign import draw_episodes, run_spec
     from drake_lfd.app.campaign_spec import CampaignSpec
 
     spec = CampaignSpec(skill=str(shipped_skill_file), episodes=23, seed=1)
     episode = draw_episodes(spec)[22]
     assert episode.object == "clamp"
-    runs = {name: run_spec(dc.replace(spec, ablation=name), episode) for name in ("full", "same-aim-retry")}
-    assert runs["full"]["success"] and runs["full"]["attempts"] == 2, runs["full"]["events"]
-    assert "slide failed" in runs["full"]["events"][0][2] and runs["full"]["stopped_safely"]
-    assert not runs["same-aim-retry"]["success"] and runs["same-aim-retry"]["attempts"] == 3
+    names = ("full", "no-push-back", "no-push-back+same-aim-retry")
+    runs = {name: run_spec(dc.replace(spec, ablation=name), episode) for name in names}
+    for name in names[:2]:
+        assert runs[name]["success"] and runs[name]["attempts"] == 2, runs[name]["events"]
+        assert "slide failed" in runs[name]["events"][0][2] and runs[name]["stopped_safely"]
+    assert not runs[names[2]]["success"] and runs[names[2]]["attempts"] == 3
 
 
 @pytest.mark.slow

@@ -96,3 +96,15 @@ def test_the_slide_timer_ablation_lifts_on_time_only():
     assert finger_closure(rules, DURATIONS, state) == 1.0          # close_lead_s before the end
     state = advance(state, sensed=2, steps=46, rules=rules)
     assert state.primitive == 3
+
+
+def test_ablations_join_with_a_plus_applied_in_order():
+    from drake_lfd.app.ablations import ablated_options
+    from drake_lfd.app.controller import ControllerOptions
+    from drake_lfd.errors import ConfigError
+
+    both = ablated_options("no-push-back+same-aim-retry", ControllerOptions()).sequencer
+    assert both.retry_push is None and both.retry_edge_margin is None
+    assert ablated_options("same-aim-retry", ControllerOptions()).sequencer.retry_push is not None
+    with pytest.raises(ConfigError, match="or several joined by"):
+        ablated_options("no-push-back+nope", ControllerOptions())
