@@ -69,11 +69,7 @@ def main(argv=None):
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
     old = json.loads(campaign_results_file(args.old).read_text())
-    if args.ablation:
-        old["spec"]["ablation"] = args.ablation
-    spec = spec_of_results(old)
-    if args.skill:
-        spec = dc.replace(spec, skill=args.skill)
+    spec = spec_of_results(old, skill=args.skill, ablation=args.ablation)
     records = {record["index"]: record for record in old["episodes"]}
     if sorted(records) != list(range(spec.episodes)):
         raise ConfigError(f"{args.old}: not a complete campaign ({len(records)} of {spec.episodes} episodes)")

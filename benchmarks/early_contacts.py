@@ -14,7 +14,6 @@ The campaign's spec and draws come from its results.json (its skill and ablation
 """
 
 import argparse
-import dataclasses as dc
 import json
 import sys
 from pathlib import Path
@@ -36,11 +35,7 @@ def main(argv=None):
     parser.add_argument("--ablation", help="the controller's ablation (default: the campaign's)")
     args = parser.parse_args(argv)
     results = json.loads(campaign_results_file(args.folder).read_text())
-    if args.ablation:
-        results["spec"]["ablation"] = args.ablation
-    spec = spec_of_results(results)
-    if args.skill:
-        spec = dc.replace(spec, skill=args.skill)
+    spec = spec_of_results(results, skill=args.skill, ablation=args.ablation)
     draws = {draw.index: draw for draw in draw_episodes(spec)}
     early = decided_before_the_touch(results["episodes"])
     print(f"{args.folder.name}: {len(early)} first contact decisions before the blade touched the stack\n")

@@ -128,9 +128,13 @@ def with_overrides(spec, where="command line", **fields):
     return dc.replace(spec, **{name: value for name, value in fields.items() if value is not None}).validate(where)
 
 
-def spec_of_results(results):
-    """The CampaignSpec a campaign's results.json (loaded: a dict) ran, validated as a spec file."""
+def spec_of_results(results, skill=None, ablation=None):
+    """The CampaignSpec a campaign's results.json (loaded: a dict) ran, validated as a spec file;
+    `skill`, `ablation` (when given) in place of its own (a skill trained again, an ablation
+    renamed since)."""
+    fields = {**results["spec"], **({"ablation": ablation} if ablation else {})}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "spec.yaml"
-        path.write_text(json.dumps(results["spec"]))  # JSON is YAML
-        return load_campaign_spec(path)
+        path.write_text(json.dumps(fields))  # JSON is YAML
+        spec = load_campaign_spec(path)
+    return dc.replace(spec, skill=skill) if skill else spec
