@@ -73,3 +73,20 @@ def test_the_readme_speed_figures_are_the_committed_benchmark_runs():
     rows = json.loads((RESULTS / "campaign_throughput" / "campaign_throughput.json").read_text())["rows"]
     efficiency = {r["backend"]: r["episodes_per_minute"] for r in rows if r["workers"] == "2 vs 1"}
     assert f"**{efficiency['local']:.2f} / {efficiency['ray']:.2f}**" in _measured_row("| 2-worker scaling, ")
+
+
+def _successes(folder):
+    """'k / n' of a committed campaign folder's results.json."""
+    episodes = json.loads((RESULTS / folder / "results.json").read_text())["episodes"]
+    return f"{sum(bool(e['success']) for e in episodes)} / {len(episodes)}"
+
+
+@pytest.mark.parametrize("row, folders", [
+    ("| standard campaign, 100 episodes (two seeds) |", ["standard_seed0_100", "standard_seed1_100"]),
+    ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100"]),
+    ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
+    ("| moved and turned stack, 100 episodes (two seeds) |", ["moved_stack_seed0_100", "moved_stack_seed1_100"]),
+])
+def test_the_readme_success_figures_are_the_committed_campaigns(row, folders):
+    measured = _measured_row(row).strip("|").split("|")[1].strip()
+    assert measured.startswith(" and ".join(f"**{_successes(folder)}**" for folder in folders)), measured
