@@ -3,7 +3,9 @@
 The episodes of an earlier campaign folder whose supervisor events match --rerun (a regular
 expression over "KIND: reason"; by default any retry: the push back follows a slide that lifted
 nothing, and every retry's approach waits for its time) or that ran out of time (the run's
-duration counts the pushes) run again on today's code. The others are carried over
+duration counts the pushes) run again on today's code, and with --rerun-slide-from S those whose
+first contact was decided at or after S s, or never (a change past the learned approach's end,
+such as the guard descent's). The others are carried over
 from the folder; --verify N of them (evenly spaced) run again as well and must equal their
 records in every field both hold but the wall time (fields logged since are new), or nothing is
 written. The new results.json names the folder, the commit and the episodes carried
@@ -11,6 +13,7 @@ written. The new results.json names the folder, the commit and the episodes carr
 `drake-lfd campaign` writes it.
 
     python benchmarks/carry_over.py OLD_FOLDER OUT_FOLDER --skill report/skill.npz [--ablation NAME] [--verify 2]
+                                    [--rerun-slide-from S]
 
 The spec and draws come from OLD_FOLDER/results.json (its ablation too, unless --ablation: the
 folders made with 5b1afc7's variant `derived-press-gain` are today's `full`).
@@ -43,6 +46,11 @@ def reached(record, pattern):
         any(re.search(pattern, f"{kind}: {reason}") for _, kind, reason in record["events"])
 
 
+def slide_from(record, time):
+    """The episode's first contact decision came at or after `time` s, or never (None: no bound)."""
+    return time is not None and (record.get("executed_slide_s") is None or record["executed_slide_s"] >= time)
+
+
 def differing_fields(old, new):
     """The fields both records hold (but the wall time) whose values differ, as JSON values (a
     fresh record's tuples are the file's lists)."""
@@ -58,6 +66,14 @@ def evenly_spaced(indices, n):
     return [indices[int(round(k))] for k in np.linspace(0, len(indices) - 1, n)]
 
 
+def verified_episodes(records, carried, n, slide_from_s=None):
+    """n of the carried episodes' indices to run again: evenly spaced, or with a bound on the
+    slide's time the n decided last (nearest the bound: those a too-late bound gets wrong first)."""
+    if slide_from_s is None:
+        return evenly_spaced(carried, n)
+    return sorted(sorted(carried, key=lambda i: -records[i]["executed_slide_s"])[:n])
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("old", type=Path, help="the earlier campaign folder (results.json)")
@@ -65,6 +81,9 @@ def main(argv=None):
     parser.add_argument("--skill", help="skill file (default: the campaign's)")
     parser.add_argument("--ablation", help="the controller's ablation (default: the campaign's)")
     parser.add_argument("--rerun", default=ANY_RETRY, help=f"events that make an episode run again ({ANY_RETRY!r})")
+    parser.add_argument("--rerun-slide-from", type=float, metavar="S",
+                        help="also the episodes whose first contact was decided at or after S s, or never (a change "
+                             "past the learned approach's end); the verified carried ones are then those decided last")
     parser.add_argument("--verify", type=int, default=2, help="carried episodes run again and checked equal (2)")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
@@ -73,8 +92,9 @@ def main(argv=None):
     records = {record["index"]: record for record in old["episodes"]}
     if sorted(records) != list(range(spec.episodes)):
         raise ConfigError(f"{args.old}: not a complete campaign ({len(records)} of {spec.episodes} episodes)")
-    rerun = sorted(i for i, record in records.items() if reached(record, args.rerun))
-    verified = evenly_spaced(set(records) - set(rerun), args.verify)
+    rerun = sorted(i for i, record in records.items()
+                   if reached(record, args.rerun) or slide_from(record, args.rerun_slide_from))
+    verified = verified_episodes(records, set(records) - set(rerun), args.verify, args.rerun_slide_from)
     draws = {draw.index: draw for draw in draw_episodes(spec)}
     fresh = {record["index"]: record for record in
              iter_episodes(spec, [draws[i] for i in rerun + verified], workers=args.workers)}
@@ -89,7 +109,8 @@ def main(argv=None):
     header = {"code": git_commit(), "skill": {"path": spec.skill, "sha256": file_sha256(spec.skill)},
               "spec": json.loads(json.dumps(dc.asdict(spec))),
               "carried_over": {"folder": str(args.old), "code": old_code, "skill": old.get("skill"),
-                               "rerun_pattern": args.rerun, "rerun": rerun, "verified": verified}}
+                               "rerun_pattern": args.rerun, "rerun_slide_from_s": args.rerun_slide_from,
+                               "rerun": rerun, "verified": verified}}
     args.out.mkdir(parents=True, exist_ok=True)
     rows = summarize(episodes)
     write_results(args.out / RESULTS_FILE, header, episodes, complete=True)

@@ -42,10 +42,12 @@ Drake's RotationMatrix conversions operation for operation (same bits as pydrake
 ToQuaternion and RotationMatrix(Quaternion)).
 """
 
+import dataclasses as dc
 from typing import Callable, NamedTuple, Optional
 
 import numpy as np
 
+from drake_lfd.errors import ConfigError
 from drake_lfd.execution.push_back import push_end_pose, push_plan, push_pose, pushing
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, approach_run_out_s,
                                            guard_descent, press_step, sequence_step, start_blend_weight)
@@ -223,17 +225,9 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     their main direction (learning/trajectory.py); retry_edge_margin (m or None): where a retry
     after a slide aims (`retry_setback_W`); push_back: where a push back goes (edge_W, slide_W;
     zero without)."""
-    if cutoff_hz is None:
-        trajectory, mean = skill.pose_regressor.predict, skill.pose_regressor.predict_mean
-    else:
-        slide = (skill.primitive_offsets[1], skill.primitive_offsets[2], skill.time[-1])
-        trajectory = smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1], cutoff_hz,
-                                         monotone_segments=[slide] if monotone_slide else [])
-        mean = trajectory.mean
+    trajectory, mean = _skill_trajectory(skill, cutoff_hz, monotone_slide)
     durations = np.asarray(skill.primitive_durations, dtype=float)
-    # Skill.merged_time's clamp per primitive, as plain floats (the pose runs every IK step).
-    phase_span = tuple((float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
-                       for k in range(len(durations)))
+    phase_span = _phase_span(skill)
     profile = None if force_profile is None else np.asarray(force_profile, dtype=float)
     p_WTc = np.array(X_WTc_nominal.p, dtype=float)
     slide = slide_direction(np.asarray(X_WTc_nominal.R)) if push_back else _ZERO3
@@ -243,6 +237,43 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
                              p_WTc, quaternion_from_rotation(X_WTc_nominal.R),
                              retry_setback_W(skill, np.asarray(X_WTc_nominal.R), retry_edge_margin),
                              edge, slide)
+
+
+def _skill_trajectory(skill, cutoff_hz, monotone_slide):
+    """(trajectory, mean) of the skill's pose as pose_command_tables' arguments say."""
+    if cutoff_hz is None:
+        return skill.pose_regressor.predict, skill.pose_regressor.predict_mean
+    slide = (skill.primitive_offsets[1], skill.primitive_offsets[2], skill.time[-1])
+    trajectory = smoothed_trajectory(skill.pose_regressor, skill.time[0], skill.time[-1], cutoff_hz,
+                                     monotone_segments=[slide] if monotone_slide else [])
+    return trajectory, trajectory.mean
+
+
+def _phase_span(skill):
+    """Skill.merged_time's clamp per primitive, as plain floats (the pose runs every IK step)."""
+    return tuple((float(skill.merged_time(k, 0.0)), float(skill.merged_time(k, np.inf)))
+                 for k in range(len(skill.primitive_durations)))
+
+
+def approach_descent_speed(skill, cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, step=0.01):
+    """The learned approach's fastest descent, m/s (> 0 going down W's z): the largest drop of
+    its pose's height per `step` s over the approach's samples, as the pose command plays it
+    (its low-pass and monotone slide). A teacher's approach is fastest in its last drop onto the
+    stack (12 cm/s on the shipped skill, in its last 0.1 s): the guard descent goes on at it."""
+    _, mean = _skill_trajectory(skill, cutoff_hz, monotone_slide)
+    first, last = _phase_span(skill)[0]
+    z = np.array([np.ravel(mean(t))[2] for t in np.arange(first, last + 0.5 * step, step)])
+    drop = float(np.max(-np.diff(z))) * float(skill.preprocessing.position_scale) / step
+    if not drop > 0.0:
+        raise ConfigError("skill: its approach never descends; the guard descent has no speed to go on at")
+    return drop
+
+
+def with_guard_speed(rules, skill, cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
+    """SequencerRules `rules` with guard_speed the skill's `approach_descent_speed` when it is None."""
+    if rules.guard_speed is not None:
+        return rules
+    return dc.replace(rules, guard_speed=approach_descent_speed(skill, cutoff_hz, monotone_slide))
 
 
 def initial_state(tables):

@@ -1,5 +1,6 @@
 """benchmarks/carry_over.py's rules: which episodes run again (any retry, or a run that ended at
-its duration) and when a carried record counts as equal to its re-run."""
+its duration, or whose first slide was decided late or never) and when a carried record counts
+as equal to its re-run."""
 
 import importlib.util
 from pathlib import Path
@@ -35,3 +36,13 @@ def test_a_record_equals_its_rerun_as_json_values_but_the_wall_time_and_new_fiel
 def test_the_verified_episodes_are_spread_over_the_carried_ones():
     assert carry_over.evenly_spaced([7, 1, 3], 5) == [1, 3, 7]
     assert carry_over.evenly_spaced(range(100), 4) == [0, 33, 66, 99]
+
+
+def test_a_bound_on_the_slide_s_time_runs_the_late_and_the_missing_slides_again():
+    records = {0: {"executed_slide_s": 1.95}, 1: {"executed_slide_s": 2.3}, 2: {"executed_slide_s": None},
+               3: {"executed_slide_s": 1.99}, 4: {"executed_slide_s": 1.90}}
+    assert [i for i, r in records.items() if carry_over.slide_from(r, 2.0)] == [1, 2]
+    assert not any(carry_over.slide_from(r, None) for r in records.values())   # no bound: none
+    # The verified carried ones are those decided last, nearest the bound.
+    assert carry_over.verified_episodes(records, {0, 3, 4}, 2, 2.0) == [0, 3]
+    assert carry_over.verified_episodes(records, {0, 3, 4}, 2) == [0, 4]

@@ -128,3 +128,4 @@ def test_each_driver_derives_the_press_gain_for_its_own_servo(shipped_skill):
         assert gains[name] == pytest.approx(expected.gain)
     assert HardwareDriver(config, lcm).servo.stiffness == tuple(config.joint_stiffness)
     assert gains["hardware"] < gains["sim"] < SequencerRules().press_gain
+

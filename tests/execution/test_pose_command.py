@@ -54,7 +54,7 @@ SKILL = SimpleNamespace(time=TIME, primitive_offsets=OFFSETS, primitive_duration
 TABLES = pose_command_tables(SKILL, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None)
 # Contact at the first decided step; a retry backs 0.4 s off the approach's end, blends
 # within 0.3 s (both shorter than the hand-made approach) and aims at the nominal contact.
-SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False, blocked_raise=0.0,
+SEQUENCER = SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False, blocked_raise=0.0, guard_speed=0.02,
                            retry_push=None)   # the retry itself (the push back: test_push_back.py)
 RULES = PoseCommandRules(SEQUENCER, DT)
 
@@ -203,7 +203,7 @@ def test_a_retry_aims_at_the_nominal_contact_again_and_hops_over():
 
 
 def test_a_retry_keeps_the_height_the_failed_attempt_touched_at():
-    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.0, retry_push=None))
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, guard_speed=0.02, blocked_raise=0.0, retry_push=None))
     state = at(step(initial_state(TABLES), 2, X=X_MEASURED, rules=rules), 3, 0.2)   # touched at z 0.19
     state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules)
     np.testing.assert_array_equal(state.p_WTc, [X_NOMINAL.p[0], X_NOMINAL.p[1], X_MEASURED.p[2]])
@@ -215,7 +215,7 @@ def test_a_retry_keeps_the_height_the_failed_attempt_touched_at():
 
 def test_a_retry_from_the_approach_aims_higher_from_then_on():
     # (aiming at the nominal height: a touched height would replace the raise after a lift)
-    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, blocked_raise=0.03,
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, guard_speed=0.02, blocked_raise=0.03,
                                                     retry_keeps_height=False, retry_push=None))
     up = np.array([0.0, 0.0, 0.03])
     state = step(initial_state(TABLES), 1, X=X_NOMINAL, rules=rules)
@@ -266,7 +266,7 @@ def test_a_retry_after_a_slide_aims_nearer_the_stack_edge_from_then_on():
     tables = pose_command_tables(skill, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None,
                                  retry_edge_margin=0.005)
     np.testing.assert_allclose(tables.retry_setback_W, back, rtol=0, atol=1e-15)
-    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, retry_keeps_height=False,
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, guard_speed=0.02, retry_keeps_height=False,
                                                     retry_push=None))
     state = at(step(initial_state(tables), 2, X=X_MEASURED, rules=rules, tables=tables), 3, 0.2)
     state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules, tables=tables)

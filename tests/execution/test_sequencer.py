@@ -8,7 +8,7 @@ import pytest
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, executed_primitive,
                                            finger_closure, guard_descent, retry_push_s, sequence_step)
 
-RULES = SequencerRules()
+RULES = SequencerRules(guard_speed=0.02)
 DURATIONS = [1.7, 1.8, 1.8]
 DT = 0.01
 
