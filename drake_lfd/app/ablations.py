@@ -34,8 +34,8 @@ ABLATIONS = {
     "same-aim-retry": ("- the retry's set-back: a retry after a slide aims at the demos' contact again, not "
                        "5 mm behind the believed stack's near edge", dict(retry_edge_margin=None), {}),
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
-    "slow-guard-descent": ("+ the first versions' guard descent at 2 cm/s, not at the learned approach's fastest "
-                           "descent", dict(guard_speed=0.02), {}),
+    "slow-guard-descent": ("+ the first versions' guard descent at 2 cm/s in the first attempt too, not 5 cm/s",
+                           dict(guard_speed=0.02), {}),
     "hand-lift-check": ("- the learned failure model of the lift: the hand threshold (0.3 N)", {},
                         dict(learned_lift_check=False)),
     "no-contact-search": ("- the contact search, for a stack whose height is not known within 3 cm: no blocked "

@@ -51,7 +51,6 @@ from pydrake.systems.primitives import DiscreteDerivative, SharedPointerSystem, 
 from drake_lfd.app.press_loop import controller_press_gain
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import OracleRules
-from drake_lfd.execution.pose_command import with_guard_speed
 from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s, retry_push_s
 from drake_lfd.execution.switcher import hmm_step_period
@@ -108,7 +107,7 @@ class ControllerOptions:
     tare_least_torque: float = 0.01
     # The approach ends (the supervisor's rule 4c: a retry, or a stop after the retries) once it
     # has rested this long at the guard descent's full depth without contact, s: contact is
-    # decided within 20 ms of a touch on the stack's top (80 ms at the slow guard descent: the campaigns' decision timing).
+    # decided within 20 ms of a touch on the stack's top at 5 cm/s (80 ms at 2 cm/s: the campaigns' decision timing).
     approach_dwell_s: float = 1.0
     # The press law's gain derived from the loop it closes (app/press_loop.py: the arm's servo
     # and the demos' contact stiffness linearized at the contact pose, the loop's dead time, a
@@ -144,17 +143,13 @@ def _pose_lookahead(options):
     return (options.ik_period - UPDATE_OFFSETS["pose_sample"]) + (options.ik_period - options.time_step)
 
 
-def with_derived_rules(skill, X_WTc_nominal, options, robot_model=None):
-    """`options` with what the sequencer's rules leave to the skill derived: the guard descent's
-    speed when it is None (execution.pose_command.with_guard_speed) and, unless
-    derive_press_gain is off, the press law's gain for options.servo (app/press_loop.py) in
-    options.sequencer.press_gain, derive_press_gain then off (done). The contact pose's IK
-    starts from the ready pose Q_SCOOP_READY, not the measured joints: the derivation (~0.3 s)
-    needs no robot, so a driver runs it before the robot's first status
-    (`run_loop.build_run_diagram`), and the run's first step follows that status at once (over
-    LCM in lockstep, a start 0.3 s after it jerked the arm)."""
-    options = dc.replace(options, sequencer=with_guard_speed(options.sequencer, skill, options.trajectory_cutoff_hz,
-                                                             options.monotone_slide))
+def with_derived_press_gain(skill, X_WTc_nominal, options, robot_model=None):
+    """`options` with the press law's gain derived for options.servo (app/press_loop.py) in
+    options.sequencer.press_gain and derive_press_gain then off (done); `options` as they are
+    when it is off. The contact pose's IK starts from the ready pose Q_SCOOP_READY, not the
+    measured joints: the derivation (~0.3 s) needs no robot, so a driver runs it before the
+    robot's first status (`run_loop.build_run_diagram`), and the run's first step follows that
+    status at once (over LCM in lockstep, a start 0.3 s after it jerked the arm)."""
     if not options.derive_press_gain:
         return options
     gain = controller_press_gain(skill, robot_model or make_controller_plant(), X_WTc_nominal,
@@ -169,7 +164,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     to the robot's measured q with `initialize_controller`."""
     builder = DiagramBuilder()
     robot_model = make_controller_plant()
-    options = with_derived_rules(skill, X_WTc_nominal, options, robot_model)
+    options = with_derived_press_gain(skill, X_WTc_nominal, options, robot_model)
     SharedPointerSystem.AddToBuilder(builder, robot_model)
     tool_pose = builder.AddNamedSystem("tool_pose", ToolPoseFromState(robot_model))
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
@@ -247,8 +242,10 @@ def supervisor_rules(skill, options):
 
 def approach_time_limit(approach_s, options):
     """How long an approach may run without contact, s: the learned approach (approach_s), its
-    guard descent to full depth, and `approach_dwell_s` resting there."""
-    return approach_run_out_s(options.sequencer, float(approach_s)) + options.approach_dwell_s
+    guard descent to full depth at the slower of the first attempt's and a retry's speeds, and
+    `approach_dwell_s` resting there."""
+    return max(approach_run_out_s(options.sequencer, float(approach_s), attempt)
+               for attempt in (0, 1)) + options.approach_dwell_s
 
 
 def _add_oracle(builder, period, options):

@@ -28,7 +28,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 from drake_lfd.app.controller import (ControllerOptions, build_controller, connect, initialize_controller,
-                                      with_derived_rules)
+                                      with_derived_press_gain)
 from drake_lfd.app.run_safety import safety_summary
 from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.execution.sequencer import SupervisorMode, retry_push_s
@@ -98,7 +98,7 @@ def build_run_diagram(driver, skill, X_WTc_nominal, options=ControllerOptions())
     if options.servo is None:
         options = dc.replace(options, servo=driver.servo)
     # Before the robot's first status: the derivation would stand between it and the first step.
-    options = with_derived_rules(skill, X_WTc_nominal, options)
+    options = with_derived_press_gain(skill, X_WTc_nominal, options)
     q_initial = np.asarray(driver.initial_positions(), dtype=float)
     controller = builder.AddNamedSystem("controller", build_controller(skill, X_WTc_nominal, q_initial, options))
     connect(builder, station, controller)

@@ -42,12 +42,10 @@ Drake's RotationMatrix conversions operation for operation (same bits as pydrake
 ToQuaternion and RotationMatrix(Quaternion)).
 """
 
-import dataclasses as dc
 from typing import Callable, NamedTuple, Optional
 
 import numpy as np
 
-from drake_lfd.errors import ConfigError
 from drake_lfd.execution.push_back import push_end_pose, push_plan, push_pose, pushing
 from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, approach_run_out_s,
                                            guard_descent, press_step, sequence_step, start_blend_weight)
@@ -255,27 +253,6 @@ def _phase_span(skill):
                  for k in range(len(skill.primitive_durations)))
 
 
-def approach_descent_speed(skill, cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, step=0.01):
-    """The learned approach's fastest descent, m/s (> 0 going down W's z): the largest drop of
-    its pose's height per `step` s over the approach's samples, as the pose command plays it
-    (its low-pass and monotone slide). A teacher's approach is fastest in its last drop onto the
-    stack (12 cm/s on the shipped skill, in its last 0.1 s): the guard descent goes on at it."""
-    _, mean = _skill_trajectory(skill, cutoff_hz, monotone_slide)
-    first, last = _phase_span(skill)[0]
-    z = np.array([np.ravel(mean(t))[2] for t in np.arange(first, last + 0.5 * step, step)])
-    drop = float(np.max(-np.diff(z))) * float(skill.preprocessing.position_scale) / step
-    if not drop > 0.0:
-        raise ConfigError("skill: its approach never descends; the guard descent has no speed to go on at")
-    return drop
-
-
-def with_guard_speed(rules, skill, cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True):
-    """SequencerRules `rules` with guard_speed the skill's `approach_descent_speed` when it is None."""
-    if rules.guard_speed is not None:
-        return rules
-    return dc.replace(rules, guard_speed=approach_descent_speed(skill, cutoff_hz, monotone_slide))
-
-
 def initial_state(tables):
     """The state before the first step: the approach's start, anchored at the nominal contact."""
     return PoseCommandState(p_WTc=tables.p_WTc_nominal, quat_WTc=tables.quat_WTc_nominal)
@@ -336,7 +313,8 @@ def pose_command_step(rules, tables, state, inputs):
     push_z, push_aborted_at = state.push_z, state.push_aborted_at
     retrying = mode == SupervisorMode.RETRY and before.last_mode != SupervisorMode.RETRY   # as the sequencer's
     if retrying:  # a new attempt: aim at the nominal contact again and re-anchor at contact
-        if before.primitive == 1 and before.elapsed < approach_run_out_s(rules.sequencer, tables.durations[0]):
+        if before.primitive == 1 and before.elapsed < approach_run_out_s(rules.sequencer, tables.durations[0],
+                                                                          state.attempt):
             # blocked on the approach (an approach that ran out keeps its aim): aim higher from now on
             aim_shift_W = aim_shift_W + np.array([0.0, 0.0, rules.sequencer.blocked_raise])
         elif tables.retry_setback_W.any():  # the slide lifted nothing: aim nearer the edge from now on
@@ -431,7 +409,7 @@ def desired_pose(rules, tables, state, time):
         R = rotation_matrix(w * rotvec_from_matrix(R_start @ R_WT.T), "rotvec") @ R_WT
         p = p_WT + w * (p_start - p_WT)
     hop = 4.0 * w * (1.0 - w) * sequencer.retry_hop if blend.span else 0.0  # retries hop over
-    descent = guard_descent(sequencer, tables.durations, sequence)
+    descent = guard_descent(sequencer, tables.durations, sequence, state.attempt)
     p = p - state.press * R[:, 2]
     p[2] += hop - descent
     if state.stopped:

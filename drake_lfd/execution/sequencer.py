@@ -11,7 +11,7 @@ model and its learned thresholds):
   contact); after a slide (the executed primitive >= 2: a push back follows) `retry_push_s`
   later: the approach's elapsed time runs from minus that.
 Past the end of the learned approach without contact (a stack lower than believed), the
-pose keeps descending at `guard_speed` (the learned approach's own descent), at most `guard_depth`.
+pose keeps descending (`guard_speed`; a retry's slower, `retry_guard_speed`), at most `guard_depth`.
 
 The first version's slide timer stays as an option, for the ablation (`slide_timer`, off: the
 lift starts when the slide has run its learned duration, the fingers close `close_lead_s`
@@ -54,12 +54,17 @@ class SequencerRules:
     # ... lifting over whatever lies between (the object, pushed aside) by up to this much, m
     # (the wooden block stands 5 cm: 5 cm of hop from a low lift met it at 40 N).
     retry_hop: float = 0.08
-    # Past the learned approach without contact: descend at this speed, m/s (None: the learned
-    # approach's fastest descent, execution.pose_command.approach_descent_speed: the demos'
-    # touch-down, 12 cm/s on the shipped skill). The first versions' 0.02 m/s (ablation
-    # slow-guard-descent) met a stack up to 1 cm below the believed so gently (3 N) that the
-    # switcher took 70-80 ms to decide the contact, against 10-20 ms at the demos' speed ...
-    guard_speed: Optional[float] = None
+    # Past the learned approach without contact: descend at this speed, m/s. The first versions'
+    # 0.02 m/s (ablation slow-guard-descent) met a stack up to 1 cm below the believed so gently
+    # (3 N) that the switcher took 70-80 ms to decide the contact (25 of the standard campaign's
+    # 100 contacts); 0.0387 (the learned approach's mean descent) up to 60 ms, 0.05 and faster
+    # 10-20 ms. The learned approach's fastest descent, 0.121 (its last drop onto the stack),
+    # overshot: on a moved stack the blade went past the stack's edge (6 of 200 picks lost) ...
+    guard_speed: float = 0.05
+    # ... and a retry's, m/s: its aim lies nearer the stack's edge (5 mm behind the believed edge
+    # after a slide), where a descent at 0.05 or faster caught the blade under the top's edge (a
+    # force-limit stop) or on the stack's side in 5 of 6 moved-stack retries that 0.02 picks.
+    retry_guard_speed: float = 0.02
     # ... at most this far, m (the contact search: a stack 4 cm lower than believed needed 4.1 cm;
     # ablation no-contact-search: 4 cm).
     guard_depth: float = 0.06
@@ -106,6 +111,9 @@ class SequencerRules:
     retry_push: Optional[PushBackRules] = PushBackRules()
 
     def __post_init__(self):
+        if not (self.guard_speed > 0.0 and self.retry_guard_speed > 0.0):
+            raise ConfigError(f"SequencerRules: guard_speed and retry_guard_speed must be positive, m/s, got "
+                              f"{self.guard_speed}, {self.retry_guard_speed}")
         if self.retry_push is not None and np.isfinite(self.retry_backoff_s):
             # The push plays while the approach's elapsed time runs up to 0: a restart later in
             # the approach would skip the push's start (a jump in the command).
@@ -178,24 +186,22 @@ def start_blend_weight(state, blend_from, durations, blend_span=None):
     return 1.0 - minimum_jerk((state.elapsed - blend_from) / span)
 
 
-def _guard_speed(rules):
-    if rules.guard_speed is None or not rules.guard_speed > 0.0:
-        raise ConfigError(f"SequencerRules: guard_speed must be a positive speed, m/s, got {rules.guard_speed} "
-                          "(None is derived from the skill: execution.pose_command.with_guard_speed)")
-    return rules.guard_speed
+def guard_speed(rules, attempt):
+    """The guard descent's speed in attempt `attempt` (0: the first; a retry's is slower), m/s."""
+    return rules.guard_speed if attempt == 0 else rules.retry_guard_speed
 
 
-def approach_run_out_s(rules, approach_s):
-    """How far into an approach (s from its start; approach_s: its learned duration) the learned
-    approach and its guard descent have both ended."""
-    return approach_s + (rules.guard_depth / _guard_speed(rules) if rules.guard_depth > 0.0 else 0.0)
+def approach_run_out_s(rules, approach_s, attempt=0):
+    """How far into an approach of attempt `attempt` (s from its start; approach_s: its learned
+    duration) the learned approach and its guard descent have both ended."""
+    return approach_s + (rules.guard_depth / guard_speed(rules, attempt) if rules.guard_depth > 0.0 else 0.0)
 
 
-def guard_descent(rules, durations, state):
-    """Extra descent (m, >= 0) once the approach has run out without contact."""
-    if state.primitive != 1 or rules.guard_depth <= 0.0:
+def guard_descent(rules, durations, state, attempt=0):
+    """Extra descent (m, >= 0) once the approach of attempt `attempt` has run out without contact."""
+    if state.primitive != 1:
         return 0.0
-    return min(max(state.elapsed - durations[0], 0.0) * _guard_speed(rules), rules.guard_depth)
+    return min(max(state.elapsed - durations[0], 0.0) * guard_speed(rules, attempt), rules.guard_depth)
 
 
 def finger_closure(rules, durations, state):

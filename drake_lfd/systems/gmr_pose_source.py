@@ -7,8 +7,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_lfd.execution.pose_command import (Pose, PoseCommandInputs, PoseCommandRules,
                                               PoseCommandState, desired_pose, initial_state, pose_command_step,
-                                              pose_command_tables, pose_covariance, start_pose,
-                                              with_guard_speed)
+                                              pose_command_tables, pose_covariance, start_pose)
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode, executed_primitive, finger_closure
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 
@@ -56,7 +55,6 @@ class GmrPoseSource(LeafSystem):
                  rules=SequencerRules(), trajectory_cutoff_hz=DEFAULT_CUTOFF_HZ,
                  first_attempt_offset_W=(0.0, 0.0, 0.0), offset=0.0, lookahead_s=0.0, monotone_slide=True):
         super().__init__()
-        rules = with_guard_speed(rules, skill, trajectory_cutoff_hz, monotone_slide)
         self.rules = rules
         self.period = float(skill.sample_period if period is None else period)
         self.lookahead_s = float(lookahead_s)

@@ -16,7 +16,6 @@ from drake_lfd.app.run_loop import run_summary
 from drake_lfd.app.sim_driver import SimDriver, build_episode_diagram, run_episode
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.oracle import TOUCH_FORCE
-from drake_lfd.execution.pose_command import approach_descent_speed
 from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.hardware.config import HardwareConfig
 from drake_lfd.station.hardware.station import build_hardware_station
@@ -174,7 +173,7 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert ablated_options("same-aim-retry", options).sequencer.retry_edge_margin is None
     assert options.sequencer.retry_edge_margin == 0.005
     assert ablated_options("no-guard-descent", options).sequencer.guard_depth == 0.0
-    assert options.sequencer.guard_speed is None and ablated_options("slow-guard-descent", options).sequencer.guard_speed == 0.02
+    assert options.sequencer.guard_speed == 0.05 and ablated_options("slow-guard-descent", options).sequencer.guard_speed == 0.02
     assert ablated_options("oracle", options).oracle_switcher
     assert ablated_options("no-start-tare", options).start_tare_s == 0.0 < options.start_tare_s
     unsearched = ablated_options("no-contact-search", options)
@@ -271,18 +270,19 @@ def test_a_push_back_retry_picks_a_book_over_the_stacks_edge(shipped_skill_file)
     assert pushed["true_touch_s"] is not None   # the second attempt met the stack, in front of the book
 
 
-def test_the_guard_descent_runs_at_the_skill_s_approach_speed_in_pose_and_timer(shipped_skill):
-    """One derived guard speed in both places that read it: the pose source's descent and the
-    supervisor's approach time limit (the learned approach, its descent to full depth, the dwell)."""
+
+def test_the_supervisor_s_approach_time_limit_waits_for_the_slower_retry_descent(shipped_skill):
+    """The guard descent at 5 cm/s in the first attempt and at 2 cm/s in a retry: the pose source
+    runs both; the supervisor's approach time limit (the learned approach, its descent to full
+    depth, the dwell) waits for the slower."""
     from drake_lfd.station.sim.station import X_WK_of
 
     X_WTc = nominal_contact_pose(shipped_skill, X_WK_of(load_scenario(default_scenario_path("book"))))
     options = ControllerOptions(servo=SimDriver.servo)
-    speed = approach_descent_speed(shipped_skill)
-    assert 0.10 < speed < 0.14   # the shipped demos' last drop onto the stack (~12 cm/s)
-    for ablation, expected in (("full", speed), ("slow-guard-descent", 0.02)):
+    for ablation, first in (("full", 0.05), ("slow-guard-descent", 0.02)):
         controller = build_controller(shipped_skill, X_WTc, np.array(Q_SCOOP_READY), ablated_options(ablation, options))
-        assert controller.GetSubsystemByName("pose_source").rules.guard_speed == expected
+        rules = controller.GetSubsystemByName("pose_source").rules
+        assert (rules.guard_speed, rules.retry_guard_speed) == (first, 0.02)
         limit = controller.GetSubsystemByName("supervisor").rules.approach_timeout_s
-        assert limit == pytest.approx(shipped_skill.primitive_durations[0] + options.sequencer.guard_depth / expected
+        assert limit == pytest.approx(shipped_skill.primitive_durations[0] + options.sequencer.guard_depth / 0.02
                                       + options.approach_dwell_s)

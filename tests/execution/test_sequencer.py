@@ -2,11 +2,15 @@
 starts where the slide's phase is, a retry backs off; the first version's slide timer as an
 option."""
 
+import dataclasses as dc
+
 import numpy as np
 import pytest
 
-from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, executed_primitive,
-                                           finger_closure, guard_descent, retry_push_s, sequence_step)
+from drake_lfd.errors import ConfigError
+from drake_lfd.execution.sequencer import (SequencerRules, SequencerState, SupervisorMode, approach_run_out_s,
+                                           executed_primitive, finger_closure, guard_descent, retry_push_s,
+                                           sequence_step)
 
 RULES = SequencerRules(guard_speed=0.02)
 DURATIONS = [1.7, 1.8, 1.8]
@@ -85,6 +89,14 @@ def test_guard_descent():
     assert guard_descent(RULES, DURATIONS, SequencerState(1, 1.0)) == 0.0
     assert guard_descent(RULES, DURATIONS, SequencerState(1, 2.2)) == pytest.approx(0.5 * RULES.guard_speed)
     assert guard_descent(RULES, DURATIONS, SequencerState(1, 100.0)) == RULES.guard_depth
+    # A retry's descent is slower, and its approach runs out later.
+    rules = dc.replace(RULES, guard_speed=0.05)
+    assert guard_descent(rules, DURATIONS, SequencerState(1, 2.2)) == pytest.approx(0.5 * 0.05)
+    assert guard_descent(rules, DURATIONS, SequencerState(1, 2.2), attempt=1) == pytest.approx(0.5 * 0.02)
+    assert approach_run_out_s(rules, 1.7, attempt=1) - approach_run_out_s(rules, 1.7) == pytest.approx(
+        rules.guard_depth / 0.02 - rules.guard_depth / 0.05)
+    with pytest.raises(ConfigError, match="retry_guard_speed"):
+        SequencerRules(retry_guard_speed=0.0)
 
 
 def test_the_slide_timer_ablation_lifts_on_time_only():

@@ -124,14 +124,8 @@ def test_the_slide_timer_ablation_closes_and_lifts_on_time(skill, forced_step):
     assert executed(system, context) == 3
 
 
-def test_without_contact_the_approach_keeps_descending_at_its_own_fastest_descent(skill, source, forced_step):
+def test_without_contact_the_approach_keeps_descending_slowly(skill, source, forced_step):
     system, context = source
-    # The rules' None is the learned approach's fastest drop: that of the pose the source plays.
-    tables = system.tables
-    first, last = tables.phase_span[0]
-    heights = [tables.mean(t)[2] * tables.scales[2] for t in np.arange(first, last + 0.005, 0.01)]
-    assert system.rules.guard_speed == pytest.approx(-np.diff(heights).min() / 0.01, rel=1e-12)
-    assert system.rules.guard_speed > 0.0
     dt = skill.sample_period
     steps = skill.primitive_lengths[0] + 50
     run(system, context, forced_step, 1, steps)
