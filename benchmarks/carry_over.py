@@ -5,15 +5,18 @@ expression over "KIND: reason"; by default any retry: the push back follows a sl
 nothing, and every retry's approach waits for its time) or that ran out of time (the run's
 duration counts the pushes) run again on today's code, and with --rerun-slide-from S those whose
 first contact was decided at or after S s, or never (a change past the learned approach's end,
-such as the guard descent's). The others are carried over
-from the folder; --verify N of them (evenly spaced) run again as well and must equal their
+such as the guard descent's), and with --rerun-joint-margin-below M those whose joints came
+nearer than M rad to a position limit (a change to the joint limits' handling, which cannot act
+on a run that stayed farther: the diff IK's position bound is looser than its velocity bound
+there). The others are carried over
+from the folder; --verify N of them (evenly spaced; with bounds, the nearest them) run again as well and must equal their
 records in every field both hold but the wall time (fields logged since are new), or nothing is
 written. The new results.json names the folder, the commit and the episodes carried
 ("carried_over" in its header, "carried_from" in each carried record), then the report as
 `drake-lfd campaign` writes it.
 
     python benchmarks/carry_over.py OLD_FOLDER OUT_FOLDER --skill report/skill.npz [--ablation NAME] [--verify 2]
-                                    [--rerun-slide-from S]
+                                    [--rerun-slide-from S] [--rerun-joint-margin-below M]
 
 The spec and draws come from OLD_FOLDER/results.json (its ablation too, unless --ablation: the
 folders made with 5b1afc7's variant `derived-press-gain` are today's `full`).
@@ -51,6 +54,11 @@ def slide_from(record, time):
     return time is not None and (record.get("executed_slide_s") is None or record["executed_slide_s"] >= time)
 
 
+def near_joint_limit(record, margin):
+    """The episode's joints came nearer than `margin` rad to a position limit (None: no bound)."""
+    return margin is not None and record["joint_margin_rad"] < margin
+
+
 def differing_fields(old, new):
     """The fields both records hold (but the wall time) whose values differ, as JSON values (a
     fresh record's tuples are the file's lists)."""
@@ -66,12 +74,21 @@ def evenly_spaced(indices, n):
     return [indices[int(round(k))] for k in np.linspace(0, len(indices) - 1, n)]
 
 
-def verified_episodes(records, carried, n, slide_from_s=None):
-    """n of the carried episodes' indices to run again: evenly spaced, or with a bound on the
-    slide's time the n decided last (nearest the bound: those a too-late bound gets wrong first)."""
-    if slide_from_s is None:
+def verified_episodes(records, carried, n, slide_from_s=None, joint_margin=None):
+    """n of the carried episodes' indices to run again: evenly spaced, or the n nearest the
+    bounds (those a bound set too tight gets wrong first), taken in turn from each bound: the
+    ones decided last for a bound on the slide's time, the ones nearest a joint limit for one
+    on the joints' margin."""
+    orders = ([sorted(carried, key=lambda i: -records[i]["executed_slide_s"])] if slide_from_s is not None else []) + \
+        ([sorted(carried, key=lambda i: records[i]["joint_margin_rad"])] if joint_margin is not None else [])
+    if not orders:
         return evenly_spaced(carried, n)
-    return sorted(sorted(carried, key=lambda i: -records[i]["executed_slide_s"])[:n])
+    chosen = []
+    for rank in range(len(carried)):
+        for order in orders:
+            if len(chosen) < n and order[rank] not in chosen:
+                chosen.append(order[rank])
+    return sorted(chosen)
 
 
 def main(argv=None):
@@ -84,6 +101,8 @@ def main(argv=None):
     parser.add_argument("--rerun-slide-from", type=float, metavar="S",
                         help="also the episodes whose first contact was decided at or after S s, or never (a change "
                              "past the learned approach's end); the verified carried ones are then those decided last")
+    parser.add_argument("--rerun-joint-margin-below", type=float, metavar="M",
+                        help="also the episodes whose joints came nearer than M rad to a position limit")
     parser.add_argument("--verify", type=int, default=2, help="carried episodes run again and checked equal (2)")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
@@ -93,8 +112,10 @@ def main(argv=None):
     if sorted(records) != list(range(spec.episodes)):
         raise ConfigError(f"{args.old}: not a complete campaign ({len(records)} of {spec.episodes} episodes)")
     rerun = sorted(i for i, record in records.items()
-                   if reached(record, args.rerun) or slide_from(record, args.rerun_slide_from))
-    verified = verified_episodes(records, set(records) - set(rerun), args.verify, args.rerun_slide_from)
+                   if reached(record, args.rerun) or slide_from(record, args.rerun_slide_from)
+                   or near_joint_limit(record, args.rerun_joint_margin_below))
+    verified = verified_episodes(records, set(records) - set(rerun), args.verify, args.rerun_slide_from,
+                                 args.rerun_joint_margin_below)
     draws = {draw.index: draw for draw in draw_episodes(spec)}
     fresh = {record["index"]: record for record in
              iter_episodes(spec, [draws[i] for i in rerun + verified], workers=args.workers)}
@@ -110,6 +131,7 @@ def main(argv=None):
               "spec": json.loads(json.dumps(dc.asdict(spec))),
               "carried_over": {"folder": str(args.old), "code": old_code, "skill": old.get("skill"),
                                "rerun_pattern": args.rerun, "rerun_slide_from_s": args.rerun_slide_from,
+                               "rerun_joint_margin_below_rad": args.rerun_joint_margin_below,
                                "rerun": rerun, "verified": verified}}
     args.out.mkdir(parents=True, exist_ok=True)
     rows = summarize(episodes)

@@ -56,9 +56,8 @@ from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s, re
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.command_interpolator import hold_at
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
-from drake_lfd.systems.joint_command import add_joint_command
+from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
 from drake_lfd.systems.oracle_switcher import OracleSwitcher
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.supervision import SupervisorRules
@@ -259,10 +258,7 @@ def _add_oracle(builder, period, options):
 def initialize_controller(controller, root_context, q_measured):
     """Starts the controller from the measured joint positions (call before simulating): the
     diff IK integrates from them and the skill's motion starts at the tool pose they give."""
-    diff_ik = controller.GetSubsystemByName("diff_ik")
-    diff_ik.SetPositions(diff_ik.GetMyMutableContextFromRoot(root_context), np.asarray(q_measured))
-    interpolator = controller.GetSubsystemByName("command_interpolator")
-    hold_at(interpolator.GetMyMutableContextFromRoot(root_context), q_measured)
+    start_joint_command(controller, root_context, q_measured)
     robot_model = controller.GetSubsystemByName("tool_pose").robot_model
     plant_context = robot_model.CreateDefaultContext()
     robot_model.SetPositions(plant_context, np.asarray(q_measured))

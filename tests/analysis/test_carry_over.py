@@ -46,3 +46,18 @@ def test_a_bound_on_the_slide_s_time_runs_the_late_and_the_missing_slides_again(
     # The verified carried ones are those decided last, nearest the bound.
     assert carry_over.verified_episodes(records, {0, 3, 4}, 2, 2.0) == [0, 3]
     assert carry_over.verified_episodes(records, {0, 3, 4}, 2) == [0, 4]
+
+
+def test_a_bound_on_the_joints_margin_runs_the_episodes_near_a_limit_again():
+    records = {0: {"joint_margin_rad": 0.09, "executed_slide_s": 1.95},
+               1: {"joint_margin_rad": 0.003, "executed_slide_s": 1.5},
+               2: {"joint_margin_rad": -4e-11, "executed_slide_s": 1.2},
+               3: {"joint_margin_rad": 0.06, "executed_slide_s": 1.6},
+               4: {"joint_margin_rad": 0.2, "executed_slide_s": 1.99}}
+    assert [i for i, r in records.items() if carry_over.near_joint_limit(r, 0.05)] == [1, 2]
+    assert not any(carry_over.near_joint_limit(r, None) for r in records.values())
+    carried = {0, 3, 4}
+    assert carry_over.verified_episodes(records, carried, 1, joint_margin=0.05) == [3]   # nearest the limit
+    # With both bounds the verified ones are taken in turn: the latest decided, the nearest a limit.
+    assert carry_over.verified_episodes(records, carried, 2, 2.0, 0.05) == [3, 4]
+    assert carry_over.verified_episodes(records, carried, 3, 2.0, 0.05) == [0, 3, 4]

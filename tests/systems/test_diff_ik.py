@@ -3,15 +3,15 @@ within the Panda's joint position and velocity limits, even chasing a pose beyon
 
 import numpy as np
 from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantValueSource, LogVectorOutput
 
 from drake_lfd.robot import panda_params
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.command_interpolator import hold_at
-from drake_lfd.systems.diff_ik import VELOCITY_FRACTION
-from drake_lfd.systems.joint_command import add_joint_command
+from drake_lfd.systems.diff_ik import JOINT_LIMIT_MARGIN, VELOCITY_FRACTION, commanded_joint_limits
+from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
 
 ELBOW = 3  # joint 4: upper limit -0.0698 rad (the arm cannot straighten)
 
@@ -32,16 +32,44 @@ def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits()
     diagram = builder.Build()
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
-    ik.SetPositions(ik.GetMyMutableContextFromRoot(context), q_start)
-    interpolator = diagram.GetSubsystemByName("command_interpolator")
-    hold_at(interpolator.GetMyMutableContextFromRoot(context), q_start)
+    start_joint_command(diagram, context, q_start)
     simulator.AdvanceTo(2.0)
     q = log.FindLog(context).data().T
 
-    assert np.all(q >= panda_params.Q_MIN) and np.all(q <= panda_params.Q_MAX)  # exactly
-    assert abs(q[-1, ELBOW] - panda_params.Q_MAX[ELBOW]) < 1e-6  # it ran onto the limit and stayed
+    q_min, q_max = commanded_joint_limits()
+    assert np.all(q >= q_min) and np.all(q <= q_max)  # exactly: the margin inside the Panda's limits
+    # it ran onto the limit and stayed (short of it by the QP's tolerance, where it reports "stuck")
+    assert abs(q[-1, ELBOW] - (panda_params.Q_MAX[ELBOW] - JOINT_LIMIT_MARGIN)) < 1e-5
     speed = np.abs(np.diff(q, axis=0)) / 0.001
     assert np.all(speed <= panda_params.V_MAX)  # the Panda's limit, with the 10 % margin...
     # ...which the diff IK's QP keeps to its solver's tolerance (~1e-3 relative).
     assert np.all(speed <= VELOCITY_FRACTION * panda_params.V_MAX * (1 + 2e-3))
     assert speed[:, ELBOW].max() > 0.99 * VELOCITY_FRACTION * panda_params.V_MAX[ELBOW]  # at full speed
+
+
+def test_an_arm_started_within_the_margin_of_a_limit_is_commanded_back_inside_and_followed():
+    robot = make_controller_plant()
+    q_start = np.array(Q_SCOOP_READY)
+    q_start[ELBOW] = panda_params.Q_MAX[ELBOW] - JOINT_LIMIT_MARGIN / 3  # inside the Panda's, not ours
+    plant_context = robot.CreateDefaultContext()
+    robot.SetPositions(plant_context, q_start)
+    X_WT = robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
+    target = RigidTransform(X_WT.rotation(), X_WT.translation() + [0.0, 0.0, 0.05])  # 5 cm up
+
+    builder = DiagramBuilder()
+    pose = builder.AddSystem(ConstantValueSource(AbstractValue.Make(target)))
+    ik, command = add_joint_command(builder, robot, q_start, 0.01, 0.001)
+    builder.Connect(pose.get_output_port(), ik.GetInputPort("X_AE_desired"))
+    log = LogVectorOutput(command, builder, 0.001)
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    start_joint_command(diagram, simulator.get_mutable_context(), q_start)
+    simulator.AdvanceTo(1.0)
+    q = log.FindLog(simulator.get_context()).data().T
+
+    q_min, q_max = commanded_joint_limits()
+    assert np.all(q >= q_min) and np.all(q <= q_max)
+    np.testing.assert_allclose(q[0] - q_start, np.eye(7)[ELBOW] * -2 * JOINT_LIMIT_MARGIN / 3, atol=1e-12)
+    robot.SetPositions(plant_context, q[-1])  # the diff IK is not stuck at its start: it reached the pose
+    X_WT_end = robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
+    assert np.linalg.norm(X_WT_end.translation() - target.translation()) < 1e-3
