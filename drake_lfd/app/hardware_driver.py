@@ -27,6 +27,9 @@ CHECK_PERIOD = 0.05
 # Longer than a scheduler stall of a loaded machine (tens of ms), which must not make the
 # run outpace the robot; short enough that a dead robot still ends the run as "stale".
 PACED_SILENCE = 0.5
+# Paced run: wall time without a new status before the run steps one tick unpaced, s: the one
+# command that restarts a lockstep robot whose last command or status was lost on the way.
+PACED_RESEND = 0.1
 
 
 class StatusPacer:
@@ -36,20 +39,28 @@ class StatusPacer:
     newer than the last one arrives and returns the diagram time it stands for plus half a
     control period `tick` (the first call puts the anchored status at `now`: `anchor`; the run
     advances to each target, so every tick is computed from the state of its own time, and
-    exactly once: a target between two ticks does not depend on how the stamps round). For a robot (or emulator) slower than real
-    time: both ends then share the robot's clock. When no status arrives for `silence_after`
-    s of wall time, the diagram time runs on with the wall clock instead, so the watchdog
-    still sees a silent robot (and the run aborts as "stale").
+    exactly once: a target between two ticks does not depend on how the stamps round), and
+    at least one tick past `now`: a robot whose clock fell behind the run's (the run ran on
+    through a silence) still gets one command per status, and the two go on in step. For a
+    robot (or emulator) slower than real time: both ends then share the robot's clock. When no
+    new status comes for `resend_after` s of wall time, the run steps one tick (one command: a
+    robot in lockstep waits for a command whose status, or which, was lost); when none has
+    come for `silence_after` s, the diagram time runs on with the wall clock instead, so the
+    watchdog still sees a silent robot (and the run aborts as "stale").
     """
 
-    def __init__(self, lcm, channel, first_utime, silence_after, tick, clock=time.monotonic):
-        self._lcm, self._clock, self._silence_after, self._half_tick = lcm, clock, silence_after, tick / 2
+    def __init__(self, lcm, channel, first_utime, silence_after, tick, resend_after=PACED_RESEND,
+                 clock=time.monotonic):
+        self._lcm, self._clock, self._silence_after, self._tick = lcm, clock, silence_after, tick
+        self._resend_after = min(resend_after, silence_after)
         self._latest = self._consumed = first_utime
+        self._last_status_wall = clock()
         self._offset = None  # diagram time - status time, s
         lcm.Subscribe(channel, self._on_status)
 
     def _on_status(self, data):
         self._latest = lcmt_panda_status.decode(data).utime
+        self._last_status_wall = self._clock()
 
     def anchor(self):
         """Takes the newest status as the run's start (call just before the run's first step,
@@ -67,13 +78,14 @@ class StatusPacer:
         if self._offset is None:
             self._offset = now - self._consumed * 1e-6
             return now
-        deadline = self._clock() + self._silence_after
+        deadline = self._clock() + self._resend_after
         while self._latest == self._consumed and self._clock() < deadline:
             self._lcm.HandleSubscriptions(1)
         if self._latest == self._consumed:
-            return now + self._silence_after
+            silent = self._clock() - self._last_status_wall >= self._silence_after
+            return now + (self._resend_after if silent else self._tick)
         self._consumed = self._latest
-        return self._latest * 1e-6 + self._offset + self._half_tick
+        return max(self._latest * 1e-6 + self._offset + self._tick / 2, now + self._tick)
 
 
 class HardwareDriver:

@@ -104,12 +104,12 @@ def skill(tmp_path_factory):
     return folder / "skill.npz"
 
 
-def loopback_config(tmp_path):
+def loopback_config(tmp_path, extra=""):
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
         probe.bind(("", 0))
         port = probe.getsockname()[1]
     config = tmp_path / "loopback.yaml"
-    config.write_text(f'lcm_url: "udpm://239.255.76.67:{port}?ttl=0"\n')
+    config.write_text(f'lcm_url: "udpm://239.255.76.67:{port}?ttl=0"\n{extra}')
     return config
 
 
@@ -132,10 +132,10 @@ def wait_for_line(path, pattern, process, timeout):
     return False
 
 
-def run_pick(tmp_path, skill, emulator_flags, run_flags):
-    """The emulator and `run --hardware` as two processes over udpm ttl=0 -> (run output,
-    emulator output, the emulator's --result JSON)."""
-    config = loopback_config(tmp_path)
+def run_pick(tmp_path, skill, emulator_flags, run_flags, config_extra=""):
+    """The emulator and `run --hardware` as two processes over udpm ttl=0 (config_extra: more
+    YAML lines of the hardware config) -> (run output, emulator output, the emulator's --result JSON)."""
+    config = loopback_config(tmp_path, config_extra)
     emulator_log, run_log, result = tmp_path / "emulator.txt", tmp_path / "run.txt", tmp_path / "result.json"
     with open(emulator_log, "w") as emulator_out, open(run_log, "w") as run_out:
         emulator = start(["emulate-robot", "--scenario", "models/scenarios/book.yaml", "--config", str(config),
@@ -159,9 +159,13 @@ def run_pick(tmp_path, skill, emulator_flags, run_flags):
 def test_two_processes_pick_the_book_over_udpm_in_lockstep(tmp_path, skill):
     # The emulator keeps ~0.75 of real time in contact on this machine's 2 cores: in lockstep
     # (one step per command, the run paced on status) both share the emulator's clock.
+    # The emulator's gate drops a command older than command_expire_sec by the wall clock, as
+    # drake-franka-driver does (0.1 s; the gate's tests above); a machine loaded by
+    # other work can hold either process that long, so here it is 1 s: every command must still
+    # come fresh and in position mode.
     log = tmp_path / "commands.npz"
     out, emulator_out, result = run_pick(tmp_path, skill, ["--lockstep", "--command-log", str(log)],
-                                         ["--pace-on-status"])
+                                         ["--pace-on-status"], config_extra="command_expire_sec: 1.0\n")
     # The run's process starts seconds after the emulator (imports): the emulator's clock waited
     # at 0 for its first command, so the run starts where the in-process episode does, whatever
     # its start took, and picks at the first attempt.
@@ -184,11 +188,12 @@ def test_no_command_reaches_the_arm_after_the_watchdog_gives_up(tmp_path, skill)
 
     In lockstep the emulator's clock advances one control period per command that reaches it.
     Up to the cut the run is paced on its status (one command per status: none lost). After it
-    the run, no longer paced, sends half a second of commands at a time, of which Drake's LCM
+    the run, no longer paced, steps one tick per PACED_RESEND of silence, then, past
+    PACED_SILENCE, a tenth of a second of commands at a time, of which Drake's LCM
     subscription keeps only some: the emulator's clock then runs behind the run's, never
     ahead, so both bounds below hold for a run that obeys them, and a run that kept commanding
     would push the emulator's clock past the second without end."""
-    from drake_lfd.app.hardware_driver import PACED_SILENCE
+    from drake_lfd.app.hardware_driver import PACED_RESEND
 
     config = loopback_config(tmp_path)
     hardware = load_hardware_config(config)
@@ -228,9 +233,9 @@ def test_no_command_reaches_the_arm_after_the_watchdog_gives_up(tmp_path, skill)
     held = t >= cut + hardware.status_timeout + 3 * period
     assert np.count_nonzero(held) > 100
     np.testing.assert_array_equal(q[held], np.repeat(q[held][:1], np.count_nonzero(held), axis=0))
-    # The run gives up after stale_abort_after of stale, checked after each PACED_SILENCE jump of
+    # The run gives up after stale_abort_after of stale, checked after each PACED_RESEND jump of
     # its clock (the status no longer paces it): then nothing reaches the arm.
-    last = cut + hardware.status_timeout + hardware.stale_abort_after + 2 * PACED_SILENCE + 3 * period
+    last = cut + hardware.status_timeout + hardware.stale_abort_after + 2 * PACED_RESEND + 3 * period
     assert t[-1] <= last, (t[-1], last)
 
 
@@ -256,3 +261,48 @@ def test_a_paced_run_starts_from_the_newest_status_not_the_first():
     assert pacer.next_target(0.0) == 0.0
     lcm.Publish("PANDA_STATUS", _status_message(first + 301_000))
     assert pacer.next_target(0.0) == pytest.approx(0.001 + 0.0005, abs=1e-9)
+
+
+class _WallClock:
+    """A wall clock that moves on by `step` s each time it is read."""
+
+    def __init__(self, step):
+        self.now, self.step = 0.0, step
+
+    def __call__(self):
+        self.now += self.step
+        return self.now
+
+
+def test_a_paced_run_whose_robot_fell_behind_still_steps_one_tick_per_status():
+    # After a silence the run's clock ran ahead of a lockstep robot's: the statuses that come
+    # then stand for times the run has passed. Each still moves it one tick on (one command, so
+    # one step of the robot), where a target behind the run's time stalled both until the next
+    # silence: the run then outpaced the robot a silence at a time.
+    lcm = DrakeLcm("memq://")
+    pacer = StatusPacer(lcm, "PANDA_STATUS", 1_000_000, silence_after=0.5, tick=0.001, clock=_WallClock(1e-4))
+    pacer.anchor()
+    assert pacer.next_target(2.0) == 2.0
+    lcm.Publish("PANDA_STATUS", _status_message(1_001_000))
+    assert pacer.next_target(2.0) == pytest.approx(2.0015, abs=1e-9)   # in step
+    lcm.Publish("PANDA_STATUS", _status_message(1_002_000))
+    assert pacer.next_target(2.6015) == pytest.approx(2.6025, abs=1e-9)   # the robot 0.6 s behind
+
+
+def test_a_silent_robot_gets_one_tick_per_resend_then_the_wall_clock():
+    lcm = DrakeLcm("memq://")
+    clock = _WallClock(1e-3)
+    pacer = StatusPacer(lcm, "PANDA_STATUS", 1_000_000, silence_after=0.5, tick=0.001, resend_after=0.1, clock=clock)
+    pacer.anchor()
+    now = pacer.next_target(0.0005)
+    targets = []
+    for _ in range(8):               # no status: each call waits resend_after of wall time
+        now = pacer.next_target(now)
+        targets.append(now)
+    steps = np.diff([0.0005] + targets)
+    # Within the silence's first half second: one tick each (a lost command or status restarts
+    # a robot in lockstep); past it the diagram time follows the wall clock, so the watchdog
+    # sees the silence and the run ends as stale.
+    np.testing.assert_allclose(steps[:4], 0.001)
+    np.testing.assert_allclose(steps[5:], 0.1)
+    assert clock.now == pytest.approx(0.8, abs=0.02)   # each call waited about 0.1 s
