@@ -9,7 +9,7 @@ such as the guard descent's), and with --rerun-joint-margin-below M those whose 
 nearer than M rad to a position limit (a change to the joint limits' handling, which cannot act
 on a run that stayed farther: the diff IK's position bound is looser than its velocity bound
 there). The others are carried over
-from the folder; --verify N of them (evenly spaced; with bounds, the nearest them) run again as well and must equal their
+from the folder; --verify N of them (evenly spaced; with bounds, the nearest them) run again first and must equal their
 records in every field both hold but the wall time (fields logged since are new), or nothing is
 written. The new results.json names the folder, the commit and the episodes carried
 ("carried_over" in its header, "carried_from" in each carried record), then the report as
@@ -117,13 +117,16 @@ def main(argv=None):
     verified = verified_episodes(records, set(records) - set(rerun), args.verify, args.rerun_slide_from,
                                  args.rerun_joint_margin_below)
     draws = {draw.index: draw for draw in draw_episodes(spec)}
+    # The verified episodes first: a carry-over that cannot hold fails before the long re-runs.
     fresh = {record["index"]: record for record in
-             iter_episodes(spec, [draws[i] for i in rerun + verified], workers=args.workers)}
+             iter_episodes(spec, [draws[i] for i in verified], workers=args.workers)}
     for i in verified:
         differ = differing_fields(records[i], fresh[i])
         if differ:
             raise ConfigError(f"{args.old}: episode {i} is not what its record says on today's code "
                               f"({', '.join(differ)} differ): nothing written")
+    fresh.update({record["index"]: record for record in
+                  iter_episodes(spec, [draws[i] for i in rerun], workers=args.workers)})
     old_code = old.get("code") or {}
     episodes = [fresh[i] if i in rerun else {**records[i], "carried_from": old_code.get("commit")}
                 for i in sorted(records)]
