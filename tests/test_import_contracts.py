@@ -14,3 +14,14 @@ def test_import_contracts_are_kept():
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "Contracts: 3 kept, 0 broken." in result.stdout, result.stdout
+
+
+def test_the_command_line_parser_loads_no_numerics_library():
+    """`drake-lfd --help` and every subcommand's parser come up without scipy's numerics or
+    pydrake (together ~1 s to import): the library imports them where it computes."""
+    script = ("import sys; from drake_lfd.cli import build_parser; build_parser(); "
+              "print(sorted(m for m in ('scipy.stats', 'scipy.signal', 'scipy.interpolate', 'scipy.optimize', "
+              "'scipy.cluster', 'pydrake') if m in sys.modules))")
+    result = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]", result.stdout

@@ -8,7 +8,6 @@ Convergence: the relative change of the total log-likelihood, |ΔL| <= tol·|L|.
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.cluster.vq import kmeans2
 
 from drake_lfd.learning.gaussian import exp_normal, log_gaussians, log_sum_exp, precision_factors
 
@@ -111,6 +110,8 @@ def greedy_kmeans_plus_plus(X, n_clusters, rng):
 
 def _kmeans_responsibilities(X, n_components, rng):
     """Hard responsibilities from k-means (greedy k-means++ seeds, then Lloyd by scipy kmeans2)."""
+    from scipy.cluster.vq import kmeans2  # here: it imports scipy.stats (~0.5 s), which `drake-lfd --help` needs not
+
     seeds = greedy_kmeans_plus_plus(X, n_components, rng)
     _, labels = kmeans2(X, seeds, minit="matrix", iter=30)
     resp = np.zeros((len(X), n_components))

@@ -31,7 +31,6 @@ States are 0-based (primitive = state + 1).
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 from drake_lfd.learning.gaussian import exp_normal, log_sum_exp
 from drake_lfd.learning.gmm import fit_gmm
@@ -50,6 +49,8 @@ def gaussian_hazard(mean, std, max_duration):
     """(D,) hazard of a Gaussian duration N(mean, std²) over d = 1, 2, ... (samples),
     truncated to d >= 1: h(d) = P(d) / P(>= d), from the survival function in log space (no
     0/0 far in the tail)."""
+    from scipy import stats  # here: scipy.stats takes ~0.5 s to import, and `drake-lfd --help` needs none of it
+
     d = np.arange(1, max_duration + 1, dtype=float)
     dist = stats.norm(mean, max(std, MIN_DURATION_STD))
     # Discretized: duration d covers (d - 1/2, d + 1/2]; the mass below 1/2 is dropped.

@@ -13,7 +13,6 @@ lift is more likely empty than loaded. `decision_load` is the load where the two
 from typing import NamedTuple
 
 import numpy as np
-from scipy import optimize
 
 # The least spread a class's load may have, N: twice the F/T sensor's force resolution (1/40 N).
 MIN_LOAD_STD = 0.05
@@ -67,4 +66,6 @@ def empty_posterior(model, load):
 
 def decision_load(model):
     """The load between the two means where the posterior of an empty lift is ½, N."""
+    from scipy import optimize  # here: it imports scipy.stats (~0.5 s), which `drake-lfd --help` needs not
+
     return float(optimize.brentq(lambda x: empty_posterior(model, x) - 0.5, model.empty_mean, model.loaded_mean))

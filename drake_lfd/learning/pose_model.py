@@ -10,7 +10,6 @@ duration, since all demos share the reference's sample rate).
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from drake_lfd.learning.gmm import Gmm, fit_gmm
 from drake_lfd.learning.gmr import gmr
@@ -29,6 +28,8 @@ def resample(samples, length):
         return samples.copy()
     if len(samples) < 4:
         raise ValueError(f"a primitive has {len(samples)} samples; at least 4 are needed")
+    from scipy.interpolate import CubicSpline  # here: ~0.4 s to import, which `drake-lfd --help` needs not
+
     source = np.linspace(0.0, 1.0, len(samples))
     return CubicSpline(source, samples, axis=0)(np.linspace(0.0, 1.0, length))
 

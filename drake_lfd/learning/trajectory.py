@@ -13,7 +13,6 @@ mixture regression.
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import butter, sosfiltfilt
 
 # Demonstrated motions are minimum-jerk segments of 0.3 s or longer: below ~3 Hz.
 DEFAULT_CUTOFF_HZ = 4.0
@@ -73,6 +72,8 @@ def smoothed_trajectory(regressor, t_start, t_end, cutoff_hz=DEFAULT_CUTOFF_HZ,
     covariances = np.asarray(covariances).reshape(len(grid), means.shape[1], means.shape[1])
     nyquist = 0.5 / grid_period
     if cutoff_hz is not None and 0 < cutoff_hz < nyquist:
+        from scipy.signal import butter, sosfiltfilt  # here: ~0.4 s to import, which `drake-lfd --help` needs not
+
         sos = butter(2, cutoff_hz / nyquist, output="sos")
         means = sosfiltfilt(sos, means, axis=0, padtype="odd", padlen=min(len(grid) - 1, 200))
     for t0, t_direction, t1 in monotone_segments:
