@@ -11,7 +11,9 @@ was logged), the
 lift after the object came to rest on the blade (s; the learned slide plays its remainder first;
 how many lifted before), how many episodes the contact force guard held back, and the switcher's
 belief against the true phase on every logged frame (pooled accuracy, the worst episode's; then
-each campaign's frames by true phase and decoded primitive).
+each campaign's frames by true phase and decoded primitive, and where the wrong ones are: the
+episodes picked at the first attempt against the retried ones, and of the first attempts' the
+lift believed early and the contact believed late).
 """
 
 import json
@@ -19,19 +21,21 @@ import sys
 from pathlib import Path
 
 from drake_lfd.analysis.campaign_report import campaign_results_file
-from drake_lfd.analysis.switch_timing import TIMING_HEADER, switch_timing, timing_row
+from drake_lfd.analysis.switch_timing import TIMING_HEADER, frame_error_lines, frame_errors, switch_timing, timing_row
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     lines, confusions = [TIMING_HEADER], []
     for folder in map(Path, argv):
-        timing = switch_timing(json.loads(campaign_results_file(folder).read_text())["episodes"])
+        episodes = json.loads(campaign_results_file(folder).read_text())["episodes"]
+        timing = switch_timing(episodes)
         if timing is not None:
             lines.append(timing_row(folder.name, timing))
         if timing is not None and timing.confusion is not None:
             confusions.append(f"\n{folder.name}: frames by true phase (rows 1-3) and decoded primitive (columns 1-3)\n"
-                              + "\n".join("  " + " ".join(f"{n:7d}" for n in row) for row in timing.confusion))
+                              + "\n".join("  " + " ".join(f"{n:7d}" for n in row) for row in timing.confusion)
+                              + "\n" + "\n".join(frame_error_lines(frame_errors(episodes))))
     print("\n".join(lines + confusions))
     return 0
 

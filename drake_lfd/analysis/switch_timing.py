@@ -71,9 +71,62 @@ def switch_timing(episodes) -> Optional[SwitchTiming]:
                      for e in decided_before_the_touch(episodes))
                  if any("true_object_touch_s" in e for e in compared) else None)
     guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
-    scored = [np.asarray(e["true_phase_confusion"]) for e in episodes if "true_phase_confusion" in e]
+    scored = [c for _, c in _scored(episodes)]
     accuracy = np.array([np.trace(c) / c.sum() for c in scored])
     return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None, on_object)
+
+
+class FrameErrors(NamedTuple):
+    """Where the belief's most probable primitive and the true phase disagree, by kind of
+    episode: the ones picked at the first attempt (`first_attempt`) and the ones that retried
+    (`retried`), each a dict of episodes, frames, pooled accuracy and the per-episode accuracy's
+    median and minimum; and of the first attempts' wrong frames, the lift believed before it
+    was executed (true 2, decoded 3) and the contact believed after the touch (true 2, decoded
+    1), each with its per-episode range (frames)."""
+    first_attempt: dict
+    retried: dict
+    lift_early: tuple
+    contact_late: tuple
+
+
+def _scored(episodes):
+    return [(e, np.asarray(e["true_phase_confusion"])) for e in episodes if "true_phase_confusion" in e]
+
+
+def _accuracy_summary(confusions):
+    if not confusions:
+        return {"episodes": 0, "frames": 0}
+    each = [np.trace(c) / c.sum() for c in confusions]
+    pooled = sum(confusions)
+    return {"episodes": len(confusions), "frames": int(pooled.sum()), "wrong": int(pooled.sum() - np.trace(pooled)),
+            "accuracy": float(np.trace(pooled) / pooled.sum()), "median": float(np.median(each)),
+            "worst": float(min(each))}
+
+
+def frame_errors(episodes) -> Optional[FrameErrors]:
+    """The campaign's FrameErrors; None when no episode logged its belief against the truth."""
+    scored = _scored(episodes)
+    if not scored:
+        return None
+    first = [c for e, c in scored if e["attempts"] == 1]
+    retried = [c for e, c in scored if e["attempts"] > 1]
+    cell = lambda row, column: tuple(int(v) for v in (sum(c[row, column] for c in first),
+                                                      min((c[row, column] for c in first), default=0),
+                                                      max((c[row, column] for c in first), default=0)))
+    return FrameErrors(_accuracy_summary(first), _accuracy_summary(retried), cell(1, 2), cell(1, 0))
+
+
+def frame_error_lines(errors):
+    """FrameErrors as text lines (benchmarks/decision_timing.py prints them)."""
+    lines = []
+    for name, part in (("picked at the first attempt", errors.first_attempt), ("retried", errors.retried)):
+        if part["episodes"]:
+            lines.append(f"{name}: {part['episodes']} episodes, {part['frames']} frames, {part['wrong']} wrong: "
+                         f"accuracy {part['accuracy']:.3f} (median episode {part['median']:.3f}, worst {part['worst']:.3f})")
+    for name, (total, low, high) in (("lift believed before its executed onset (true 2, decoded 3)", errors.lift_early),
+                                     ("contact believed after the touch (true 2, decoded 1)", errors.contact_late)):
+        lines.append(f"  of the first attempts' wrong frames, {name}: {total} ({low}-{high} per episode)")
+    return lines
 
 
 def timing_row(name, timing):

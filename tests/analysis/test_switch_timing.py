@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from drake_lfd.analysis.switch_timing import switch_timing, timing_row
+from drake_lfd.analysis.switch_timing import frame_error_lines, frame_errors, switch_timing, timing_row
 
 
 def episode(slide, touch, attempts=1, retries_at=(), lift=None, on_blade=None, guard=0.0):
@@ -54,3 +54,19 @@ def test_the_belief_is_scored_on_every_frame_of_every_episode_that_logged_it():
 def test_campaigns_without_the_true_phase_have_no_timing():
     assert switch_timing([{"executed_slide_s": 2.0, "attempts": 1, "events": []}]) is None
     assert switch_timing([]) is None
+
+
+def test_the_wrong_frames_are_split_by_first_attempts_and_retries():
+    first = [dict(episode(2.02, 2.00), true_phase_confusion=[[90, 0, 0], [2, 40, 8], [0, 0, 60]]),
+             dict(episode(2.02, 2.00), true_phase_confusion=[[100, 0, 0], [1, 40, 9], [0, 0, 50]])]
+    retried = dict(episode(1.90, 7.80, attempts=2, retries_at=(4.2,)),
+                   true_phase_confusion=[[50, 30, 0], [0, 50, 0], [0, 0, 70]])
+    errors = frame_errors(first + [retried, episode(2.02, 2.00)])
+    assert errors.first_attempt["episodes"] == 2 and errors.first_attempt["frames"] == 400
+    assert errors.first_attempt["wrong"] == 20 and errors.first_attempt["accuracy"] == 380 / 400
+    assert errors.first_attempt["worst"] == 190 / 200
+    assert errors.retried == {"episodes": 1, "frames": 200, "wrong": 30, "accuracy": 170 / 200,
+                              "median": 170 / 200, "worst": 170 / 200}
+    assert errors.lift_early == (17, 8, 9) and errors.contact_late == (3, 1, 2)
+    assert frame_error_lines(errors)[2].endswith("(true 2, decoded 3): 17 (8-9 per episode)")
+    assert frame_errors([episode(2.02, 2.00)]) is None
