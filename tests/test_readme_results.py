@@ -92,3 +92,17 @@ def _successes(folder):
 def test_the_readme_success_figures_are_the_committed_campaigns(row, folders):
     measured = _measured_row(row).strip("|").split("|")[1].strip()
     assert measured.startswith(" and ".join(f"**{_successes(folder)}**" for folder in folders)), measured
+
+
+def test_the_readme_switching_figures_are_the_standard_campaigns():
+    """The targets table's contact timing and frame accuracy are the standard campaign's records."""
+    from drake_lfd.analysis.switch_timing import CONTACT_WITHIN_S, switch_timing
+
+    timing = switch_timing(json.loads((RESULTS / "standard_seed0_100" / "results.json").read_text())["episodes"])
+    delays = timing.contact_delay_s
+    n = len(delays)
+    within = sum(0 <= d <= CONTACT_WITHIN_S + 1e-9 for d in delays)
+    contact = _measured_row("| contact decided within 30 ms of the touch / before the touch |")
+    assert f"**{100 * within / n:.0f} %** / **{100 * sum(delays < 0) / n:.0f} %**" in contact
+    accuracy = f"{timing.confusion.trace() / timing.confusion.sum():.3f}"
+    assert f"**{accuracy}**" in _measured_row("| the belief's frame accuracy vs the true phase |")
