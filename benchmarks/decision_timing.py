@@ -7,7 +7,7 @@ From each campaign's results file (results.json, or the older episodes.json): th
 decision after the blade's first touch (ms: median, range and 95th percentile over the
 decisions that came after it, how many within 30 ms of all compared, how many before the touch
 and how many of those once the blade had touched the object: "-" for campaigns made before that
-was logged), the
+was logged; then how long after that touch they came), the
 lift after the object came to rest on the blade (s; the learned slide plays its remainder first;
 how many lifted before), how many episodes the contact force guard held back, and the switcher's
 belief against the true phase on every logged frame (pooled accuracy, the worst episode's; then
@@ -21,7 +21,8 @@ import sys
 from pathlib import Path
 
 from drake_lfd.analysis.campaign_report import campaign_results_file
-from drake_lfd.analysis.switch_timing import TIMING_HEADER, frame_error_lines, frame_errors, switch_timing, timing_row
+from drake_lfd.analysis.switch_timing import (TIMING_HEADER, frame_error_lines, frame_errors, on_object_line, switch_timing,
+                                              timing_row)
 
 
 def main(argv=None):
@@ -32,6 +33,8 @@ def main(argv=None):
         timing = switch_timing(episodes)
         if timing is not None:
             lines.append(timing_row(folder.name, timing))
+            if on_object_line(folder.name, timing):
+                confusions.append("\n" + on_object_line(folder.name, timing))
         if timing is not None and timing.confusion is not None:
             confusions.append(f"\n{folder.name}: frames by true phase (rows 1-3) and decoded primitive (columns 1-3)\n"
                               + "\n".join("  " + " ".join(f"{n:7d}" for n in row) for row in timing.confusion)

@@ -23,7 +23,8 @@ CONTACT_WITHIN_S = 0.030  # issue #12's target: the contact decided within 30 ms
 class SwitchTiming(NamedTuple):
     """contact_delay_s: decision - first touch, per compared episode (negative: in the air;
     -inf: the blade never touched); on_object: of the decisions before the touch, those made once
-    the blade had touched the object (None: no episode logged it); lift_delay_s: lift - object on
+    the blade had touched the object (None: no episode logged it) and on_object_delay_s their
+    decision - the object's first touch; lift_delay_s: lift - object on
     the blade, per first attempt without a retry; guarded: episodes the contact force guard held; frame_accuracy: the
     belief's per episode, and confusion the frames pooled by [true phase - 1][decoded - 1]
     (empty and None: no episode logged it)."""
@@ -33,6 +34,7 @@ class SwitchTiming(NamedTuple):
     frame_accuracy: np.ndarray = np.zeros(0)
     confusion: Optional[np.ndarray] = None
     on_object: Optional[int] = None
+    on_object_delay_s: np.ndarray = np.zeros(0)
 
 
 def _first_retry_s(episode):
@@ -67,13 +69,14 @@ def switch_timing(episodes) -> Optional[SwitchTiming]:
     lifts = np.array([e["executed_lift_s"] - e["true_on_blade_s"] for e in logged
                       if e["attempts"] == 1 and e.get("executed_lift_s") is not None
                       and e.get("true_on_blade_s") is not None])
-    on_object = (sum(e.get("true_object_touch_s") is not None and e["true_object_touch_s"] <= e["executed_slide_s"]
-                     for e in decided_before_the_touch(episodes))
-                 if any("true_object_touch_s" in e for e in compared) else None)
+    on_object_delays = [e["executed_slide_s"] - e["true_object_touch_s"] for e in decided_before_the_touch(episodes)
+                        if e.get("true_object_touch_s") is not None and e["true_object_touch_s"] <= e["executed_slide_s"]]
+    on_object = len(on_object_delays) if any("true_object_touch_s" in e for e in compared) else None
     guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
     scored = [c for _, c in _scored(episodes)]
     accuracy = np.array([np.trace(c) / c.sum() for c in scored])
-    return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None, on_object)
+    return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None, on_object,
+                        np.array(on_object_delays))
 
 
 class FrameErrors(NamedTuple):
@@ -127,6 +130,16 @@ def frame_error_lines(errors):
                                      ("contact believed after the touch (true 2, decoded 1)", errors.contact_late)):
         lines.append(f"  of the first attempts' wrong frames, {name}: {total} ({low}-{high} per episode)")
     return lines
+
+
+def on_object_line(name, timing):
+    """How long after the blade touched the object its decisions on the object came, as a line
+    ("" without any)."""
+    delays = timing.on_object_delay_s * 1000.0
+    if not len(delays):
+        return ""
+    return (f"{name}: {len(delays)} decided on the object, {delays.min():.0f}-{delays.max():.0f} ms "
+            f"(median {np.median(delays):.0f}) after the blade first touched it")
 
 
 def timing_row(name, timing):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from drake_lfd.analysis.switch_timing import frame_error_lines, frame_errors, switch_timing, timing_row
+from drake_lfd.analysis.switch_timing import frame_error_lines, frame_errors, on_object_line, switch_timing, timing_row
 
 
 def episode(slide, touch, attempts=1, retries_at=(), lift=None, on_blade=None, guard=0.0):
@@ -39,6 +39,9 @@ def test_a_decision_after_the_blade_touched_the_object_is_counted_apart():
     timing = switch_timing(episodes)
     assert timing.on_object == 2
     assert "| 3 (75 %) | 2 |" in timing_row("c", timing)
+    np.testing.assert_allclose(timing.on_object_delay_s, [0.02, 0.0], atol=1e-12)
+    assert on_object_line("c", timing) == "c: 2 decided on the object, 0-20 ms (median 10) after the blade first touched it"
+    assert on_object_line("c", switch_timing([episode(2.02, 2.00)])) == ""
 
 
 def test_the_belief_is_scored_on_every_frame_of_every_episode_that_logged_it():
