@@ -52,6 +52,8 @@ ABLATIONS = {
                         "a phase margin of 60 deg)", {}, dict(derive_press_gain=False)),
     "oracle": ("the switcher's decisions replaced by the true phase (sim only): the upper bound", {},
                dict(oracle_switcher=True)),
+    "edge-aim": ("+ the first attempt aimed as a retry after a slide is: 5 mm behind the believed stack's near "
+                 "edge, not at the demos' contact (9.1 mm behind it)", dict(first_attempt_edge_margin=0.005), {}),
     "no-push-back": ("- the push back before a retry after a slide that lifted nothing: the retry aims at the "
                      "stack's top again (the controller up to commit be5f10a)", dict(retry_push=None), {}),
 }

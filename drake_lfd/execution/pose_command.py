@@ -14,7 +14,8 @@ Every `period` seconds, `pose_command_step`:
    approach: the stack is higher than believed) shifts that aim up by `blocked_raise`
    (`aim_shift_W`), for this and every later attempt; a retry after a slide (it lifted nothing: the blade came down on
    the object, or slid beside it) moves the aim back along the slide, toward the stack's near
-   edge, by `retry_setback_W`, for this and every later attempt. The step that enters
+   edge, by `retry_setback_W`, for this and every later attempt (the variant `edge-aim` sets the
+   first attempt back so too: `first_setback_W`). The step that enters
    primitive 2 anchors at the measured tool pose, once per attempt.
 4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
    each retry, the measured pose is kept; the command blends from it to the skill's pose
@@ -93,7 +94,8 @@ class PoseCommandTables(NamedTuple):
     primitive's reference samples (floats); time (S,) s and force_profile (S,) N (or None): the demonstrated normal
     force; normal_index: the wrench component of the normal force; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
     nominal contact pose; retry_setback_W (3,) m: a retry after a slide moves the aim by this
-    (`retry_setback_W`); edge_W (3,) m, slide_W (3,): where a push back goes (execution/push_back.py).
+    (`retry_setback_W`); edge_W (3,) m, slide_W (3,): where a push back goes (execution/push_back.py);
+    first_setback_W (3,) m: the first attempt's aim shift, kept by the later ones (zero as shipped).
     """
     mean: Callable
     trajectory: Callable
@@ -109,6 +111,7 @@ class PoseCommandTables(NamedTuple):
     retry_setback_W: np.ndarray = _ZERO3
     edge_W: np.ndarray = _ZERO3    # the believed stack's near edge on the nominal slide line, m
     slide_W: np.ndarray = _ZERO3   # the unit horizontal slide direction
+    first_setback_W: np.ndarray = _ZERO3   # the first attempt's aim shift toward the edge, m
 
 
 def demo_contact_setback(skill):
@@ -213,7 +216,8 @@ class PoseCommandInputs(NamedTuple):
 
 
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
-                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, retry_edge_margin=None, push_back=False):
+                        cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, retry_edge_margin=None, push_back=False,
+                        first_edge_margin=None):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
 
     scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
@@ -222,7 +226,8 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     exact GMR at every query; monotone_slide: the smoothed slide and lift only advance along
     their main direction (learning/trajectory.py); retry_edge_margin (m or None): where a retry
     after a slide aims (`retry_setback_W`); push_back: where a push back goes (edge_W, slide_W;
-    zero without)."""
+    zero without); first_edge_margin (m or None): where the first attempt aims, the same way
+    (`first_setback_W`; None: at the demos' contact)."""
     trajectory, mean = _skill_trajectory(skill, cutoff_hz, monotone_slide)
     durations = np.asarray(skill.primitive_durations, dtype=float)
     phase_span = _phase_span(skill)
@@ -234,7 +239,7 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
                              phase_span, skill.time, profile, int(normal_index),
                              p_WTc, quaternion_from_rotation(X_WTc_nominal.R),
                              retry_setback_W(skill, np.asarray(X_WTc_nominal.R), retry_edge_margin),
-                             edge, slide)
+                             edge, slide, retry_setback_W(skill, np.asarray(X_WTc_nominal.R), first_edge_margin))
 
 
 def _skill_trajectory(skill, cutoff_hz, monotone_slide):
@@ -254,8 +259,12 @@ def _phase_span(skill):
 
 
 def initial_state(tables):
-    """The state before the first step: the approach's start, anchored at the nominal contact."""
-    return PoseCommandState(p_WTc=tables.p_WTc_nominal, quat_WTc=tables.quat_WTc_nominal)
+    """The state before the first step: the approach's start, anchored at the nominal contact
+    (moved by `first_setback_W`, which every later attempt's aim keeps)."""
+    if not tables.first_setback_W.any():
+        return PoseCommandState(p_WTc=tables.p_WTc_nominal, quat_WTc=tables.quat_WTc_nominal)
+    return PoseCommandState(p_WTc=tables.p_WTc_nominal + tables.first_setback_W, quat_WTc=tables.quat_WTc_nominal,
+                            aim_shift_W=tables.first_setback_W)
 
 
 def phase_time(tables, sequence):

@@ -85,6 +85,9 @@ class SequencerRules:
     # landed on it again. The margin is the believed pose's error (5 mm in the campaigns): at
     # 3 mm a retry came down in front of the edge, against the stack's side, and never met its top.
     retry_edge_margin: Optional[float] = 0.005
+    # The first attempt aims this far behind the believed stack's near edge, m, as a retry after a
+    # slide does (None: at the demos' contact, as shipped; the variant `edge-aim`).
+    first_attempt_edge_margin: Optional[float] = None
     # The fingers close this long before the expected end of the slide, s (the switcher's
     # look-ahead; with `slide_timer`, before its learned end).
     close_lead_s: float = 0.5

@@ -287,6 +287,35 @@ def test_a_retry_after_a_slide_aims_nearer_the_stack_edge_from_then_on():
     assert not retry_setback_W(skill, X_NOMINAL.R, 0.012).any()
 
 
+def test_the_edge_aim_variant_sets_the_first_attempt_back_and_every_later_one_keeps_it():
+    # The variant edge-aim: the first attempt aims 5 mm behind the believed edge, as a retry after a
+    # slide does (the demos' contact 9 mm behind it: 4 mm back along the slide, W's x here).
+    skill = SimpleNamespace(**vars(SKILL), preprocessing=SimpleNamespace(
+        demo_stack_pose=[0.5, 0.1, 0.4, 0.0], contact_pose_B=np.r_[0.509, 0.1, 0.401, 1.0, 0.0, 0.0, 0.0]))
+    back = np.array([-0.004, 0.0, 0.0])
+    tables = pose_command_tables(skill, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None,
+                                 retry_edge_margin=0.005, first_edge_margin=0.005)
+    np.testing.assert_allclose(tables.first_setback_W, back, rtol=0, atol=1e-15)
+    start = initial_state(tables)
+    np.testing.assert_allclose(start.p_WTc, X_NOMINAL.p + back, rtol=0, atol=1e-15)
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, guard_speed=0.02,
+                                                    retry_keeps_height=False, retry_push=None))
+    # The approach's pose is the skill's anchored there.
+    assert_pose(desired_pose(rules, tables, start, 0.0), expected(OFFSETS[0], Pose(X_NOMINAL.p + back, X_NOMINAL.R)))
+    # A blocked approach's retry is raised and keeps the set-back; a retry after a slide keeps it.
+    blocked = step(at(step(start, 1, X=X_NOMINAL, rules=rules, tables=tables), 1, 0.98), 1,
+                   SupervisorMode.RETRY, X=X_NOMINAL, rules=rules, tables=tables)
+    np.testing.assert_allclose(blocked.p_WTc, X_NOMINAL.p + back + [0.0, 0.0, rules.sequencer.blocked_raise],
+                               rtol=0, atol=1e-15)
+    slid = step(at(step(start, 2, X=X_MEASURED, rules=rules, tables=tables), 3, 0.2), 3, SupervisorMode.RETRY,
+                X=X_MEASURED, rules=rules, tables=tables)
+    np.testing.assert_allclose(slid.p_WTc, X_NOMINAL.p + back, rtol=0, atol=1e-15)
+    # As shipped (no first margin) the first attempt aims at the demos' contact, bit for bit.
+    shipped = initial_state(pose_command_tables(skill, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None,
+                                                retry_edge_margin=0.005))
+    np.testing.assert_array_equal(shipped.as_vector(), initial_state(TABLES).as_vector())
+
+
 def test_the_press_integrates_the_normal_force_error():
     state = step(initial_state(TABLES), 2, X=X_MEASURED)
     assert state.sequence.primitive == 2 and state.press == 0.0
