@@ -10,7 +10,8 @@ Input ports:
   truth.phase (2, only with the oracle ablation's `oracle_switcher`): the sim station's true
     phase, which then switches the primitives (execution/oracle.py).
 Output ports:
-  panda.position (7): joint position command (diff IK, within the Panda's limits).
+  panda.position (7): joint position command (diff IK, within the Panda's limits; held by the
+    force stop once it latches).
   gripper.command (1): finger closure, 0 open ... 1 closed.
   primitive (1): the executed primitive 1 approach, 2 contact + sliding, 3 lifting.
   primitive_sensed (1): the switcher's decided primitive (the executed one follows it, unless
@@ -24,15 +25,18 @@ Output ports:
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
 (C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
-DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp; the Supervisor watches the wrench and the executed primitive. The
+DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp -> ForceStop
+(the force limit at the command rate: the joints held once the raw force stays over it for 5 ms);
+the Supervisor watches the wrench, the executed primitive and the force stop. The
 controller reads only the contract's sensor ports: it never sees the simulator's ground truth
 (but for the oracle ablation, which is its point).
 
-Rates: only C++ runs at the command rate (1 kHz: the wrench low-pass and the interpolator).
+Rates: at the command rate (1 kHz) run the wrench low-pass and the interpolator (C++) and the
+force stop (Python: a norm and a compare, the command passed through as it is).
 The diff IK solves every `ik_period` (10 ms) for the pose one step ahead, and the interpolator
 ramps the joint command to that solution by the time it is due, so the command is as smooth
-as a 1 kHz diff IK's. The Python systems run every 10 ms, each in its own millisecond of the
-cycle (`UPDATE_OFFSETS`): no 1 ms tick carries more than one of them. The measured tool pose
+as a 1 kHz diff IK's. The other Python systems run every 10 ms, each in its own millisecond of
+the cycle (`UPDATE_OFFSETS`): no 1 ms tick carries more than one of them. The measured tool pose
 (FK, Python) is sampled once per cycle for the switcher and the pose source; the desired pose
 is sampled 2 ms before the diff IK solves (so the solve runs no Python) and looks ahead by
 the time until the solution is due.
@@ -50,12 +54,14 @@ from pydrake.systems.primitives import DiscreteDerivative, SharedPointerSystem, 
 
 from drake_lfd.app.press_loop import controller_press_gain
 from drake_lfd.errors import ConfigError
+from drake_lfd.execution.force_stop import FORCE_STOP_TICKS, ForceStopRules
 from drake_lfd.execution.oracle import OracleRules
 from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s, retry_push_s
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.systems.force_stop import ForceStop
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
 from drake_lfd.systems.oracle_switcher import OracleSwitcher
@@ -117,6 +123,9 @@ class ControllerOptions:
     # (run_loop.build_run_diagram fills it in: the sim station's PD gains, the hardware
     # config's joint impedance; build_controller alone needs it set).
     servo: Optional[ServoGains] = None
+    # The force stop: the raw force over the supervisor's limit for this many command steps in a
+    # row holds the joints where they are (execution/force_stop.py; 5 ms at 1 kHz).
+    force_stop_ticks: int = FORCE_STOP_TICKS
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -182,15 +191,21 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
         supervisor_rules(skill, options), period=switcher.period, offset=UPDATE_OFFSETS["supervisor"]))
     diff_ik, joint_command = add_joint_command(builder, robot_model, q_initial, options.ik_period,
                                                options.time_step)
+    force_stop = builder.AddNamedSystem("force_stop", ForceStop(
+        ForceStopRules(options.supervisor.force_limit_N, options.force_stop_ticks), options.time_step))
+    builder.Connect(joint_command, force_stop.GetInputPort("command"))
+    builder.Connect(force_stop.GetOutputPort("tripped"), supervisor.GetInputPort("force_stop"))
 
     tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
     builder.Connect(tool_pose.GetOutputPort("X_WT_measured"), tool_pose_sample.get_input_port())
     builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
     builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
+    builder.ConnectInput("panda.state_estimated", force_stop.GetInputPort("panda.state_estimated"))
     builder.ExportInput(wrench_filter.get_input_port(), "ft_sensor.wrench")
     builder.Connect(wrench_filter.get_output_port(), switcher.GetInputPort("ft_sensor.wrench"))
     builder.ConnectInput("ft_sensor.wrench", supervisor.GetInputPort("ft_sensor.wrench"))
+    builder.ConnectInput("ft_sensor.wrench", force_stop.GetInputPort("ft_sensor.wrench"))
 
     X_WT = tool_pose_sample.get_output_port()
     builder.Connect(X_WT, switcher.GetInputPort("X_WT_measured"))
@@ -210,7 +225,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(pose_source.GetOutputPort("X_WT_desired"), pose_sample.get_input_port())
     builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
 
-    builder.ExportOutput(joint_command, "panda.position")
+    builder.ExportOutput(force_stop.GetOutputPort("panda.position"), "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
     builder.ExportOutput(decider.GetOutputPort("primitive"), "primitive_sensed")

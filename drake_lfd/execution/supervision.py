@@ -4,7 +4,8 @@ limit and a sensor watchdog. `supervise_step` is the pure rule set (`systems.sup
 Rules, in priority order, at every step of `period` seconds:
 1. STOP is final.
 2. Force limit: |F| of the raw sensor force above `force_limit_N` -> STOP (the pose source
-   retreats and holds).
+   retreats and holds); the force stop latched at the command rate (execution/force_stop.py:
+   over the limit for 5 ms, the joints held) -> STOP.
 3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
    changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
    simulation at rest can be, so pass None there to disable.)
@@ -91,14 +92,18 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
         return cls(int(x[0]), int(x[1]), bool(x[2]), x[3], x[4], x[5], x[6])
 
 
-def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt):
-    """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken)."""
+def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt, force_stopped=False):
+    """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken);
+    force_stopped: the force stop has latched."""
     if state.mode == SupervisorMode.STOP:
         return state, []
     force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))
     if force > rules.force_limit_N:
         return state._replace(mode=SupervisorMode.STOP), [
             ("STOP", f"force limit: |F| = {force:.1f} N > {rules.force_limit_N} N, retreat and stop")]
+    if force_stopped:
+        return state._replace(mode=SupervisorMode.STOP), [
+            ("STOP", f"force stop: |F| over {rules.force_limit_N} N at the command rate, the joints held")]
     stale_for = 0.0 if wrench_changed else state.stale_for + dt
     state = state._replace(stale_for=stale_for)
     if rules.watchdog_timeout_s is not None and stale_for > rules.watchdog_timeout_s:

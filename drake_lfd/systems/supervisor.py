@@ -13,6 +13,7 @@ class Supervisor(LeafSystem):
       ft_sensor.wrench (6): raw F_S_S, for the force limit and the watchdog.
       wrench_T (6): tared, filtered tool wrench (the switcher's wrench_T), for the load.
       primitive (1): the switcher's active primitive 1, 2, 3.
+      force_stop (1, optional): 1 once the force stop has latched (systems/force_stop.py).
     Output ports:
       mode (1): SupervisorMode as a number (RUN 0, RETRY 1, HOLD 2, STOP 3).
       retries (1): retries commanded so far.
@@ -29,6 +30,7 @@ class Supervisor(LeafSystem):
         self._wrench_S = self.DeclareVectorInputPort("ft_sensor.wrench", 6)
         self._wrench_T = self.DeclareVectorInputPort("wrench_T", 6)
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
+        self._force_stop = self.DeclareVectorInputPort("force_stop", 1)
         self._state = self.DeclareDiscreteState(SupervisorState().as_vector())
         self._last_wrench = self.DeclareDiscreteState(np.full(6, np.nan))
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._update)
@@ -43,8 +45,10 @@ class Supervisor(LeafSystem):
         state = SupervisorState.from_vector(context.get_discrete_state(self._state).value())
         wrench_S = np.asarray(self._wrench_S.Eval(context), dtype=float)
         changed = not np.array_equal(wrench_S, context.get_discrete_state(self._last_wrench).value())
+        force_stopped = self._force_stop.HasValue(context) and self._force_stop.Eval(context)[0] > 0.5
         state, decisions = supervise_step(self.rules, state, int(round(self._primitive.Eval(context)[0])),
-                                          wrench_S, self._wrench_T.Eval(context), changed, self.period)
+                                          wrench_S, self._wrench_T.Eval(context), changed, self.period,
+                                          force_stopped)
         discrete_state.set_value(self._state, state.as_vector())
         discrete_state.set_value(self._last_wrench, wrench_S)
         self.events.extend((context.get_time(), decision, reason) for decision, reason in decisions)

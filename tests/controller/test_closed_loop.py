@@ -271,6 +271,26 @@ def test_a_push_back_retry_picks_a_book_over_the_stacks_edge(shipped_skill_file)
 
 
 
+@pytest.mark.slow
+def test_a_jammed_blade_is_stopped_within_one_control_period(shipped_skill_file):
+    # The standard spec's episode 24 with the first attempt aimed 5 mm behind the believed edge
+    # (the variant edge-aim): the retry's fast approach jams the blade on the stack's edge at 0.91
+    # of the joint speed limit. The supervisor's 10 ms STOP and the retreat through the pose source
+    # kept the force over the 40 N limit for 18 ms (peak 45.7 N); the force stop at the command
+    # rate ends it within the 10 ms control period, without a spike from the stop itself.
+    from drake_lfd.app.campaign import draw_episodes, run_spec
+    from drake_lfd.app.campaign_spec import load_campaign_spec
+
+    spec = dc.replace(load_campaign_spec(Path(__file__).parents[2] / "examples" / "campaigns" / "standard.yaml"),
+                      skill=str(shipped_skill_file), episodes=25, ablation="edge-aim")
+    episode = draw_episodes(spec)[24]
+    assert episode.object == "wooden_block"
+    record = run_spec(spec, episode)
+    assert record["events"][-1][1] == "STOP" and "force stop" in record["events"][-1][2], record["events"]
+    assert 0.005 <= record["force_over_limit_s"] <= 0.010 and record["stopped_safely"]
+    assert record["max_force_N"] < 45.0
+
+
 def test_the_supervisor_s_approach_time_limit_waits_for_the_slower_retry_descent(shipped_skill):
     """The guard descent at 5 cm/s in the first attempt and at 2 cm/s in a retry: the pose source
     runs both; the supervisor's approach time limit (the learned approach, its descent to full

@@ -170,3 +170,15 @@ def test_a_stale_wrench_does_not_run_the_approach_clock(forced_step):
     assert feed.mode == SupervisorMode.RUN and feed.retries == 0
     feed.run(1, 5)
     assert feed.mode == SupervisorMode.RETRY and "approach ran out" in feed.system.events[-1][2]
+
+
+def test_the_force_stop_stops_the_run_and_the_force_limit_keeps_its_reason(feed):
+    feed.run(2, 3)
+    feed.system.GetInputPort("force_stop").FixValue(feed.context, [1.0])
+    feed.run(2, 1)                                                          # the force already relieved
+    assert feed.mode == SupervisorMode.STOP
+    assert feed.system.events[-1][2].startswith("force stop: |F| over 40.0 N at the command rate")
+    other = Feed(feed.forced_step)
+    other.system.GetInputPort("force_stop").FixValue(other.context, [1.0])
+    other.run(2, 1, wrench_S=np.array([30.0, 0.0, -30.0, 0.0, 0.0, 0.0]))
+    assert "force limit: |F| = 42.4 N" in other.system.events[-1][2]
