@@ -25,14 +25,16 @@ Output ports:
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
 (C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
-DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp -> ForceStop
-(the force limit at the command rate: the joints held once the raw force stays over it for 5 ms);
+DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp -> the force
+stop's switch (the force limit at the command rate: the joints held once the raw force stays over
+it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command);
 the Supervisor watches the wrench, the executed primitive and the force stop. The
 controller reads only the contract's sensor ports: it never sees the simulator's ground truth
 (but for the oracle ablation, which is its point).
 
-Rates: at the command rate (1 kHz) run the wrench low-pass and the interpolator (C++) and the
-force stop (Python: a norm and a compare, the command passed through as it is).
+Rates: at the command rate (1 kHz) run the wrench low-pass, the interpolator and the force stop's
+switch (C++) and the force stop's count (Python: a norm and a compare that change no state under
+the limit).
 The diff IK solves every `ik_period` (10 ms) for the pose one step ahead, and the interpolator
 ramps the joint command to that solution by the time it is due, so the command is as smooth
 as a 1 kHz diff IK's. The other Python systems run every 10 ms, each in its own millisecond of
@@ -61,7 +63,7 @@ from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s, re
 from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.force_stop import ForceStop
+from drake_lfd.systems.force_stop import add_force_stop
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
 from drake_lfd.systems.oracle_switcher import OracleSwitcher
@@ -191,9 +193,9 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
         supervisor_rules(skill, options), period=switcher.period, offset=UPDATE_OFFSETS["supervisor"]))
     diff_ik, joint_command = add_joint_command(builder, robot_model, q_initial, options.ik_period,
                                                options.time_step)
-    force_stop = builder.AddNamedSystem("force_stop", ForceStop(
-        ForceStopRules(options.supervisor.force_limit_N, options.force_stop_ticks), options.time_step))
-    builder.Connect(joint_command, force_stop.GetInputPort("command"))
+    force_stop, joint_command = add_force_stop(
+        builder, joint_command, ForceStopRules(options.supervisor.force_limit_N, options.force_stop_ticks),
+        options.time_step)
     builder.Connect(force_stop.GetOutputPort("tripped"), supervisor.GetInputPort("force_stop"))
 
     tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
@@ -225,7 +227,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(pose_source.GetOutputPort("X_WT_desired"), pose_sample.get_input_port())
     builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
 
-    builder.ExportOutput(force_stop.GetOutputPort("panda.position"), "panda.position")
+    builder.ExportOutput(joint_command, "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")
     builder.ExportOutput(decider.GetOutputPort("primitive"), "primitive_sensed")

@@ -37,41 +37,53 @@ class ForceStopRules(NamedTuple):
 
 
 class ForceStopState(NamedTuple):
-    """over: command steps in a row with |F| over the limit; tripped: the stop latched; since:
-    command steps since (up to the ramp's); q_from (7,): the command at the latch, q_hold (7,): the
-    joint positions measured then, rad. As a vector: [over, tripped, since, q_from (7), q_hold (7)]."""
+    """over: command steps in a row with |F| over the limit, the last at step `last_over`; tripped:
+    the stop latched, at step `tripped_at`; q_from (7,): the command then, q_hold (7,): the joint
+    positions measured then, rad. Steps are command steps since the start (the time over the step).
+    As a vector: [over, last_over, tripped, tripped_at, q_from (7), q_hold (7)]. A step under the
+    limit changes nothing (the next over-limit step starts a new count), so the state changes only
+    while the force is over the limit."""
     over: int = 0
+    last_over: int = -2
     tripped: bool = False
-    since: int = 0
+    tripped_at: int = 0
     q_from: np.ndarray = np.zeros(7)
     q_hold: np.ndarray = np.zeros(7)
 
     def as_vector(self):
-        return np.concatenate([[self.over, float(self.tripped), self.since], self.q_from, self.q_hold])
+        return np.concatenate([[self.over, self.last_over, float(self.tripped), self.tripped_at], self.q_from,
+                               self.q_hold])
 
     @classmethod
     def from_vector(cls, v):
         v = np.asarray(v, dtype=float)
-        return cls(int(v[0]), bool(v[1]), int(v[2]), v[3:10], v[10:17])
+        return cls(int(v[0]), int(v[1]), bool(v[2]), int(v[3]), v[4:11], v[11:18])
 
 
-def force_stop_update(rules, state, F_S_S, q_measured, q_command):
-    """One command step: the next ForceStopState from the raw sensor wrench F_S_S (6,), N and
+def over_limit(rules, F_S_S):
+    """The raw sensor force |F| of F_S_S (6,) is over the limit (the supervisor's rule, in squares
+    of Python floats: it runs at every command step)."""
+    fx, fy, fz = float(F_S_S[0]), float(F_S_S[1]), float(F_S_S[2])
+    return fx * fx + fy * fy + fz * fz > rules.limit_N * rules.limit_N
+
+
+def force_stop_update(rules, state, step, F_S_S, q_measured, q_command):
+    """Command step `step`: the next ForceStopState from the raw sensor wrench F_S_S (6,), N and
     N*m, the measured joint positions q_measured (7,) and the joint command q_command (7,), rad."""
-    if state.tripped:
-        return state if state.since >= rules.ramp_ticks else state._replace(since=state.since + 1)
-    if float(np.linalg.norm(np.asarray(F_S_S)[:3])) <= rules.limit_N:
-        return state if state.over == 0 else state._replace(over=0)
-    over = state.over + 1
+    if state.tripped or not over_limit(rules, F_S_S):
+        return state
+    over = state.over + 1 if state.last_over == step - 1 else 1
     if over < rules.trip_ticks:
-        return state._replace(over=over)
-    return ForceStopState(over, True, 0, np.array(q_command, dtype=float), np.array(q_measured[:7], dtype=float))
+        return state._replace(over=over, last_over=step)
+    return ForceStopState(over, step, True, step, np.array(q_command, dtype=float),
+                          np.array(q_measured[:7], dtype=float))
 
 
-def force_stop_command(rules, state, q_command):
-    """The joint command (7,) the arm gets: q_command as it is until the stop latched, then from the
-    command at the latch to the held positions along a smoothstep of `ramp_ticks` steps."""
+def force_stop_command(rules, state, step, q_command):
+    """The joint command (7,) the arm gets at command step `step`: q_command as it is until the stop
+    latched, then from the command at the latch to the held positions along a smoothstep of
+    `ramp_ticks` steps, and the held positions after."""
     if not state.tripped:
         return q_command
-    s = min(state.since / rules.ramp_ticks, 1.0) if rules.ramp_ticks > 0 else 1.0
+    s = min((step - state.tripped_at) / rules.ramp_ticks, 1.0) if rules.ramp_ticks > 0 else 1.0
     return state.q_from + (3.0 * s * s - 2.0 * s * s * s) * (state.q_hold - state.q_from)
