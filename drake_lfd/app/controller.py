@@ -22,13 +22,16 @@ Output ports:
     own load and of the sensor offset the start tare measured.
   X_WT_desired (abstract RigidTransform): the desired scoop tool pose.
   supervisor.mode (1): RUN 0, RETRY 1, HOLD 2, STOP 3.
+  tracking_lag (1): how far the diff IK's tool trails the pose it solved for, m.
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
 (C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
 DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp -> the force
 stop's switch (the force limit at the command rate: the joints held once the raw force stays over
 it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command);
-the Supervisor watches the wrench, the executed primitive and the force stop. The
+the Supervisor watches the wrench, the executed primitive, the force stop and the diff IK's
+tracking (TrackingLag: FK of its joint positions against its target; a lost tracking has the
+force stop hold the joints). The
 controller reads only the contract's sensor ports: it never sees the simulator's ground truth
 (but for the oracle ablation, which is its point).
 
@@ -71,6 +74,7 @@ from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.supervision import SupervisorRules
 from drake_lfd.systems.supervisor import Supervisor
 from drake_lfd.systems.tool_pose import ToolPoseFromState
+from drake_lfd.systems.tracking_lag import TrackingLag
 from drake_lfd.systems.wrench_filter import make_wrench_filter
 
 CONTROLLER_INPUTS = ("panda.state_estimated", "ft_sensor.wrench")
@@ -197,6 +201,10 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
         builder, joint_command, ForceStopRules(options.supervisor.force_limit_N, options.force_stop_ticks),
         options.time_step)
     builder.Connect(force_stop.GetOutputPort("tripped"), supervisor.GetInputPort("force_stop"))
+    builder.Connect(supervisor.GetOutputPort("hold_joints"), force_stop.GetInputPort("hold"))
+    tracking_lag = builder.AddNamedSystem("tracking_lag", TrackingLag(robot_model))
+    builder.Connect(diff_ik.GetOutputPort("joint_positions"), tracking_lag.GetInputPort("joint_positions"))
+    builder.Connect(tracking_lag.GetOutputPort("lag"), supervisor.GetInputPort("tracking_lag"))
 
     tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
@@ -226,6 +234,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(mode, pose_source.GetInputPort("supervisor_mode"))
     builder.Connect(pose_source.GetOutputPort("X_WT_desired"), pose_sample.get_input_port())
     builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
+    builder.Connect(pose_sample.get_output_port(), tracking_lag.GetInputPort("X_WT_target"))
 
     builder.ExportOutput(joint_command, "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
@@ -236,6 +245,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.ExportOutput(switcher.GetOutputPort("wrench_T"), "wrench_T")
     builder.ExportOutput(pose_source.GetOutputPort("X_WT_desired"), "X_WT_desired")
     builder.ExportOutput(mode, "supervisor.mode")
+    builder.ExportOutput(tracking_lag.GetOutputPort("lag"), "tracking_lag")
     diagram = builder.Build()
     diagram.set_name("lfd_controller")
     return diagram

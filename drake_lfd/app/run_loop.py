@@ -85,7 +85,7 @@ def add_loggers(builder, station, controller, wrench_period, period):
     loggers = add_station_loggers(builder, station, wrench_period, period)
     for name, port in (("command", "panda.position"), ("primitive", "primitive"), ("primitive_sensed", "primitive_sensed"),
                        ("gripper", "gripper.command"), ("mode", "supervisor.mode"), ("wrench_T", "wrench_T"),
-                       ("contact_guard", "contact_guard"), ("belief", "belief")):
+                       ("contact_guard", "contact_guard"), ("belief", "belief"), ("tracking_lag", "tracking_lag")):
         loggers[name] = LogVectorOutput(controller.GetOutputPort(port), builder, period)
     return loggers
 
@@ -164,7 +164,8 @@ def run_skill(driver, skill, X_WTc_nominal, options=ControllerOptions(), duratio
 
 def run_summary(run):
     """The run as plain JSON values: outcome, attempts, events, times, how long the contact
-    force guard held the contact decision back (s), whether it kept the arm safe
+    force guard held the contact decision back (s), the most the diff IK's tool trailed its target
+    (m, `max_tracking_lag_m`), whether it kept the arm safe
     (app/run_safety.py) and, when judged, the ground truth (success, reason, lift_height)."""
     r = run.result
     t_guard, guard = run.logs.get("contact_guard", (np.zeros(1), np.zeros((1, 1))))
@@ -176,6 +177,7 @@ def run_summary(run):
             "highest_primitive": run.highest_primitive, "stale": dict(run.stale),
             "time": run.time, "wall_time": run.wall_time,
             "contact_guard_s": float(np.count_nonzero(guard[:, 0] > 0.5) * period),
+            **({"max_tracking_lag_m": float(run.logs["tracking_lag"][1].max())} if "tracking_lag" in run.logs else {}),
             "events": [[float(t), decision, reason] for t, decision, reason in run.events],
             **safety_summary(run.logs, run.time, run.force_limit_N, run.control_period),
             **true_phase_summary(run.logs, run.events)}

@@ -11,7 +11,8 @@ goes from where it was to the joint positions measured at that step, in `ramp_ti
 holds them (`force_stop_command`): the arm's servo stops pushing, and the contact pushes the arm
 back until the servo holds it, at a fraction of the force (the servo is far softer than the
 contact). The stop is final; the supervisor stops the run at its
-next step. Shorter spikes pass: an impact's (1-2 ms over the limit, the most in every campaign) is
+next step. The supervisor's own hold request (tracking lost, its rule 2b) latches it the same way
+at the step it arrives. Shorter spikes pass: an impact's (1-2 ms over the limit, the most in every campaign) is
 what the criterion's one period allows, and a stop there would end a pick that is safe.
 """
 
@@ -67,14 +68,19 @@ def over_limit(rules, F_S_S):
     return fx * fx + fy * fy + fz * fz > rules.limit_N * rules.limit_N
 
 
-def force_stop_update(rules, state, step, F_S_S, q_measured, q_command):
+def force_stop_update(rules, state, step, F_S_S, q_measured, q_command, hold=False):
     """Command step `step`: the next ForceStopState from the raw sensor wrench F_S_S (6,), N and
-    N*m, the measured joint positions q_measured (7,) and the joint command q_command (7,), rad."""
-    if state.tripped or not over_limit(rules, F_S_S):
+    N*m, the measured joint positions q_measured (7,) and the joint command q_command (7,), rad;
+    hold: the supervisor asks for the joints held (latches at this step, whatever the force)."""
+    if state.tripped:
         return state
-    over = state.over + 1 if state.last_over == step - 1 else 1
-    if over < rules.trip_ticks:
-        return state._replace(over=over, last_over=step)
+    over = state.over
+    if over_limit(rules, F_S_S):
+        over = state.over + 1 if state.last_over == step - 1 else 1
+        if over < rules.trip_ticks and not hold:
+            return state._replace(over=over, last_over=step)
+    elif not hold:
+        return state
     return ForceStopState(over, step, True, step, np.array(q_command, dtype=float),
                           np.array(q_measured[:7], dtype=float))
 

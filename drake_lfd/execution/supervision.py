@@ -6,6 +6,14 @@ Rules, in priority order, at every step of `period` seconds:
 2. Force limit: |F| of the raw sensor force above `force_limit_N` -> STOP (the pose source
    retreats and holds); the force stop latched at the command rate (execution/force_stop.py:
    over the limit for 5 ms, the joints held) -> STOP.
+2b. Tracking lost (off when `max_tracking_lag_m` is None): the diff IK's tool more than
+   `max_tracking_lag_m` from the pose it was given (its target, after its solve: the gap it could
+   not close) for `tracking_lag_s` -> STOP with the joints held (`hold_joints`; the force stop
+   holds them). A joint limit or the arm's reach stops the IK while the skill's pose runs on;
+   once the IK finds a way again it closes the whole gap at the joint speed limit (wider draws
+   than the moved stack's: a 2.5 cm gap, 0.45 s in the making, closed so drove the blade into the
+   stack at 0.4 m/s and 52 N). A gap the IK closes in a few steps passes: the anchor's jump at
+   contact (1.1 cm for one step), the retry's fastest moves (under 0.8 cm).
 3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
    changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
    simulation at rest can be, so pass None there to disable.)
@@ -71,6 +79,10 @@ class SupervisorRules:
     # (the sequencer's push back, s; 0 = at once): its time in primitive 1 counts from then
     # (rules 4, 4c); the controller sets it.
     retry_push_s: float = 0.0
+    # Rule 2b, m: the most the diff IK's tool may trail the pose it was given for longer than
+    # `tracking_lag_s`; None = off.
+    max_tracking_lag_m: Optional[float] = 0.01
+    tracking_lag_s: float = 0.05
 
 
 class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
@@ -81,20 +93,24 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
     stale_for: float = 0.0
     blocked_for: float = 0.0
     approach_for: float = 0.0   # s in primitive 1 since the start or the last retry (RUN or RETRY)
+    lagging_for: float = 0.0    # s the diff IK's tool has trailed its target by more than rule 2b's limit
+    hold_joints: bool = False   # stopped by rule 2b: the joints are held where they are
 
     def as_vector(self):
         return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for, self.blocked_for,
-                         self.approach_for], dtype=float)
+                         self.approach_for, self.lagging_for, self.hold_joints], dtype=float)
 
     @classmethod
     def from_vector(cls, v):
         x = np.asarray(v, dtype=float).tolist()  # Python floats, the same values
-        return cls(int(x[0]), int(x[1]), bool(x[2]), x[3], x[4], x[5], x[6])
+        return cls(int(x[0]), int(x[1]), bool(x[2]), x[3], x[4], x[5], x[6], x[7], bool(x[8]))
 
 
-def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt, force_stopped=False):
+def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt, force_stopped=False,
+                   tracking_lag_m=0.0):
     """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken);
-    force_stopped: the force stop has latched."""
+    force_stopped: the force stop has latched; tracking_lag_m: how far the diff IK's tool is from
+    the pose it was given, m."""
     if state.mode == SupervisorMode.STOP:
         return state, []
     force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))
@@ -104,6 +120,14 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
     if force_stopped:
         return state._replace(mode=SupervisorMode.STOP), [
             ("STOP", f"force stop: |F| over {rules.force_limit_N} N at the command rate, the joints held")]
+    if rules.max_tracking_lag_m is not None:
+        lagging_for = state.lagging_for + dt if tracking_lag_m > rules.max_tracking_lag_m else 0.0
+        state = state._replace(lagging_for=lagging_for)
+        if lagging_for >= rules.tracking_lag_s - 1e-9:
+            return state._replace(mode=SupervisorMode.STOP, hold_joints=True), [
+                ("STOP", f"tracking lost: the diff IK's tool {100 * tracking_lag_m:.1f} cm from its target, over "
+                         f"{100 * rules.max_tracking_lag_m:.1f} cm for {rules.tracking_lag_s} s (a joint limit or "
+                         f"the reach), the joints held")]
     stale_for = 0.0 if wrench_changed else state.stale_for + dt
     state = state._replace(stale_for=stale_for)
     if rules.watchdog_timeout_s is not None and stale_for > rules.watchdog_timeout_s:

@@ -26,6 +26,7 @@ class ForceStop(LeafSystem):
       ft_sensor.wrench (6): raw F_S_S, N and N*m.
       panda.state_estimated (14): [q, v] of the arm.
       command (7): the joint command (diff IK, interpolated, clamped to the limits).
+      hold (1, optional): > 0.5 latches the stop at this step (the supervisor's hold_joints).
     Output ports:
       held_command (7): the stop's command (its ramp, then the held positions; read once tripped).
       selector (abstract InputPortIndex): the PortSwitch's input, the command's or held_command's.
@@ -40,6 +41,7 @@ class ForceStop(LeafSystem):
         self._wrench = self.DeclareVectorInputPort("ft_sensor.wrench", 6)
         self._robot_state = self.DeclareVectorInputPort("panda.state_estimated", 14)
         self._command = self.DeclareVectorInputPort("command", 7)
+        self._hold = self.DeclareVectorInputPort("hold", 1)
         self._state = self.DeclareDiscreteState(ForceStopState().as_vector())
         self.DeclarePeriodicDiscreteUpdateEvent(self.time_step, 0.0, self._update)
         state = {self.discrete_state_ticket(self._state)}
@@ -59,11 +61,12 @@ class ForceStop(LeafSystem):
 
     def _update(self, context, discrete_state):
         wrench = self._wrench.Eval(context)
-        if not over_limit(self.rules, wrench):
+        hold = self._hold.HasValue(context) and self._hold.Eval(context)[0] > 0.5
+        if not hold and not over_limit(self.rules, wrench):
             return _NOTHING   # the common case: under the limit nothing changes
         state = self._read(context)
         new = force_stop_update(self.rules, state, self._step(context), wrench, self._robot_state.Eval(context),
-                                self._command.Eval(context))
+                                self._command.Eval(context), hold)
         if new is state:
             return _NOTHING
         discrete_state.set_value(self._state, new.as_vector())
@@ -82,7 +85,8 @@ class ForceStop(LeafSystem):
 
 def add_force_stop(builder, command, rules=ForceStopRules(), time_step=0.001):
     """Adds "force_stop" (its command input from the output port `command`) and the C++ PortSwitch
-    "force_stop_switch" after it. Connect force_stop's ft_sensor.wrench and panda.state_estimated.
+    "force_stop_switch" after it. Connect force_stop's ft_sensor.wrench and panda.state_estimated
+    (and its hold, optional).
     Returns (force_stop, the joint command output port: `command` bit for bit until the stop)."""
     force_stop = builder.AddNamedSystem("force_stop", ForceStop(rules, time_step))
     switch = builder.AddNamedSystem("force_stop_switch", PortSwitch(7))
