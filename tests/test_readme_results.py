@@ -44,7 +44,7 @@ def test_the_shipped_ablation_table_is_in_the_readme_and_the_earlier_ones_in_the
 
 
 @pytest.mark.parametrize("folder", ["standard_seed0_100", "moved_stack_seed0_100",
-                                    "moved_stack_no_contact_search_seed0_100"])
+                                    "moved_stack_no_contact_search_seed0_100", "wider_seed5_40"])
 def test_the_readme_campaign_tables_are_their_reports(folder):
     assert _table_from(RESULTS / folder / "campaign.md", "| object |") in _text(ROOT / "README.md")
 

@@ -306,3 +306,23 @@ def test_the_supervisor_s_approach_time_limit_waits_for_the_slower_retry_descent
         limit = controller.GetSubsystemByName("supervisor").rules.approach_timeout_s
         assert limit == pytest.approx(shipped_skill.primitive_durations[0] + options.sequencer.guard_depth / 0.02
                                       + options.approach_dwell_s)
+
+
+@pytest.mark.slow
+def test_a_stuck_diff_ik_is_stopped_before_it_sprints(shipped_skill_file):
+    # The wider draws' episode 37 (examples/campaigns/wider.yaml): the retry's slide pins a joint at
+    # its limit, the diff IK stops while the skill's pose runs on, and 0.45 s later it found a way
+    # and closed the 2.5 cm gap at the joint speed limit: the blade hit the stack at 0.4 m/s, 56 N,
+    # the measured joint speed 1.002x the Panda's limit. The tracking rule stops it first, the
+    # joints held.
+    from drake_lfd.app.campaign import draw_episodes, run_spec
+    from drake_lfd.app.campaign_spec import load_campaign_spec
+
+    spec = dc.replace(load_campaign_spec(Path(__file__).parents[2] / "examples" / "campaigns" / "wider.yaml"),
+                      skill=str(shipped_skill_file))
+    episode = draw_episodes(spec)[37]
+    assert episode.object == "clamp"
+    record = run_spec(spec, episode)
+    assert record["events"][-1][1] == "STOP" and record["events"][-1][2].startswith("tracking lost"), record["events"]
+    assert record["stopped_safely"] and record["joint_speed_ratio"] < 0.95
+    assert 0.01 < record["max_tracking_lag_m"] < 0.015

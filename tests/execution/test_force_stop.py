@@ -54,3 +54,14 @@ def test_the_state_round_trips_through_its_vector():
     assert again[:4] == state[:4]
     np.testing.assert_array_equal(again.q_from, state.q_from)
     np.testing.assert_array_equal(again.q_hold, state.q_hold)
+
+
+def test_the_supervisor_s_hold_latches_at_once_under_the_limit():
+    state = steps([QUIET] * 3)
+    held = force_stop_update(RULES, state, 3, QUIET, Q_MEASURED, Q_COMMAND, hold=True)
+    assert held.tripped and held.tripped_at == 3
+    np.testing.assert_array_equal(held.q_from, Q_COMMAND)
+    np.testing.assert_array_equal(held.q_hold, Q_MEASURED)
+    midway = steps([OVER] * 2)
+    assert force_stop_update(RULES, midway, 2, OVER, Q_MEASURED, Q_COMMAND, hold=True).tripped   # under trip_ticks
+    assert force_stop_update(RULES, held, 4, QUIET, Q_MEASURED + 1.0, Q_COMMAND, hold=True) is held   # final

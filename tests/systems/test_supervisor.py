@@ -182,3 +182,36 @@ def test_the_force_stop_stops_the_run_and_the_force_limit_keeps_its_reason(feed)
     other.system.GetInputPort("force_stop").FixValue(other.context, [1.0])
     other.run(2, 1, wrench_S=np.array([30.0, 0.0, -30.0, 0.0, 0.0, 0.0]))
     assert "force limit: |F| = 42.4 N" in other.system.events[-1][2]
+
+
+def test_a_lost_tracking_stops_and_holds_the_joints(feed):
+    """Rule 2b: the diff IK's tool over 1 cm from its target for 50 ms stops the run and asks the
+    force stop to hold the joints; a shorter gap (the anchor's jump at contact) passes, and a gap
+    that closes starts the count again."""
+    lag = feed.system.GetInputPort("tracking_lag")
+    hold = feed.system.GetOutputPort("hold_joints")
+    feed.run(2, 3)
+    lag.FixValue(feed.context, [0.011])
+    feed.run(2, 4)                                                          # 40 ms over the limit
+    lag.FixValue(feed.context, [0.004])
+    feed.run(2, 1)                                                          # closed: the count restarts
+    lag.FixValue(feed.context, [0.011])
+    feed.run(2, 4)
+    assert feed.mode == SupervisorMode.RUN and hold.Eval(feed.context)[0] == 0.0
+    feed.run(2, 1)                                                          # the fifth step in a row
+    assert feed.mode == SupervisorMode.STOP and hold.Eval(feed.context)[0] == 1.0
+    assert feed.system.events[-1][2].startswith("tracking lost: the diff IK's tool 1.1 cm from its target")
+    lag.FixValue(feed.context, [0.0])
+    feed.run(2, 3)
+    assert feed.mode == SupervisorMode.STOP and hold.Eval(feed.context)[0] == 1.0   # final
+
+
+def test_the_tracking_rule_is_off_without_a_limit_and_a_force_stop_does_not_hold(forced_step):
+    off = Feed(forced_step, dataclasses.replace(RULES, max_tracking_lag_m=None))
+    off.system.GetInputPort("tracking_lag").FixValue(off.context, [0.5])
+    off.run(2, 20)
+    assert off.mode == SupervisorMode.RUN
+    stopped = Feed(forced_step)
+    stopped.run(2, 1, wrench_S=np.array([30.0, 0.0, -30.0, 0.0, 0.0, 0.0]))
+    assert stopped.mode == SupervisorMode.STOP
+    assert stopped.system.GetOutputPort("hold_joints").Eval(stopped.context)[0] == 0.0   # the force limit retreats
