@@ -1,6 +1,7 @@
 """Per-episode comparison of two campaigns' results files (results.json or episodes.json; same spec): outcome, attempts, lift
 height, end time and the supervisor's events, episode by episode, over the episodes both hold; and how many episodes'
-whole records (every field but the wall time: draws, forces, joint margins, switch times, ...) are equal.
+whole records (every field but the wall time and `carried_from`, the carry-over's provenance: draws, forces, joint margins,
+switch times, ...) are equal.
 
     python benchmarks/compare_campaigns.py BEFORE/results.json AFTER/results.json
 """
@@ -24,6 +25,6 @@ for x, y in zip(a, b):
           f"lift {x['lift_height']*100:.3f}->{y['lift_height']*100:.3f} cm (d {dl*1e3:.4f} mm) time {tx:.3f}->{ty:.3f} "
           f"decisions same={ev} dt_max={evt:.4f} reasons same={text} {diff or ''}")
     same += (not diff) and ev
-    identical += all(x[k] == y.get(k) for k in x if k != "wall_time")
-print(f"{identical}/{len(a)} episodes whose whole record but the wall time is equal")
+    identical += all(x[k] == y.get(k) for k in x if k not in ("wall_time", "carried_from"))
+print(f"{identical}/{len(a)} episodes whose whole record but the wall time (and carried_from) is equal")
 print(f"{same}/{len(a)} episodes with the same outcome, attempts and decisions")

@@ -30,8 +30,8 @@ DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit c
 stop's switch (the force limit at the command rate: the joints held once the raw force stays over
 it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command);
 the Supervisor watches the wrench, the executed primitive, the force stop and the diff IK's
-tracking (TrackingLag: FK of its joint positions against its target; a lost tracking has the
-force stop hold the joints). The
+tracking (TrackingLag: FK of its joint positions against its target, while the arm is not at
+speed; a lost tracking has the force stop hold the joints). The
 controller reads only the contract's sensor ports: it never sees the simulator's ground truth
 (but for the oracle ablation, which is its point).
 
@@ -204,7 +204,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(supervisor.GetOutputPort("hold_joints"), force_stop.GetInputPort("hold"))
     tracking_lag = builder.AddNamedSystem("tracking_lag", TrackingLag(robot_model))
     builder.Connect(diff_ik.GetOutputPort("joint_positions"), tracking_lag.GetInputPort("joint_positions"))
-    builder.Connect(tracking_lag.GetOutputPort("lag"), supervisor.GetInputPort("tracking_lag"))
+    builder.Connect(tracking_lag.GetOutputPort("stalled_lag"), supervisor.GetInputPort("tracking_lag"))
 
     tool_pose_sample = builder.AddNamedSystem("tool_pose_sample", ZeroOrderHold(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
@@ -212,6 +212,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
     builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
     builder.ConnectInput("panda.state_estimated", force_stop.GetInputPort("panda.state_estimated"))
+    builder.ConnectInput("panda.state_estimated", tracking_lag.GetInputPort("panda.state_estimated"))
     builder.ExportInput(wrench_filter.get_input_port(), "ft_sensor.wrench")
     builder.Connect(wrench_filter.get_output_port(), switcher.GetInputPort("ft_sensor.wrench"))
     builder.ConnectInput("ft_sensor.wrench", supervisor.GetInputPort("ft_sensor.wrench"))

@@ -8,12 +8,14 @@ Rules, in priority order, at every step of `period` seconds:
    over the limit for 5 ms, the joints held) -> STOP.
 2b. Tracking lost (off when `max_tracking_lag_m` is None): the diff IK's tool more than
    `max_tracking_lag_m` from the pose it was given (its target, after its solve: the gap it could
-   not close) for `tracking_lag_s` -> STOP with the joints held (`hold_joints`; the force stop
-   holds them). A joint limit or the arm's reach stops the IK while the skill's pose runs on;
-   once the IK finds a way again it closes the whole gap at the joint speed limit (wider draws
+   not close) for `tracking_lag_s`, the arm not at speed meanwhile (the caller passes 0 while it
+   is: systems/tracking_lag.stalled_lag) -> STOP with the joints held (`hold_joints`; the force
+   stop holds them). A joint limit or the arm's reach stalls the IK while the skill's pose runs
+   on; once it finds a way again it closes the whole gap at the joint speed limit (wider draws
    than the moved stack's: a 2.5 cm gap, 0.45 s in the making, closed so drove the blade into the
-   stack at 0.4 m/s and 52 N). A gap the IK closes in a few steps passes: the anchor's jump at
-   contact (1.1 cm for one step), the retry's fastest moves (under 0.8 cm).
+   stack at 0.4 m/s and 52 N). A gap the IK closes at its next solve passes (the anchor's jump at
+   contact, up to 1.1 cm), and so does one it leaves moving at its velocity limit: the plan,
+   slowed (a retry's fastest move trailed by 2.8 cm for 0.18 s).
 3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
    changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
    simulation at rest can be, so pass None there to disable.)
@@ -110,7 +112,7 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
                    tracking_lag_m=0.0):
     """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken);
     force_stopped: the force stop has latched; tracking_lag_m: how far the diff IK's tool is from
-    the pose it was given, m."""
+    the pose it was given while the arm is not at speed (0 while it is), m."""
     if state.mode == SupervisorMode.STOP:
         return state, []
     force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))

@@ -1,11 +1,12 @@
 """TrackingLag: the tool position at the diff IK's joint positions (forward kinematics on the
-controller's model) against the pose the diff IK was given."""
+controller's model) against the pose the diff IK was given; stalled while the arm is not at speed."""
 
 import numpy as np
 from pydrake.math import RigidTransform
 
+from drake_lfd.robot.panda_params import V_MAX
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.tracking_lag import TrackingLag
+from drake_lfd.systems.tracking_lag import AT_SPEED_FRACTION, TrackingLag, stalled_lag
 
 
 def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
@@ -19,6 +20,7 @@ def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
     context = system.CreateDefaultContext()
     system.GetInputPort("joint_positions").FixValue(context, q)
     system.GetInputPort("X_WT_target").FixValue(context, X_WT)
+    system.GetInputPort("panda.state_estimated").FixValue(context, np.r_[q, np.zeros(7)])
     assert system.GetOutputPort("lag").Eval(context)[0] < 1e-12
     shifted = RigidTransform(X_WT.rotation(), X_WT.translation() + [0.003, -0.004, 0.012])
     system.GetInputPort("X_WT_target").FixValue(context, shifted)
@@ -30,3 +32,18 @@ def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
     system.GetInputPort("joint_positions").FixValue(context, np.array(Q_SCOOP_READY))
     expected = np.linalg.norm(X_ready.translation() - shifted.translation())
     np.testing.assert_allclose(system.GetOutputPort("lag").Eval(context)[0], expected, rtol=1e-12)
+    np.testing.assert_allclose(system.GetOutputPort("stalled_lag").Eval(context)[0], expected, rtol=1e-12)
+    # At speed (a joint at 0.9 of its limit, as the diff IK commands at most): the lag is the plan, slowed.
+    moving = np.zeros(7)
+    moving[3] = 0.9 * V_MAX[3]
+    system.GetInputPort("panda.state_estimated").FixValue(context, np.r_[q, moving])
+    assert system.GetOutputPort("stalled_lag").Eval(context)[0] == 0.0
+    np.testing.assert_allclose(system.GetOutputPort("lag").Eval(context)[0], expected, rtol=1e-12)
+
+
+def test_the_arm_is_at_speed_from_half_of_any_joint_s_limit():
+    v = np.zeros(7)
+    v[6] = -AT_SPEED_FRACTION * V_MAX[6]
+    assert stalled_lag(0.02, v) == 0.0
+    v[6] *= 0.99
+    assert stalled_lag(0.02, v) == 0.02
