@@ -18,7 +18,7 @@ class Supervisor(LeafSystem):
       primitive (1): the switcher's active primitive 1, 2, 3.
       force_stop (1, optional): 1 once the force stop has latched (systems/force_stop.py).
       tracking_lag (1, optional): how far the diff IK's tool trails its target while the arm is
-        not at speed, m (systems/tracking_lag.py's stalled_lag).
+        not at speed, m (execution/tracking.stalled_lag).
     Output ports:
       mode (1): SupervisorMode as a number (RUN 0, RETRY 1, HOLD 2, STOP 3).
       retries (1): retries commanded so far.

@@ -1,32 +1,12 @@
-"""How far the diff IK's tool trails the pose it was given, and whether it stalled there (the
-supervisor's rule 2b, execution/supervision.py), on the controller's own model."""
+"""The diff IK's tracking (execution/tracking.py) from forward kinematics on the controller's own
+model: the supervisor's rule 2b reads it."""
 
-import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from drake_lfd.robot.panda_params import V_MAX
+from drake_lfd.execution.tracking import stalled_lag, tracking_lag
 from drake_lfd.robot.robot_model import TOOL_FRAME
-
-# The arm is at speed when a joint moves at least this fraction of its speed limit: the diff IK
-# commands at most 0.9 of it, and a move it trails by design (a retry's fastest, 2.8 cm behind at
-# 0.9 of the limit) runs there; a stuck IK's arm stands still (0.00 m/s in the wider draws'
-# clamp 37).
-AT_SPEED_FRACTION = 0.5
-
-
-def tracking_lag(X_WT_commanded, X_WT_target):
-    """|p_WT_commanded - p_WT_target|, m: the tool position the joint command gives against the
-    one the diff IK was asked for."""
-    return float(np.linalg.norm(X_WT_commanded.translation() - X_WT_target.translation()))
-
-
-def stalled_lag(lag, v, at_speed_fraction=AT_SPEED_FRACTION):
-    """The lag (m) when the arm (joint velocities v (7,), rad/s) is not at speed, else 0: a gap
-    the IK leaves while it moves at its velocity limit is the plan, slowed; one it leaves standing
-    still is a stall, which it would close at full speed once it finds a way."""
-    return 0.0 if float(np.max(np.abs(np.asarray(v)[:7]) / V_MAX)) >= at_speed_fraction else lag
 
 
 class TrackingLag(LeafSystem):
@@ -64,7 +44,7 @@ class TrackingLag(LeafSystem):
 
     def _lag(self, context):
         X_WT = self._plant.CalcRelativeTransform(self._plant_context.Eval(context), self._plant.world_frame(), self._T)
-        return tracking_lag(X_WT, self._target.Eval(context))
+        return tracking_lag(X_WT.translation(), self._target.Eval(context).translation())
 
     def _calc(self, context, output):
         output.SetAtIndex(0, self._lag(context))

@@ -6,7 +6,7 @@ from pydrake.math import RigidTransform
 
 from drake_lfd.robot.panda_params import V_MAX
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.tracking_lag import AT_SPEED_FRACTION, TrackingLag, stalled_lag
+from drake_lfd.systems.tracking_lag import TrackingLag
 
 
 def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
@@ -40,10 +40,3 @@ def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
     assert system.GetOutputPort("stalled_lag").Eval(context)[0] == 0.0
     np.testing.assert_allclose(system.GetOutputPort("lag").Eval(context)[0], expected, rtol=1e-12)
 
-
-def test_the_arm_is_at_speed_from_half_of_any_joint_s_limit():
-    v = np.zeros(7)
-    v[6] = -AT_SPEED_FRACTION * V_MAX[6]
-    assert stalled_lag(0.02, v) == 0.0
-    v[6] *= 0.99
-    assert stalled_lag(0.02, v) == 0.02
