@@ -9,7 +9,7 @@ Rules, in priority order, at every step of `period` seconds:
 2b. Tracking lost (off when `max_tracking_lag_m` is None): the diff IK's tool more than
    `max_tracking_lag_m` from the pose it was given (its target, after its solve: the gap it could
    not close) for `tracking_lag_s`, the arm not at speed meanwhile (the caller passes 0 while it
-   is: execution/tracking.stalled_lag) -> STOP with the joints held (`hold_joints`; the force
+   is: systems/tracking_lag.TrackingLag) -> STOP with the joints held (`hold_joints`; the force
    stop holds them). A joint limit or the arm's reach stalls the IK while the skill's pose runs
    on; once it finds a way again it closes the whole gap at the joint speed limit (wider draws
    than the moved stack's: a 2.5 cm gap, 0.45 s in the making, closed so drove the blade into the

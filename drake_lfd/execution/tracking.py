@@ -2,7 +2,7 @@
 tool trails the pose it was given, and whether it stalled there. Pure numpy;
 `systems.tracking_lag.TrackingLag` is its LeafSystem (the forward kinematics are Drake's)."""
 
-import numpy as np
+import math
 
 from drake_lfd.robot.panda_params import V_MAX
 
@@ -11,16 +11,17 @@ from drake_lfd.robot.panda_params import V_MAX
 # 0.9 of the limit) runs there; a stalled IK's arm stands still (0.00 m/s in the wider draws'
 # clamp 37).
 AT_SPEED_FRACTION = 0.5
+_V_MAX = tuple(float(v) for v in V_MAX)
 
 
 def tracking_lag(p_WT_commanded, p_WT_target):
     """|p_WT_commanded - p_WT_target|, m: the tool position the joint command gives against the
     one the diff IK was asked for, both (3,) in W."""
-    return float(np.linalg.norm(np.asarray(p_WT_commanded) - np.asarray(p_WT_target)))
+    return math.dist(p_WT_commanded, p_WT_target)
 
 
-def stalled_lag(lag, v, at_speed_fraction=AT_SPEED_FRACTION):
-    """The lag (m) when the arm (joint velocities v (7,), rad/s) is not at speed, else 0: a gap
-    the IK leaves while it moves at its velocity limit is the plan, slowed; one it leaves standing
-    still is a stall, which it would close at full speed once it finds a way."""
-    return 0.0 if float(np.max(np.abs(np.asarray(v)[:7]) / V_MAX)) >= at_speed_fraction else lag
+def arm_at_speed(v, at_speed_fraction=AT_SPEED_FRACTION):
+    """A joint (velocities v (7,), rad/s) moves at least `at_speed_fraction` of its speed limit (in
+    Python floats: it runs every 10 ms in the controller)."""
+    return any(abs(speed) >= at_speed_fraction * limit for speed, limit in zip(list(v)[:7], _V_MAX))
+

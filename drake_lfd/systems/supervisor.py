@@ -18,7 +18,7 @@ class Supervisor(LeafSystem):
       primitive (1): the switcher's active primitive 1, 2, 3.
       force_stop (1, optional): 1 once the force stop has latched (systems/force_stop.py).
       tracking_lag (1, optional): how far the diff IK's tool trails its target while the arm is
-        not at speed, m (execution/tracking.stalled_lag).
+        not at speed, m (systems/tracking_lag.py).
     Output ports:
       mode (1): SupervisorMode as a number (RUN 0, RETRY 1, HOLD 2, STOP 3).
       retries (1): retries commanded so far.
@@ -55,7 +55,8 @@ class Supervisor(LeafSystem):
         wrench_S = np.asarray(self._wrench_S.Eval(context), dtype=float)
         changed = not np.array_equal(wrench_S, context.get_discrete_state(self._last_wrench).value())
         force_stopped = self._force_stop.HasValue(context) and self._force_stop.Eval(context)[0] > 0.5
-        lag = float(self._tracking_lag.Eval(context)[0]) if self._tracking_lag.HasValue(context) else 0.0
+        lag = float(self._tracking_lag.Eval(context)[0]) \
+            if self.rules.max_tracking_lag_m is not None and self._tracking_lag.HasValue(context) else 0.0
         state, decisions = supervise_step(self.rules, state, int(round(self._primitive.Eval(context)[0])),
                                           wrench_S, self._wrench_T.Eval(context), changed, self.period,
                                           force_stopped, lag)

@@ -3,15 +3,17 @@ model: the supervisor's rule 2b reads it."""
 
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
-from pydrake.systems.framework import LeafSystem, ValueProducer
+from pydrake.systems.framework import LeafSystem
 
-from drake_lfd.execution.tracking import stalled_lag, tracking_lag
+from drake_lfd.execution.tracking import arm_at_speed, tracking_lag
 from drake_lfd.robot.robot_model import TOOL_FRAME
 
 
 class TrackingLag(LeafSystem):
     """`tracking_lag` of the tool pose at the diff IK's joint positions (forward kinematics of T)
-    against the pose the diff IK solved for, and its `stalled_lag`. Evaluated where it is read
+    against the pose the diff IK solved for, and that lag while the arm is not `arm_at_speed` (a
+    stall: a gap the IK leaves while it moves at its velocity limit is the plan, slowed; one it
+    leaves standing still it would close at full speed once it finds a way). Evaluated where it is read
     (the supervisor, every 10 ms; the run's logger): it has no state and no events.
 
     Input ports:
@@ -26,28 +28,24 @@ class TrackingLag(LeafSystem):
     def __init__(self, robot_model):
         super().__init__()
         self._plant = robot_model
-        self._T = robot_model.GetFrameByName(TOOL_FRAME)
+        self._T, self._W = robot_model.GetFrameByName(TOOL_FRAME), robot_model.world_frame()
+        # A scratch context for the forward kinematics, overwritten at every use (the output is a
+        # function of the inputs alone): a cache entry holding a plant context cost three times
+        # the kinematics in Python calls.
+        self._scratch = robot_model.CreateDefaultContext()
         self._q = self.DeclareVectorInputPort("joint_positions", 7)
         self._target = self.DeclareAbstractInputPort("X_WT_target", AbstractValue.Make(RigidTransform()))
         self._state = self.DeclareVectorInputPort("panda.state_estimated", 14)
-        self._plant_context = self.DeclareCacheEntry(
-            "robot model context at the commanded positions",
-            ValueProducer(allocate=lambda: AbstractValue.Make(robot_model.CreateDefaultContext()),
-                          calc=self._calc_plant_context),
-            prerequisites_of_calc={self._q.ticket()})
-        self.DeclareVectorOutputPort("lag", 1, self._calc,
-                                     prerequisites_of_calc={self._q.ticket(), self._target.ticket()})
+        self._lag = self.DeclareVectorOutputPort("lag", 1, self._calc,
+                                                 prerequisites_of_calc={self._q.ticket(), self._target.ticket()})
         self.DeclareVectorOutputPort("stalled_lag", 1, self._calc_stalled)
 
-    def _calc_plant_context(self, context, value):
-        self._plant.SetPositions(value.get_mutable_value(), self._q.Eval(context))
-
-    def _lag(self, context):
-        X_WT = self._plant.CalcRelativeTransform(self._plant_context.Eval(context), self._plant.world_frame(), self._T)
-        return tracking_lag(X_WT.translation(), self._target.Eval(context).translation())
-
     def _calc(self, context, output):
-        output.SetAtIndex(0, self._lag(context))
+        self._plant.SetPositions(self._scratch, self._q.Eval(context))
+        X_WT = self._plant.CalcRelativeTransform(self._scratch, self._W, self._T)
+        output.SetAtIndex(0, tracking_lag(X_WT.translation(), self._target.Eval(context).translation()))
 
     def _calc_stalled(self, context, output):
-        output.SetAtIndex(0, stalled_lag(self.GetOutputPort("lag").Eval(context)[0], self._state.Eval(context)[7:]))
+        v = self._state.Eval(context)[7:]
+        # At speed the lag is not read: the kinematics run only for a slow arm.
+        output.SetAtIndex(0, 0.0 if arm_at_speed(v) else self._lag.Eval(context)[0])

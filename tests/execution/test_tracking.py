@@ -1,8 +1,8 @@
-"""The diff IK's tracking rule's inputs: the gap, and a stall only while the arm is not at speed."""
+"""The diff IK's tracking rule's inputs: the gap, and whether the arm is at speed (a gap then is no stall)."""
 
 import numpy as np
 
-from drake_lfd.execution.tracking import AT_SPEED_FRACTION, stalled_lag, tracking_lag
+from drake_lfd.execution.tracking import AT_SPEED_FRACTION, arm_at_speed, tracking_lag
 from drake_lfd.robot.panda_params import V_MAX
 
 
@@ -13,6 +13,6 @@ def test_the_lag_is_the_distance_between_the_positions():
 def test_the_arm_is_at_speed_from_half_of_any_joint_s_limit():
     v = np.zeros(7)
     v[6] = -AT_SPEED_FRACTION * V_MAX[6]
-    assert stalled_lag(0.02, v) == 0.0
+    assert arm_at_speed(v)
     v[6] *= 0.99
-    assert stalled_lag(0.02, v) == 0.02
+    assert not arm_at_speed(v)
