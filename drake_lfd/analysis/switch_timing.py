@@ -10,7 +10,9 @@ object (`true_object_touch_s`: it came down on the object's top, not in the air;
 before it was logged show "-") are counted apart. The lift is compared with the object coming to rest on
 the blade on first attempts that never retried (a retry's lift belongs to a later slide). The switcher's
 belief is scored against the true phase on every logged frame of every episode that logged it
-(`true_phase_confusion`, app/run_loop.true_phase_summary).
+(`true_phase_confusion`, app/run_loop.true_phase_summary), and so is its decided primitive (the
+learned thresholds on that belief: `decision_phase_confusion`; campaigns made before it was logged
+show "-").
 """
 
 from typing import NamedTuple, Optional
@@ -27,7 +29,8 @@ class SwitchTiming(NamedTuple):
     decision - the object's first touch; lift_delay_s: lift - object on
     the blade, per first attempt without a retry; guarded: episodes the contact force guard held; frame_accuracy: the
     belief's per episode, and confusion the frames pooled by [true phase - 1][decoded - 1]
-    (empty and None: no episode logged it)."""
+    (empty and None: no episode logged it); decision_accuracy and decision_confusion the same of
+    the decided primitive."""
     contact_delay_s: np.ndarray
     lift_delay_s: np.ndarray
     guarded: int
@@ -35,6 +38,8 @@ class SwitchTiming(NamedTuple):
     confusion: Optional[np.ndarray] = None
     on_object: Optional[int] = None
     on_object_delay_s: np.ndarray = np.zeros(0)
+    decision_accuracy: np.ndarray = np.zeros(0)
+    decision_confusion: Optional[np.ndarray] = None
 
 
 def _first_retry_s(episode):
@@ -74,9 +79,13 @@ def switch_timing(episodes) -> Optional[SwitchTiming]:
     on_object = len(on_object_delays) if any("true_object_touch_s" in e for e in compared) else None
     guarded = sum(e.get("contact_guard_s", 0.0) > 0 for e in episodes)
     scored = [c for _, c in _scored(episodes)]
-    accuracy = np.array([np.trace(c) / c.sum() for c in scored])
-    return SwitchTiming(contact, lifts, guarded, accuracy, sum(scored) if scored else None, on_object,
-                        np.array(on_object_delays))
+    decided = [c for _, c in _scored(episodes, "decision_phase_confusion")]
+    return SwitchTiming(contact, lifts, guarded, _accuracies(scored), sum(scored) if scored else None, on_object,
+                        np.array(on_object_delays), _accuracies(decided), sum(decided) if decided else None)
+
+
+def _accuracies(confusions):
+    return np.array([np.trace(c) / c.sum() for c in confusions])
 
 
 class FrameErrors(NamedTuple):
@@ -92,8 +101,8 @@ class FrameErrors(NamedTuple):
     contact_late: tuple
 
 
-def _scored(episodes):
-    return [(e, np.asarray(e["true_phase_confusion"])) for e in episodes if "true_phase_confusion" in e]
+def _scored(episodes, key="true_phase_confusion"):
+    return [(e, np.asarray(e[key])) for e in episodes if key in e]
 
 
 def _accuracy_summary(confusions):
@@ -152,15 +161,21 @@ def timing_row(name, timing):
               if len(touched) else "- | -")
     lifts = timing.lift_delay_s
     lift = f"{np.median(lifts):.2f} ({lifts.min():.2f} … {lifts.max():.2f})" if len(lifts) else "-"
-    frames = "-" if timing.confusion is None else (
-        f"{np.trace(timing.confusion) / timing.confusion.sum():.3f} ({timing.frame_accuracy.min():.3f})")
+    frames, decided = (_pooled(confusion, accuracy) for confusion, accuracy in (
+        (timing.confusion, timing.frame_accuracy), (timing.decision_confusion, timing.decision_accuracy)))
     on_object = "-" if timing.on_object is None else str(timing.on_object)
     return (f"| {name} | {n} | {delays} | {within} ({100.0 * within / n:.0f} %) | {in_air} ({100.0 * in_air / n:.0f} %) | "
-            f"{on_object} | {lift} | {int(np.sum(lifts < 0))} | {timing.guarded} | {frames} |")
+            f"{on_object} | {lift} | {int(np.sum(lifts < 0))} | {timing.guarded} | {frames} | {decided} |")
+
+
+def _pooled(confusion, accuracy):
+    """'pooled (worst episode)' frame accuracy, '-' without any."""
+    return "-" if confusion is None else f"{np.trace(confusion) / confusion.sum():.3f} ({accuracy.min():.3f})"
 
 
 TIMING_HEADER = ("| campaign | episodes compared | contact decided after the touch, ms: median (min … max) | p95 (ms) | "
                  "within 30 ms | decided before the touch | of them, on the object (touched first) | "
                  "lift after the object rests on the blade, s: median (min … max) | lifted before it rests | "
-                 "episodes the contact force guard held | belief's frame accuracy vs the true phase: pooled (worst episode) |"
-                 "\n|---|---|---|---|---|---|---|---|---|---|---|")
+                 "episodes the contact force guard held | belief's frame accuracy vs the true phase: pooled (worst episode) | "
+                 "decided primitive's frame accuracy: pooled (worst episode) |"
+                 "\n|---|---|---|---|---|---|---|---|---|---|---|---|")

@@ -191,7 +191,9 @@ def true_phase_summary(logs, events=()):
     never); the switcher's belief against the true phase at every logged frame
     (station.sim.true_phase.true_phase_labels): its most probable primitive, as `evaluate`'s
     "online" decoder, is right in `hmm_frame_accuracy` of them, and `true_phase_confusion`
-    counts frames by [true phase - 1][decoded - 1]."""
+    counts frames by [true phase - 1][decoded - 1]; the switcher's decided primitive (its learned
+    thresholds on the same belief, the decoder the controller acts on) is right in
+    `decision_frame_accuracy` of them (`decision_phase_confusion`)."""
     if "truth_phase" not in logs:
         return {}
     def first(t, condition):
@@ -210,12 +212,23 @@ def true_phase_summary(logs, events=()):
         at = lambda times, values: values[np.clip(np.searchsorted(times, t_belief, side="right") - 1, 0, None)]
         retries = [time for time, decision, _ in events if decision == "RETRY"]
         truth_labels = true_phase_labels(t_belief, at(t, truth[:, 0]), at(t_primitive, primitive[:, 0]), retries)
-        decoded = np.argmax(belief, axis=1) + 1
-        confusion = np.zeros((belief.shape[1], belief.shape[1]), dtype=int)
-        np.add.at(confusion, (truth_labels - 1, decoded - 1), 1)
-        summary["hmm_frame_accuracy"] = float(np.trace(confusion) / len(decoded))
+        confusion = _confusion(truth_labels, np.argmax(belief, axis=1) + 1, belief.shape[1])
+        summary["hmm_frame_accuracy"] = float(np.trace(confusion) / len(truth_labels))
         summary["true_phase_confusion"] = confusion.tolist()
+        if "primitive_sensed" in logs:
+            t_sensed, sensed = logs["primitive_sensed"]
+            decided = np.rint(at(t_sensed, sensed[:, 0])).astype(np.int64)
+            confusion = _confusion(truth_labels, decided, belief.shape[1])
+            summary["decision_frame_accuracy"] = float(np.trace(confusion) / len(truth_labels))
+            summary["decision_phase_confusion"] = confusion.tolist()
     return summary
+
+
+def _confusion(truth_labels, decoded, n_states):
+    """(K, K) frame counts by [true phase - 1][decoded - 1]."""
+    confusion = np.zeros((n_states, n_states), dtype=int)
+    np.add.at(confusion, (truth_labels - 1, decoded - 1), 1)
+    return confusion
 
 
 def run_demonstration(run, t0=0.0):

@@ -16,7 +16,9 @@ Every `period` seconds, `pose_command_step`:
    the object, or slid beside it) moves the aim back along the slide, toward the stack's near
    edge, by `retry_setback_W`, for this and every later attempt (the variant `edge-aim` sets the
    first attempt back so too: `first_setback_W`). The step that enters
-   primitive 2 anchors at the measured tool pose, once per attempt.
+   primitive 2 anchors at the measured tool pose, once per attempt; with the variant
+   lift-at-decision the step that enters the lift re-anchors so that the lift's trajectory starts
+   at the slide's pose (`lift_anchor`).
 4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
    each retry, the measured pose is kept; the command blends from it to the skill's pose
    (minimum jerk) by the approach's learned end, or within `retry_blend_s` for a retry. The
@@ -283,6 +285,16 @@ def skill_pose(tables, sequence, p_WTc, quat_WTc):
     return Pose(p_WTc + pose[:3], R_WTc @ rotation_matrix(pose[3:], tables.representation))
 
 
+def lift_anchor(tables, slide, lift, p_WTc, quat_WTc):
+    """The anchor [p_WTc (3,), quat_WTc (4,)] under which the skill's pose at `lift`'s phase is
+    its pose at `slide`'s phase under the given anchor: a lift at the decision starts where the
+    slide is, and its trajectory runs relative to there."""
+    X_slide = skill_pose(tables, slide, p_WTc, quat_WTc)
+    X_lift = skill_pose(tables, lift, p_WTc, quat_WTc)
+    R_WTc = X_slide.R @ X_lift.R.T @ rotation_from_quaternion(quat_WTc / np.linalg.norm(quat_WTc))
+    return p_WTc + (X_slide.p - X_lift.p), quaternion_from_rotation(R_WTc)
+
+
 def _attempt_offset(rules, state):
     """first_attempt_offset_W during the first attempt until anchored, else 0."""
     return rules.first_attempt_offset_W if state.attempt == 0 and not state.anchored else 0.0
@@ -340,6 +352,9 @@ def pose_command_step(rules, tables, state, inputs):
     push_aborted_at = _push_abort(rules.sequencer.retry_push, after, push_z, push_aborted_at, inputs.wrench_T)
     if after.primitive == 2 and before.primitive == 1 and not anchored and measured is not None:
         p_WTc, quat_WTc, anchored = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R), True
+    if rules.sequencer.lift_at_decision and after.primitive == 3 and before.primitive == 2:
+        p_WTc, quat_WTc = lift_anchor(tables, before._replace(elapsed=before.elapsed + rules.period), after,
+                                      p_WTc, quat_WTc)
     blend = state.blend
     if measured is not None and (not blend.started or retrying):
         span = rules.sequencer.retry_blend_s if retrying else 0.0

@@ -5,7 +5,9 @@ model and its learned thresholds):
 - 1 -> 2 when the switcher has decided contact (the skill re-anchors there);
 - 2 -> 3 when it has decided the lift (the slide's duration model, with the contact it sensed);
   the lift's trajectory then starts where the slide's phase is (`lead`: the slide's remaining
-  time, when it ends early), so the command does not jump;
+  time, when it ends early), so the command does not jump; with `lift_at_decision` (the variant
+  lift-at-decision) the lift's own motion starts at the decision, from where the slide is
+  (execution/pose_command.py re-anchors it), and the slide's remaining trajectory is not played;
 - the fingers close when the switcher says (`closing`, latched), and for the lift;
 - a supervisor RETRY restarts the approach (from its start, or a little before the learned
   contact); after a slide (the executed primitive >= 2: a push back follows) `retry_push_s`
@@ -99,6 +101,11 @@ class SequencerRules:
     # The first version's slide timer (an ablation): the lift starts when the slide has run its
     # learned duration, whatever the switcher decides.
     slide_timer: bool = False
+    # The lift's own motion starts at the switcher's decision (the variant lift-at-decision): the
+    # executed primitive is the decided one, and the slide's trajectory left when the decision
+    # comes (the duration model's slide ends before the reference demo's: 0.11 s in the shipped
+    # skill) is not played. Off: a lift decided early plays the slide's end first (`lead`).
+    lift_at_decision: bool = False
     # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
     # integrates the normal-force error against the demonstrated profile, m/(N*s). The
     # controller replaces this hand value (a ~0.1 s time constant on the arm's ~2 N/mm; 0.02
@@ -160,7 +167,8 @@ def sequence_step(rules, durations, state, sensed, mode, dt, closing=False):
     if state.primitive == 2:
         lift = elapsed >= durations[1] if rules.slide_timer else sensed >= 3
         if lift:
-            return SequencerState(3, 0.0, mode, lead=max(durations[1] - elapsed, 0.0), closing=True)
+            lead = 0.0 if rules.lift_at_decision else max(durations[1] - elapsed, 0.0)
+            return SequencerState(3, 0.0, mode, lead=lead, closing=True)
         return SequencerState(2, elapsed, mode, closing=state.closing or bool(closing))
     return state._replace(elapsed=elapsed, last_mode=mode)
 

@@ -24,7 +24,7 @@ def test_an_attempt_that_retried_still_counts_its_first_decision():
     np.testing.assert_allclose(timing.lift_delay_s, [1.0])              # first attempts without a retry only
     assert timing.guarded == 1
     row = timing_row("c", timing)
-    assert "| c | 4 | 35 (20 … 50) | 48 | 1 (25 %) | 2 (50 %) | - | 1.00 (1.00 … 1.00) | 0 | 1 | - |" == row
+    assert "| c | 4 | 35 (20 … 50) | 48 | 1 (25 %) | 2 (50 %) | - | 1.00 (1.00 … 1.00) | 0 | 1 | - | - |" == row
 
 
 def test_a_decision_after_the_blade_touched_the_object_is_counted_apart():
@@ -51,7 +51,12 @@ def test_the_belief_is_scored_on_every_frame_of_every_episode_that_logged_it():
     timing = switch_timing(scored + [episode(2.02, 2.00)])
     np.testing.assert_allclose(timing.frame_accuracy, [190 / 200, 1.0])
     np.testing.assert_array_equal(timing.confusion, [[140, 0, 0], [2, 90, 8], [0, 0, 160]])
-    assert timing_row("c", timing).endswith("| 0.975 (0.950) |")  # pooled: 390 of 400 frames
+    assert timing_row("c", timing).endswith("| 0.975 (0.950) | - |")  # pooled: 390 of 400 frames
+    # The decided primitive's frames, where logged.
+    scored[0]["decision_phase_confusion"] = [[88, 2, 0], [0, 50, 0], [0, 0, 60]]
+    timing = switch_timing(scored)
+    np.testing.assert_allclose(timing.decision_accuracy, [198 / 200])
+    assert timing_row("c", timing).endswith("| 0.975 (0.950) | 0.990 (0.990) |")
 
 
 def test_campaigns_without_the_true_phase_have_no_timing():

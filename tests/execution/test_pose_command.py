@@ -7,6 +7,7 @@ numbers (a few roundings of ~1e-16 each, e.g. a quaternion round trip or scipy's
 vector against our Rodrigues formula); 0 where the same operations are repeated.
 """
 
+import dataclasses as dc
 from types import SimpleNamespace
 
 import numpy as np
@@ -18,7 +19,7 @@ from drake_lfd.execution.pose_command import (Pose, PoseCommandInputs, PoseComma
                                               pose_command_step, pose_command_tables, pose_covariance,
                                               retry_setback_W, start_pose)
 from drake_lfd.execution.profiles import minimum_jerk
-from drake_lfd.execution.sequencer import SequencerRules, SequencerState, SupervisorMode
+from drake_lfd.execution.sequencer import SequencerRules, SequencerState, SupervisorMode, executed_primitive
 from drake_lfd.preprocess.orientation import rotation_from_quaternion
 
 DT = 0.02
@@ -387,3 +388,22 @@ def test_an_early_lift_continues_from_the_slide_without_a_jump():
     assert_pose(after, expected(OFFSETS[1] + 0.5, X_MEASURED))
     assert np.linalg.norm(after.p - before.p) == pytest.approx(np.linalg.norm(mean(DT)[:3] - mean(0)[:3]) * SCALES[0],
                                                                 rel=1e-9)
+
+
+def test_the_lift_at_decision_variant_lifts_at_once_from_where_the_slide_is():
+    # The same early decision, with lift_at_decision: the lift's own motion starts now (no lead,
+    # the executed primitive is 3 at once), from the slide's pose at that phase, and runs on as
+    # the skill's lift does, relative to there.
+    rules = RULES._replace(sequencer=dc.replace(SEQUENCER, lift_at_decision=True))
+    state = step(initial_state(TABLES), 2, X=X_MEASURED, rules=rules)
+    sliding = at(state, 2, 0.8 - 0.3 - DT)
+    lifted = step(sliding, 3, X=X_MEASURED, rules=rules)
+    assert lifted.sequence.primitive == 3 and lifted.sequence.lead == 0.0
+    assert executed_primitive(lifted.sequence) == 3
+    start = desired_pose(rules, TABLES, lifted, lifted.updated_at)
+    assert_pose(start, expected(OFFSETS[1] + 0.5, X_MEASURED))   # the slide's pose: no jump
+    later = desired_pose(rules, TABLES, lifted, lifted.updated_at + DT)
+    np.testing.assert_allclose(later.p - start.p, (mean(OFFSETS[2] + DT) - mean(OFFSETS[2]))[:3] * SCALES[:3],
+                               rtol=0, atol=1e-12)
+    # Without the variant the same decision plays the slide's remaining 0.3 s first.
+    assert executed_primitive(step(sliding, 3, X=X_MEASURED).sequence) == 2

@@ -49,6 +49,12 @@ def test_an_early_lift_is_executed_once_the_slide_has_run_out():
     assert executed_primitive(SequencerState(2, 0.3)) == 2 and executed_primitive(SequencerState(1, 0.3)) == 1
 
 
+def test_the_lift_at_decision_variant_executes_the_lift_when_it_is_decided():
+    rules = dc.replace(RULES, lift_at_decision=True)
+    state = advance(SequencerState(2, 1.2), sensed=3, rules=rules)
+    assert (state.primitive, state.lead, state.closing) == (3, 0.0, True) and executed_primitive(state) == 3
+
+
 def test_the_fingers_close_when_the_switcher_says_and_stay_closed():
     state = advance(SequencerState(2, 0.2), sensed=2, steps=5)
     assert finger_closure(RULES, DURATIONS, state) == 0.0
