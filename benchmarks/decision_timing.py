@@ -13,7 +13,8 @@ how many lifted before), how many episodes the contact force guard held back, an
 belief against the true phase on every logged frame (pooled accuracy, the worst episode's; then
 each campaign's frames by true phase and decoded primitive, and where the wrong ones are: the
 episodes picked at the first attempt against the retried ones, and of the first attempts' the
-lift believed early and the contact believed late).
+lift believed early and the contact believed late), and the decided primitive's frames so (the
+switcher's learned thresholds on that belief; campaigns made before it was logged have none).
 """
 
 import json
@@ -39,6 +40,9 @@ def main(argv=None):
             confusions.append(f"\n{folder.name}: frames by true phase (rows 1-3) and decoded primitive (columns 1-3)\n"
                               + "\n".join("  " + " ".join(f"{n:7d}" for n in row) for row in timing.confusion)
                               + "\n" + "\n".join(frame_error_lines(frame_errors(episodes))))
+        if timing is not None and timing.decision_confusion is not None:
+            confusions.append(f"\n{folder.name}: frames by true phase (rows 1-3) and the decided primitive (columns 1-3)\n"
+                              + "\n".join("  " + " ".join(f"{n:7d}" for n in row) for row in timing.decision_confusion))
     print("\n".join(lines + confusions))
     return 0
 

@@ -95,7 +95,8 @@ def test_the_readme_success_figures_are_the_committed_campaigns(row, folders):
 
 
 def test_the_readme_switching_figures_are_the_standard_campaigns():
-    """The targets table's contact timing and frame accuracy are the standard campaign's records."""
+    """The targets table's contact timing and frame accuracies (the belief's, the decided primitive's) are
+    the standard campaign's records."""
     from drake_lfd.analysis.switch_timing import CONTACT_WITHIN_S, switch_timing
 
     timing = switch_timing(json.loads((RESULTS / "standard_seed0_100" / "results.json").read_text())["episodes"])
@@ -106,3 +107,5 @@ def test_the_readme_switching_figures_are_the_standard_campaigns():
     assert f"**{100 * within / n:.0f} %** / **{100 * sum(delays < 0) / n:.0f} %**" in contact
     accuracy = f"{timing.confusion.trace() / timing.confusion.sum():.3f}"
     assert f"**{accuracy}**" in _measured_row("| the belief's frame accuracy vs the true phase |")
+    decided = f"{timing.decision_confusion.trace() / timing.decision_confusion.sum():.3f}"
+    assert f"**{decided}**" in _measured_row("| the decided primitive's frame accuracy vs the true phase")

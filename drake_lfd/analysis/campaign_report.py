@@ -42,10 +42,12 @@ def switch_timing_section(episodes):
         return ""
     text = ("\n## The switches against the true phase (the simulator's)\n\n" + TIMING_HEADER + "\n" +
             timing_row("this campaign", timing) + "\n")
-    if timing.confusion is not None:
-        text += ("\nThe belief's most probable primitive against the true phase, frames (rows: true 1-3; "
-                 "columns: decoded 1-3):\n\n| true \\ decoded | 1 | 2 | 3 |\n|---|---|---|---|\n" +
-                 "".join(f"| {i + 1} | " + " | ".join(map(str, row)) + " |\n" for i, row in enumerate(timing.confusion)))
+    for confusion, what in ((timing.confusion, "The belief's most probable primitive"),
+                            (timing.decision_confusion, "The decided primitive")):
+        if confusion is not None:
+            text += (f"\n{what} against the true phase, frames (rows: true 1-3; "
+                     "columns: decoded 1-3):\n\n| true \\ decoded | 1 | 2 | 3 |\n|---|---|---|---|\n" +
+                     "".join(f"| {i + 1} | " + " | ".join(map(str, row)) + " |\n" for i, row in enumerate(confusion)))
     return text
 
 
