@@ -326,3 +326,22 @@ def test_a_stuck_diff_ik_is_stopped_before_it_sprints(shipped_skill_file):
     assert record["events"][-1][1] == "STOP" and record["events"][-1][2].startswith("tracking lost"), record["events"]
     assert record["stopped_safely"] and record["joint_speed_ratio"] < 0.95
     assert 0.01 < record["max_tracking_lag_m"] < 0.015
+
+
+@pytest.mark.slow
+def test_the_lift_at_decision_variant_lifts_when_the_switcher_decides(shipped_skill):
+    # The variant executes the decided lift at once (no slide's rest first): at every logged
+    # sample the executed primitive is the decided one or trails it by the one 10 ms cycle the
+    # log's sampling puts between them, and the book is picked as by the shipped controller.
+    options = ablated_options("lift-at-decision", ControllerOptions())
+    episode = run_episode(load_scenario(default_scenario_path("book")), shipped_skill, options=options)
+    assert episode.result.success and episode.retries == 0, (episode.result, episode.events)
+    (t, executed), (_, decided) = episode.logs["primitive"], episode.logs["primitive_sensed"]
+    executed, decided = executed[:, 0], decided[:, 0]
+    lagging = np.flatnonzero(executed != decided)
+    assert np.all(executed[lagging] == decided[lagging - 1]) and list(np.unique(executed)) == [1, 2, 3]
+    assert t[np.argmax(executed >= 3)] - t[np.argmax(decided >= 3)] <= 0.01 + 1e-9
+    # The lift starts from where the slide is: the command does not jump (the joints' steps stay
+    # those of the arm's speed limits, as everywhere else in the run).
+    summary = run_summary(episode)
+    assert summary["joint_speed_ratio"] < 0.9 and summary["stopped_safely"]
