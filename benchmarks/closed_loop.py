@@ -1,10 +1,12 @@
 """Closed-loop cost of the learned controller, in one process: (a) the station alone (as
 benchmarks/sim_rtf.py), (b) one closed-loop episode (book, default scenario) with its RTF
-against (a) (target ratio >= 0.8) and against (a') the same episode's logged joint and gripper
-commands replayed open loop through the same station from C++ TrajectorySources (first-order
-hold; the same work without the controller: target ratio >= 0.9), both ratios the median of
+against (a) (target ratio >= 0.8) and against (a') the same episode's joint and gripper
+commands replayed open loop through the same station from C++ TrajectorySources (the commands of
+every 1 ms step, recorded by an untimed run of the episode with 1 kHz logs, held for their step:
+the replay's arm state and wrench are checked equal to the episode's, bit for bit, so it is the
+same physics without the controller: target ratio >= 0.9), both ratios the median of
 interleaved rounds (station, episode, its replay), (c) the controller's own 1 ms tick, run alone on the
-episode's recorded sensor logs (target p99 <= 250 us), both one AdvanceTo per tick from Python
+episode's sensor logs of every step (target p99 <= 250 us), both one AdvanceTo per tick from Python
 and inside one AdvanceTo as on the robot (each `--repeats` passes, interleaved: the medians of the passes'), with the median and p99 of each millisecond of
 the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
 per-system cProfile breakdown.
@@ -30,6 +32,7 @@ from sim_rtf import station_rtf  # noqa: E402
 
 from drake_lfd.app.controller import (ControllerOptions, build_controller, initialize_controller,  # noqa: E402
                                       nominal_contact_pose)
+from drake_lfd.app.run_loop import default_duration, run_skill  # noqa: E402
 from drake_lfd.app.sim_driver import SimDriver, run_episode  # noqa: E402
 from drake_lfd.paths import DATA_DIR  # noqa: E402
 from drake_lfd.robot.robot_model import Q_SCOOP_READY  # noqa: E402
@@ -56,10 +59,27 @@ def train_skill(out_dir):
     return load_skill(path)
 
 
-def replay_rtf(scenario, episode):
-    """RTF of the station alone replaying the episode's logged commands open loop (panda.position
-    and gripper.command from C++ TrajectorySources, first-order hold), with the episode's station
-    loggers, from the same initial state and noise seed, for the episode's simulated time."""
+class _CommandRecordingDriver(SimDriver):
+    """The sim driver with every log at the command rate (1 kHz): the commands of every step."""
+
+    log_periods = (TICK, TICK)
+
+
+def record_commands(scenario, skill):
+    """The closed-loop episode (as `run_episode` runs it) with its logs at 1 kHz: the Run whose
+    command and gripper logs hold the joint and finger command of every step (its physics is the
+    episode's: loggers only read)."""
+    options = ControllerOptions()
+    return run_skill(_CommandRecordingDriver(scenario), skill, nominal_contact_pose(skill, X_WK_of(scenario)), options,
+                     duration=default_duration(skill, options))
+
+
+def replay_rtf(scenario, episode, recorded):
+    """(RTF, dq, dF) of the station alone replaying the recorded commands of every step
+    (panda.position and gripper.command from C++ TrajectorySources, each held for its step) open
+    loop, with the episode's station loggers, from the same initial state and noise seed, for the
+    episode's simulated time. dq, dF: the largest difference of the replay's logged arm state and
+    wrench from the episode's (0: the same physics; inf if the replay logged fewer samples)."""
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.primitives import TrajectorySource
     from pydrake.trajectories import PiecewisePolynomial
@@ -70,18 +90,25 @@ def replay_rtf(scenario, episode):
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", driver.build_station())
     for port, name in (("panda.position", "command"), ("gripper.command", "gripper")):
-        t, data = episode.logs[name]
-        source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.FirstOrderHold(
+        t, data = recorded.logs[name]
+        source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
             np.append(t, t[-1] + 1.0), np.vstack([data, data[-1]]).T)))
         builder.Connect(source.get_output_port(), station.GetInputPort(port))
-    add_station_loggers(builder, station, *driver.log_periods)
+    loggers = add_station_loggers(builder, station, *driver.log_periods)
     driver.add_loggers(builder, station)
     simulator = Simulator(builder.Build())
     driver.configure(simulator)
     simulator.Initialize()
     start = time.perf_counter()
     simulator.AdvanceTo(episode.time)
-    return episode.time / (time.perf_counter() - start)
+    rtf = episode.time / (time.perf_counter() - start)
+    differences = []
+    for name in ("state", "wrench"):
+        replayed = loggers[name].FindLog(simulator.get_context()).data().T
+        logged = episode.logs[name][1]
+        n = min(len(replayed), len(logged))
+        differences.append(float(np.abs(replayed[:n] - logged[:n]).max()) if n == len(logged) else float("inf"))
+    return rtf, *differences
 
 
 def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
@@ -104,7 +131,7 @@ def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
         # Tick i runs the events of millisecond i: it ends half a tick later, so an event whose
         # time rounds a hair below i ms (0.002 + n * 0.01 in floating point) is still its own.
         t = (i + 0.5) * TICK
-        # Zero-order hold of each log at the tick (the state log is at 10 ms).
+        # Zero-order hold of each log at the tick.
         state_in.FixValue(context, state[max(np.searchsorted(t_state, t, side="right") - 1, 0)])
         wrench_in.FixValue(context, wrench[max(np.searchsorted(t_wrench, t, side="right") - 1, 0)])
         if profiler:
@@ -190,11 +217,15 @@ def main():
     # Interleaved rounds (station, episode, its replay), each ratio from one round's runs back to
     # back: a shared machine's load drifts over minutes, and medians of three separate blocks
     # paired an idle block with a loaded one (0.89 and 0.62 in two runs of the same code).
-    station, episodes, replay = [], [], []
+    recorded = record_commands(scenario, skill)
+    station, episodes, replay, replay_differences = [], [], [], []
     for _ in range(args.repeats):
         station.append(station_rtf(args.seconds)[0])
         episodes.append(run_episode(scenario, skill))
-        replay.append(replay_rtf(scenario, episodes[-1]))
+        rtf, *differences = replay_rtf(scenario, episodes[-1], recorded)
+        replay.append(rtf)
+        replay_differences.append(differences)
+    dq, dF = np.max(replay_differences, axis=0)
     closed = [e.time / e.wall_time for e in episodes]
     a, b, c = statistics.median(station), statistics.median(closed), statistics.median(replay)
     over_station = statistics.median(x / y for x, y in zip(closed, station))
@@ -204,12 +235,14 @@ def main():
     # (a shared machine's load moves one pass's p99 by 100 us), the passes' p99 listed.
     passes, running = [], []
     for _ in range(args.repeats):
-        passes.append(controller_ticks(skill, scenario, episodes[-1].logs, n_ticks) / 1e3)
-        running.append(controller_ticks_in_simulation(skill, scenario, episodes[-1].logs, n_ticks)[1:] / 1e3)
+        passes.append(controller_ticks(skill, scenario, recorded.logs, n_ticks) / 1e3)
+        running.append(controller_ticks_in_simulation(skill, scenario, recorded.logs, n_ticks)[1:] / 1e3)
     p50, p99, top = (statistics.median(np.percentile(t, q) for t in passes) for q in (50, 99, 100))
     r50, r99, r_top = (statistics.median(np.percentile(t, q) for t in running) for q in (50, 99, 100))
-    ticks_us = passes[int(np.argsort([np.percentile(t, 99) for t in passes])[len(passes) // 2])]  # the median pass
-    profiled_total, rows = system_breakdown(skill, scenario, episodes[-1].logs, n_ticks)
+    def median_pass(of):  # the pass with the median p99
+        return of[int(np.argsort([np.percentile(t, 99) for t in of])[len(of) // 2])]
+    ticks_us, running_us = median_pass(passes), median_pass(running)
+    profiled_total, rows = system_breakdown(skill, scenario, recorded.logs, n_ticks)
     r = episodes[-1].result
 
     print(f"episode: {scenario.object} {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}), "
@@ -219,7 +252,9 @@ def main():
     print(f"| (a) station alone RTF ({args.seconds:g} s) | {a:.3f} ({', '.join(f'{x:.3f}' for x in station)}) | |")
     print(f"| (b) closed loop RTF | {b:.3f} ({', '.join(f'{x:.3f}' for x in closed)}) | |")
     print(f"| (b)/(a), the median of the rounds' | {over_station:.3f} | >= 0.8 {'ok' if over_station >= 0.8 else 'MISSED'} |")
-    print(f"| (a') the episode's commands replayed open loop, RTF | {c:.3f} ({', '.join(f'{x:.3f}' for x in replay)}) | |")
+    print(f"| (a') the episode's commands replayed open loop, RTF (every step's command; the replay's arm state "
+          f"and wrench vs the episode's: max |dq| {dq:.3g} rad, max |dF| {dF:.3g}) | {c:.3f} "
+          f"({', '.join(f'{x:.3f}' for x in replay)}) | |")
     print(f"| (b)/(a'), the median of the rounds' | {over_replay:.3f} | >= 0.9 {'ok' if over_replay >= 0.9 else 'MISSED'} |")
     print(f"| controller tick p50 / p99 / max ({n_ticks} ticks; p99 of each pass: "
           f"{', '.join(f'{np.percentile(t, 99):.0f}' for t in passes)}) | {p50:.0f} / {p99:.0f} / "
@@ -227,10 +262,13 @@ def main():
     print(f"| the same, in one AdvanceTo (inputs from C++ sources, as on the robot; "
           f"{', '.join(f'{np.percentile(t, 99):.0f}' for t in running)}) | {r50:.0f} / {r99:.0f} / "
           f"{r_top:.0f} us | p99 <= 250 us {'ok' if r99 <= 250 else 'MISSED'} |")
-    of_ms = [ticks_us[np.arange(n_ticks) % 10 == k] for k in range(10)]
-    print(f"\nthe median pass's median tick of each millisecond of the 10 ms cycle, us: {' / '.join(f'{np.median(x):.0f}' for x in of_ms)}")
-    print(f"p99 of each millisecond, us: {' / '.join(f'{np.percentile(x, 99):.0f}' for x in of_ms)} "
-          f"(ms 0: the diff IK's solve, Drake's C++)")
+    # (the ticks inside one AdvanceTo start at tick 1: tick 0 holds the initialization's step)
+    for label, ticks, first in (("stepped from Python", ticks_us, 0), ("inside one AdvanceTo", running_us, 1)):
+        of_ms = [ticks[(np.arange(len(ticks)) + first) % 10 == k] for k in range(10)]
+        print(f"\n{label}, the median pass's median tick of each millisecond of the 10 ms cycle, us: "
+              f"{' / '.join(f'{np.median(x):.0f}' for x in of_ms)}")
+        print(f"p99 of each millisecond, us: {' / '.join(f'{np.percentile(x, 99):.0f}' for x in of_ms)} "
+              f"(ms 0: the diff IK's solve, Drake's C++)")
     print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
     print("| callback | us / tick | calls / tick |")
     print("|---|---|---|")

@@ -8,8 +8,8 @@ plant's contact solver, the diff IK, the Python systems and the rest of the fram
     py-spy record --native --rate 200 --format raw -o replay.txt -- python benchmarks/profile_split.py run replay --skill S
     python benchmarks/profile_split.py split closed.txt replay.txt
 
-`run` runs one untimed closed-loop episode first (the replay's commands; in `closed` mode too, so
-both files hold it), then three timed ones; `split` subtracts that first episode's share.
+`run` runs one untimed closed-loop episode first (the replay's commands, recorded at 1 kHz; in
+`closed` mode too, so both files hold it), then three timed ones; `split` subtracts that first episode's share.
 """
 
 import argparse
@@ -48,7 +48,7 @@ def split(path):
 
 def run(mode, skill_path):
     sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from closed_loop import replay_rtf
+    from closed_loop import record_commands, replay_rtf
 
     from drake_lfd.app.sim_driver import run_episode
     from drake_lfd.io.skill_file import load_skill
@@ -56,13 +56,13 @@ def run(mode, skill_path):
 
     skill = load_skill(skill_path)
     scenario = load_scenario(default_scenario_path("book"))
-    episode = run_episode(scenario, skill)
+    episode = record_commands(scenario, skill)
     for _ in range(REPEATS):
         if mode == "closed":
             timed = run_episode(scenario, skill)
             rtf = timed.time / timed.wall_time
         else:
-            rtf = replay_rtf(scenario, episode)
+            rtf = replay_rtf(scenario, episode, episode)[0]
         print(f"{mode} RTF under the profiler {rtf:.3f}")
 
 
