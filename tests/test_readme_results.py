@@ -43,7 +43,7 @@ def test_the_shipped_ablation_table_is_in_the_readme_and_the_earlier_ones_in_the
         assert comparison_table(campaigns) in document, folder
 
 
-@pytest.mark.parametrize("folder", ["standard_seed0_100", "moved_stack_seed0_100",
+@pytest.mark.parametrize("folder", ["standard_seed0_100", "standard_seed2_100", "moved_stack_seed0_100",
                                     "moved_stack_no_contact_search_seed0_100", "wider_seed5_40"])
 def test_the_readme_campaign_tables_are_their_reports(folder):
     assert _table_from(RESULTS / folder / "campaign.md", "| object |") in _text(ROOT / "README.md")
@@ -83,29 +83,42 @@ def _successes(folder):
     return f"{sum(bool(e['success']) for e in episodes)} / {len(episodes)}"
 
 
+def _listed(figures):
+    """Bold figures as the README lists them: **a**, **b** and **c**."""
+    bold = [f"**{figure}**" for figure in figures]
+    return bold[0] if len(bold) == 1 else ", ".join(bold[:-1]) + " and " + bold[-1]
+
+
+STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_100"]
+
+
 @pytest.mark.parametrize("row, folders", [
-    ("| standard campaign, 100 episodes (two seeds) |", ["standard_seed0_100", "standard_seed1_100"]),
+    ("| standard campaign, 100 episodes (three seeds) |", STANDARD_SEEDS),
     ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100"]),
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
-    ("| moved and turned stack, 100 episodes (two seeds) |", ["moved_stack_seed0_100", "moved_stack_seed1_100"]),
+    ("| moved and turned stack, 100 episodes (three seeds) |",
+     ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100"]),
 ])
 def test_the_readme_success_figures_are_the_committed_campaigns(row, folders):
     measured = _measured_row(row).strip("|").split("|")[1].strip()
-    assert measured.startswith(" and ".join(f"**{_successes(folder)}**" for folder in folders)), measured
+    assert measured.startswith(_listed([_successes(folder) for folder in folders])), measured
 
 
 def test_the_readme_switching_figures_are_the_standard_campaigns():
     """The targets table's contact timing and frame accuracies (the belief's, the decided primitive's) are
-    the standard campaign's records."""
+    the standard campaigns' records, seed by seed."""
     from drake_lfd.analysis.switch_timing import CONTACT_WITHIN_S, switch_timing
 
-    timing = switch_timing(json.loads((RESULTS / "standard_seed0_100" / "results.json").read_text())["episodes"])
-    delays = timing.contact_delay_s
-    n = len(delays)
-    within = sum(0 <= d <= CONTACT_WITHIN_S + 1e-9 for d in delays)
+    timings = [switch_timing(json.loads((RESULTS / folder / "results.json").read_text())["episodes"])
+               for folder in STANDARD_SEEDS]
     contact = _measured_row("| contact decided within 30 ms of the touch / before the touch |")
-    assert f"**{100 * within / n:.0f} %** / **{100 * sum(delays < 0) / n:.0f} %**" in contact
-    accuracy = f"{timing.confusion.trace() / timing.confusion.sum():.3f}"
-    assert f"**{accuracy}**" in _measured_row("| the belief's frame accuracy vs the true phase |")
-    decided = f"{timing.decision_confusion.trace() / timing.decision_confusion.sum():.3f}"
-    assert f"**{decided}**" in _measured_row("| the decided primitive's frame accuracy vs the true phase")
+    for seed, timing in enumerate(timings):
+        delays = timing.contact_delay_s
+        within = sum(0 <= d <= CONTACT_WITHIN_S + 1e-9 for d in delays)
+        before = sum(delays < 0)
+        assert f"**{100 * within / len(delays):.0f} %** / **{100 * before / len(delays):.0f} %** at seed {seed}" \
+            in contact
+    belief = [f"{t.confusion.trace() / t.confusion.sum():.3f}" for t in timings]
+    assert _listed(belief) in _measured_row("| the belief's frame accuracy vs the true phase |")
+    decided = [f"{t.decision_confusion.trace() / t.decision_confusion.sum():.3f}" for t in timings]
+    assert _listed(decided) in _measured_row("| the decided primitive's frame accuracy vs the true phase")
