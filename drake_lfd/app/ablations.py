@@ -13,7 +13,8 @@ switcher. "hand-press-gain" puts the press law's hand gain back in place of its 
 (app/press_loop.py; the default since commit 5b1afc7's variant became it). "slide-timer" is the
 first version's decisions (the force guard was its gate, at 25 % of the demonstrated sliding
 force; it also wanted the contact for 30 ms). "lift-at-decision" makes the executed lift the decided one (the slide's end is not
-played first). The folders made with the variants
+played first). "slide-check" retries a slide that presses on nothing at once
+(execution/supervision.py, rule 5a). The folders made with the variants
 `derived-press-gain` (5b1afc7) and `push-retry` (be5f10a) are today's `full`.
 """
 
@@ -57,6 +58,9 @@ ABLATIONS = {
                  "edge, not at the demos' contact (9.1 mm behind it)", dict(first_attempt_edge_margin=0.005), {}),
     "lift-at-decision": ("+ the lift's motion at the switcher's lift decision, from where the slide is: the slide's "
                          "remaining trajectory is not played first", dict(lift_at_decision=True), {}),
+    "slide-check": ("+ the empty-slide check: 0.2 s into the slide, a blade that presses on nothing (more "
+                    "likely the failed attempts' free air than the demos' slide) retries at once, not after the "
+                    "lift", {}, dict(supervisor=dict(slide_check_s=0.2))),
     "no-push-back": ("- the push back before a retry after a slide that lifted nothing: the retry aims at the "
                      "stack's top again (the controller up to commit be5f10a)", dict(retry_push=None), {}),
 }

@@ -63,7 +63,8 @@ from drake_lfd.execution.force_stop import FORCE_STOP_TICKS, ForceStopRules
 from drake_lfd.execution.oracle import OracleRules
 from drake_lfd.execution.press_gain import ServoGains
 from drake_lfd.execution.sequencer import SequencerRules, approach_run_out_s, retry_push_s
-from drake_lfd.execution.switcher import hmm_step_period
+from drake_lfd.execution.switcher import hmm_step_period, slide_forces
+from drake_lfd.learning.lift_check import LiftLoadModel, slide_press_model
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
 from drake_lfd.systems.force_stop import add_force_stop
@@ -262,6 +263,11 @@ def supervisor_rules(skill, options):
     if rules.retry_settle_s is None:
         rules = dc.replace(rules, retry_settle_s=options.sequencer.retry_lockout_s)
     rules = dc.replace(rules, retry_push_s=retry_push_s(options.sequencer))
+    if rules.slide_check_s is not None and rules.slide_force_model is None:
+        if skill.lift_load_model is None:
+            raise ConfigError("the slide check (rule 5a) needs the skill's failure model (train with failed attempts)")
+        rules = dc.replace(rules, slide_force_model=tuple(slide_press_model(
+            slide_forces(skill), LiftLoadModel.from_array(skill.lift_load_model))))
     if skill.lift_load_model is None or not options.learned_lift_check:
         return rules
     return dc.replace(rules, lift_load_model=tuple(skill.lift_load_model))

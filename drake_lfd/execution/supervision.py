@@ -34,6 +34,15 @@ Rules, in priority order, at every step of `period` seconds:
    contact -> RETRY, or STOP after `max_retries`. The learned approach and its guard descent
    have ended and the blade rests where nothing pushes it up (on the stack's edge, against its
    side): without this rule it waited there until the run's end.
+5a. Empty slide (off unless `slide_check_s` is set: the variant slide-check): `slide_check_s`
+   into primitive 2 the normal force of the tared, filtered tool wrench, F_T[normal_force_index]
+   (pressing into the stack positive), is judged by `slide_force_model` (a LiftLoadModel over
+   that force: the demos' slide and the failed attempts' free air, learning/lift_check.
+   slide_press_model): more likely free air than a slide (posterior >= 1/2) -> RETRY (retries +
+   1; its approach after the push back, as rule 5's), or STOP after `max_retries`. A blade that
+   came down on the object's top and shoves it along the stack presses on nothing (the object
+   goes ahead of it), and rule 5 would judge it only once the slide has pushed the object out of
+   every retry's reach. Judged once per entry into primitive 2.
 5. Failed slide: `judge_delay_s` into primitive 3 the normal force of the tared, filtered tool
    wrench, load_sign * F_T[normal_force_index], is the lift's load (an object's weight on the
    blade, pressing along -z_T; without an object the tare leaves ~0). With the skill's failure
@@ -85,6 +94,10 @@ class SupervisorRules:
     # `tracking_lag_s`; None = off.
     max_tracking_lag_m: Optional[float] = 0.01
     tracking_lag_s: float = 0.05
+    # Rule 5a, s into the slide; None = off (the variant slide-check sets it) ...
+    slide_check_s: Optional[float] = None
+    # ... and its model (a LiftLoadModel's fields; the controller fills it in from the skill).
+    slide_force_model: Optional[tuple] = None
 
 
 class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is cheap
@@ -97,15 +110,18 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
     approach_for: float = 0.0   # s in primitive 1 since the start or the last retry (RUN or RETRY)
     lagging_for: float = 0.0    # s the diff IK's tool has trailed its target by more than rule 2b's limit
     hold_joints: bool = False   # stopped by rule 2b: the joints are held where they are
+    slide_elapsed: float = 0.0  # s in primitive 2 (rule 5a; kept at 0 while it is off)
+    slide_judged: bool = False
 
     def as_vector(self):
         return np.array([self.mode, self.retries, self.judged, self.lift_elapsed, self.stale_for, self.blocked_for,
-                         self.approach_for, self.lagging_for, self.hold_joints], dtype=float)
+                         self.approach_for, self.lagging_for, self.hold_joints, self.slide_elapsed,
+                         self.slide_judged], dtype=float)
 
     @classmethod
     def from_vector(cls, v):
         x = np.asarray(v, dtype=float).tolist()  # Python floats, the same values
-        return cls(int(x[0]), int(x[1]), bool(x[2]), x[3], x[4], x[5], x[6], x[7], bool(x[8]))
+        return cls(int(x[0]), int(x[1]), bool(x[2]), x[3], x[4], x[5], x[6], x[7], bool(x[8]), x[9], bool(x[10]))
 
 
 def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt, force_stopped=False,
@@ -162,6 +178,10 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
             return _retry_or_stop(rules, state._replace(blocked_for=0.0), decisions,
                                   f"approach blocked: |F_T| = {tool_force:.1f} N >= {rules.blocked_force_N} N "
                                   f"for {rules.blocked_s} s")
+    if rules.slide_check_s is not None:
+        state, failure = _slide_check(rules, state, primitive, wrench_T, dt)
+        if failure:
+            return _retry_or_stop(rules, state, decisions, failure, wait_s=rules.retry_push_s)
     if primitive != 3:
         return state._replace(judged=False, lift_elapsed=0.0), decisions
     state = state._replace(lift_elapsed=state.lift_elapsed + dt)
@@ -185,6 +205,21 @@ def _retry_or_stop(rules, state, decisions, failure, wait_s=0.0):
             ("RETRY", f"{failure}, retry {state.retries + 1} of {rules.max_retries}")]
     return state._replace(mode=SupervisorMode.STOP), decisions + [
         ("STOP", f"{failure} after {state.retries} retries")]
+
+
+def _slide_check(rules, state, primitive, wrench_T, dt):
+    """Rule 5a: (the state, the failure's words or None)."""
+    if primitive != 2:
+        return state._replace(slide_elapsed=0.0, slide_judged=False), None
+    state = state._replace(slide_elapsed=state.slide_elapsed + dt)
+    if state.slide_judged or state.slide_elapsed < rules.slide_check_s - 1e-9 or state.mode != SupervisorMode.RUN:
+        return state, None
+    state = state._replace(slide_judged=True)
+    force = float(wrench_T[rules.normal_force_index])
+    p_free = empty_posterior(LiftLoadModel(*rules.slide_force_model), force)
+    if p_free < 0.5:
+        return state, None
+    return state, f"slide empty: it presses {force:.2f} N, P(free air) = {p_free:.3f}, {rules.slide_check_s} s in"
 
 
 def _lift_judgement(rules, load):

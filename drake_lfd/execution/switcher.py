@@ -175,13 +175,16 @@ def hmm_step_period(sample_period, time_step):
     return filter_ticks(sample_period, 1.0 / time_step) * time_step
 
 
-def sliding_force(skill):
-    """The median demonstrated normal force while sliding, N (the skill's profile over the
-    slide's samples)."""
+def slide_forces(skill):
+    """The demonstrated normal force over the slide's samples, N (the skill's profile)."""
     profile = np.asarray(skill.preprocessing.normal_force_profile, dtype=float)
     time = np.asarray(skill.time)
-    sliding = (time >= skill.primitive_offsets[1]) & (time < skill.primitive_offsets[2])
-    return float(np.median(profile[sliding]))
+    return profile[(time >= skill.primitive_offsets[1]) & (time < skill.primitive_offsets[2])]
+
+
+def sliding_force(skill):
+    """The median demonstrated normal force while sliding, N."""
+    return float(np.median(slide_forces(skill)))
 
 
 def switcher_model(skill, filter_rate_hz, tare_tool_weight=True, contact_force_fraction=None):

@@ -50,6 +50,17 @@ def fit_lift_load_model(loaded, empty, empty_prior=0.5):
     return model
 
 
+def slide_press_model(slide_forces, lift_model):
+    """The failure model turned on the slide (the supervisor's empty-slide check): a LiftLoadModel
+    of the slide's normal force F_T[normal] (N, pressing into the stack positive) whose loaded
+    class is the demos' slide (the mean and spread of `slide_forces`, the skill's profile over its
+    slide) and whose empty class is the failed attempts' free-air reading (`lift_model`'s empty
+    lifts: their load, -F_T[normal], negated; the same spread and prior)."""
+    forces = np.asarray(slide_forces, dtype=float)
+    return LiftLoadModel(float(forces.mean()), max(float(forces.std(ddof=1)), MIN_LOAD_STD),
+                         -lift_model.empty_mean, lift_model.empty_std, lift_model.empty_prior)
+
+
 def _log_normal(x, mean, std):
     return -0.5 * ((x - mean) / std) ** 2 - np.log(std)
 

@@ -181,6 +181,7 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert (options.sequencer.blocked_raise, options.sequencer.guard_depth) == (0.03, 0.06)
     assert (unsearched.sequencer.blocked_raise, unsearched.sequencer.guard_depth) == (0.0, 0.04)
     assert unsearched.supervisor.force_limit_N == options.supervisor.force_limit_N   # the rest kept
+    assert options.supervisor.slide_check_s is None and ablated_options("slide-check", options).supervisor.slide_check_s == 0.2
     assert ablated_options("full", options) == options
     with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
         ablated_options("no-learning", options)
@@ -269,6 +270,26 @@ def test_a_push_back_retry_picks_a_book_over_the_stacks_edge(shipped_skill_file)
     assert pushed["success"] and pushed["attempts"] == 2 and pushed["stopped_safely"], pushed["events"]
     assert pushed["true_touch_s"] is not None   # the second attempt met the stack, in front of the book
 
+
+
+@pytest.mark.slow
+def test_the_slide_check_retries_a_book_shoved_along_the_stack_before_it_is_out_of_reach(shipped_skill_file):
+    # The standard spec's episode 5 at seed 2: the blade comes down on the book's top (the book 12 mm
+    # behind the edge, the stack 6 mm lower than believed) and the first slide shoves the book 16 cm
+    # along the stack, pressing on nothing; judged at the lift, every retry then slides on the empty
+    # stack. With the slide check the slide retries 0.2 s in, and the second attempt picks the book.
+    from drake_lfd.app.campaign import draw_episodes, run_spec
+    from drake_lfd.app.campaign_spec import load_campaign_spec
+
+    spec = dc.replace(load_campaign_spec(Path(__file__).parents[2] / "examples" / "campaigns" / "standard.yaml"),
+                      skill=str(shipped_skill_file), episodes=6, seed=2)
+    episode = draw_episodes(spec)[5]
+    assert episode.object == "book"
+    checked = run_spec(dc.replace(spec, ablation="slide-check"), episode)
+    assert checked["success"] and checked["attempts"] == 2 and checked["stopped_safely"], checked["events"]
+    retry = next(event for event in checked["events"] if event[1] == "RETRY")
+    assert retry[2].startswith("slide empty") and retry[0] < checked["executed_slide_s"] + 0.25
+    assert checked["true_object_touch_s"] < checked["executed_slide_s"] < checked["true_touch_s"]
 
 
 @pytest.mark.slow

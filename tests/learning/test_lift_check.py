@@ -43,3 +43,17 @@ def test_too_few_or_inseparable_recordings_are_refused():
         fit_lift_load_model([1.0, 2.0, 3.0], [0.0])
     with pytest.raises(ValueError, match="cannot decide"):
         fit_lift_load_model([0.1, 0.2], [1.0, 1.2])
+
+
+def test_the_slide_press_model_is_the_demos_slide_against_the_failed_attempts_free_air():
+    from drake_lfd.learning.lift_check import slide_press_model
+
+    forces = np.array([5.0, 6.0, 7.5, 6.5])
+    lift = LiftLoadModel(1.7, 1.2, 0.29, 0.08, 0.4)
+    model = slide_press_model(forces, lift)
+    assert model == pytest.approx((forces.mean(), forces.std(ddof=1), -0.29, 0.08, 0.4), rel=1e-15)
+    # A slide pressing the demos' force is a slide; one pressing nothing (or pulled up) is free air.
+    assert empty_posterior(model, 6.0) < 1e-6 and empty_posterior(model, 0.0) > 0.999
+    assert empty_posterior(model, -3.0) == empty_posterior(model, -0.29)
+    # A flat profile still has the sensor's least spread.
+    assert slide_press_model([6.0, 6.0], lift).loaded_std == MIN_LOAD_STD

@@ -215,3 +215,27 @@ def test_the_tracking_rule_is_off_without_a_limit_and_a_force_stop_does_not_hold
     stopped.run(2, 1, wrench_S=np.array([30.0, 0.0, -30.0, 0.0, 0.0, 0.0]))
     assert stopped.mode == SupervisorMode.STOP
     assert stopped.system.GetOutputPort("hold_joints").Eval(stopped.context)[0] == 0.0   # the force limit retreats
+
+
+def test_the_slide_check_retries_a_slide_that_presses_on_nothing_and_only_then(forced_step):
+    # Rule 5a (the variant slide-check): the demos slide at 6.5 +- 1.0 N, free air reads 0 +- 0.08 N.
+    model = LiftLoadModel(6.5, 1.0, 0.0, 0.08)
+    rules = dataclasses.replace(RULES, slide_check_s=0.05, slide_force_model=tuple(model), retry_push_s=0.3)
+    pressing = Feed(forced_step, rules).run(1, 3).run(2, 4, normal_force=0.02)
+    assert pressing.mode == SupervisorMode.RUN               # not judged before slide_check_s
+    pressing.run(2, 1, normal_force=0.02)
+    assert (pressing.mode, pressing.retries) == (SupervisorMode.RETRY, 1)
+    time, _, reason = pressing.system.events[0]
+    assert time == pytest.approx(7 * PERIOD) and "slide empty" in reason and "0.02 N" in reason
+    assert f"P(free air) = {empty_posterior(model, 0.02):.3f}" in reason
+    # A slide on the stack presses: judged once, it runs on; a dip after the check is not judged again.
+    sliding = Feed(forced_step, rules).run(1, 3).run(2, 5, normal_force=4.5).run(2, 20, normal_force=0.0)
+    assert (sliding.mode, sliding.retries) == (SupervisorMode.RUN, 0) and sliding.decisions == []
+    # Each entry into the slide is judged again (a retry's slide).
+    sliding.run(1, 2).run(2, 5, normal_force=-0.5)           # pulled up: no press, free air
+    assert (sliding.mode, sliding.retries) == (SupervisorMode.RETRY, 1)
+
+
+def test_without_the_slide_check_a_free_slide_waits_for_the_lift(feed):
+    feed.run(1, 3).run(2, 30, normal_force=0.0)
+    assert (feed.mode, feed.retries) == (SupervisorMode.RUN, 0)
