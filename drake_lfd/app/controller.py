@@ -40,9 +40,11 @@ switch (C++) and the force stop's count (Python: a norm and a compare that chang
 the limit).
 The diff IK solves every `ik_period` (10 ms) for the pose one step ahead, and the interpolator
 ramps the joint command to that solution by the time it is due, so the command is as smooth
-as a 1 kHz diff IK's. The other Python systems run every 10 ms, each in its own millisecond of
-the cycle (`UPDATE_OFFSETS`): no 1 ms tick carries more than one of them. The measured tool pose
-(FK, Python) is sampled once per cycle for the switcher and the pose source; the desired pose
+as a 1 kHz diff IK's. The other Python systems run every 10 ms, spread over the cycle's
+milliseconds (`UPDATE_OFFSETS`): the switcher senses the wrench in one and decides in the next,
+and no millisecond carries more than one Python step but the two forward kinematics (the measured
+tool pose, sampled once per cycle for the switcher and the pose source, and the diff IK's
+tracking lag, sampled for the supervisor), which share one. The desired pose
 is sampled 2 ms before the diff IK solves (so the solve runs no Python) and looks ahead by
 the time until the solution is due.
 """
@@ -81,10 +83,11 @@ from drake_lfd.systems.wrench_filter import make_wrench_filter
 CONTROLLER_INPUTS = ("panda.state_estimated", "ft_sensor.wrench")
 CONTROLLER_COMMANDS = ("panda.position", "gripper.command")
 # Where in the 10 ms cycle each Python step runs, s (the diff IK solves at 0): the measured tool
-# pose is sampled, the switcher senses, the supervisor judges, the pose source sequences, and
-# its pose is sampled for the diff IK.
-UPDATE_OFFSETS = {"tool_pose_sample": 0.001, "switcher": 0.002, "supervisor": 0.004, "pose_source": 0.006,
-                  "pose_sample": 0.008}
+# pose is sampled (and the diff IK's tracking lag, for the supervisor), the switcher senses the
+# wrench and then decides, the supervisor judges, the pose source sequences, and its pose is
+# sampled for the diff IK.
+UPDATE_OFFSETS = {"tool_pose_sample": 0.001, "tracking_lag": 0.001, "switcher": 0.002, "switcher_decision": 0.003,
+                  "supervisor": 0.004, "pose_source": 0.006, "pose_sample": 0.008}
 
 
 @dc.dataclass(frozen=True)
@@ -185,7 +188,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     # The low-pass runs in C++ at the sensor's rate; the Python switcher only every HMM step.
     wrench_filter = builder.AddNamedSystem("wrench_filter", make_wrench_filter(skill))
     switcher = builder.AddNamedSystem("switcher", PrimitiveSwitcher(
-        skill, period=hmm_step_period(skill.sample_period, options.time_step), prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"], rules=options.sequencer,
+        skill, period=hmm_step_period(skill.sample_period, options.time_step), prefiltered=True, settle_s=0.05, offset=UPDATE_OFFSETS["switcher"],
+        decide_delay=UPDATE_OFFSETS["switcher_decision"] - UPDATE_OFFSETS["switcher"], rules=options.sequencer,
         start_tare=(options.start_tare_s, options.tare_least_force, options.tare_least_torque)))
     pose_source = builder.AddNamedSystem("pose_source", GmrPoseSource(
         skill, X_WTc_nominal, period=switcher.period, rules=options.sequencer,
@@ -203,7 +207,7 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
         options.time_step)
     builder.Connect(force_stop.GetOutputPort("tripped"), supervisor.GetInputPort("force_stop"))
     builder.Connect(supervisor.GetOutputPort("hold_joints"), force_stop.GetInputPort("hold"))
-    tracking_lag = builder.AddNamedSystem("tracking_lag", TrackingLag(robot_model))
+    tracking_lag = builder.AddNamedSystem("tracking_lag", TrackingLag(robot_model, options.ik_period, UPDATE_OFFSETS["tracking_lag"]))
     builder.Connect(diff_ik.GetOutputPort("joint_positions"), tracking_lag.GetInputPort("joint_positions"))
     builder.Connect(tracking_lag.GetOutputPort("stalled_lag"), supervisor.GetInputPort("tracking_lag"))
 

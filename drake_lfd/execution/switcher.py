@@ -249,11 +249,26 @@ def switcher_step(rules, model, state, inputs):
     return state, switcher_outputs(model, state)
 
 
+def settled(rules, time):
+    """Rule 1: the inputs are read from `settle_s` on."""
+    return time >= rules.settle_s
+
+
 def switcher_update(rules, model, state, inputs):
     """One filter tick (module doc, 1-5): the new SwitcherState alone (what the LeafSystem
-    keeps; its output ports compute the outputs when they are read)."""
-    if inputs.time < rules.settle_s:
+    keeps; its output ports compute the outputs when they are read). `switcher_sense` then,
+    on a decision tick, `switcher_decide`."""
+    if not settled(rules, inputs.time):
         return state
+    sensed = switcher_sense(rules, model, state, inputs)
+    if not rules.prefiltered and state.tick % rules.ticks_per_step:
+        return sensed._replace(tick=state.tick + 1)
+    return switcher_decide(rules, model, sensed, inputs.mode)
+
+
+def switcher_sense(rules, model, state, inputs):
+    """Rules 2-3 of a settled tick: the state with the tick's tared, filtered tool wrench
+    (wrench_T), the start tare's sum and the low-pass's state; the tick not yet counted."""
     load_free_S = model.wrench.load_free_wrench(inputs.F_S_S, inputs.R_WT @ model.R_TS, inputs.A_WGcm_W)
     tare_total, tared = state.tare_total, state.tared
     if tared < rules.tare_ticks:
@@ -263,15 +278,18 @@ def switcher_update(rules, model, state, inputs):
         if offset_S is not None:
             load_free_S = load_free_S - offset_S
     wrench_T = model.wrench.to_tool(load_free_S)
-    tick = state.tick
     if rules.prefiltered:
-        filtered, filter_state = wrench_T, state.filter_state   # tared at the current pose
-    else:
-        filtered, filter_state = model.wrench.filter_step(wrench_T, state.filter_state)
-        if tick % rules.ticks_per_step:
-            return state._replace(filter_state=filter_state, wrench_T=filtered, tick=tick + 1,
-                                  tare_total=tare_total, tared=tared)
-    mode = int(inputs.mode)
+        return state._replace(wrench_T=wrench_T, tare_total=tare_total, tared=tared)   # tared at the current pose
+    filtered, filter_state = model.wrench.filter_step(wrench_T, state.filter_state)
+    return state._replace(filter_state=filter_state, wrench_T=filtered, tare_total=tare_total, tared=tared)
+
+
+def switcher_decide(rules, model, state, mode):
+    """Rules 4-5 on a sensed state (`switcher_sense`'s, its wrench_T this tick's) and the
+    supervisor's mode: the decision step, or the retry's restart; the tick counted."""
+    filter_state, filtered, tick = state.filter_state, state.wrench_T, state.tick
+    tare_total, tared = state.tare_total, state.tared
+    mode = int(mode)
     since_retry = state.since_retry
     if mode == SupervisorMode.RETRY and state.last_mode != SupervisorMode.RETRY:
         since_retry = 0 if state.decided >= 2 else rules.push_steps   # a push back follows a slide only

@@ -8,8 +8,8 @@ from pydrake.systems.framework import LeafSystem
 from drake_lfd.errors import ConfigError
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode, retry_push_s
 from drake_lfd.execution.switcher import (COUNTERS, COUNTERS_GROUP, MODEL_STATE_GROUP, SwitcherInputs, SwitcherRules,
-                                          SwitcherState, filter_ticks, initial_state, switcher_belief, switcher_model,
-                                          switcher_update)
+                                          SwitcherState, filter_ticks, initial_state, settled, switcher_belief,
+                                          switcher_decide, switcher_model, switcher_sense, switcher_update)
 
 
 class PrimitiveSwitcher(LeafSystem):
@@ -32,6 +32,10 @@ class PrimitiveSwitcher(LeafSystem):
     sample a sensor driver (and the simulated plant, before its first step) reports zeros.
     `start_tare` (seconds, least force N, least torque N*m): the start tare's window after the
     settle, with the tool at rest, and the offsets it leaves alone (seconds 0: no tare).
+    `decide_delay` (s, prefiltered only; 0: none): each step's decision (`switcher_decide`: the
+    model's forward step and the rules) runs this long after its wrench is sensed
+    (`switcher_sense`), in an event of its own: no single tick of the caller's carries both. Read
+    the outputs no earlier than that.
 
     Input ports:
       ft_sensor.wrench (6): F_S_S [Fx Fy Fz Tx Ty Tz] in S, N and N*m.
@@ -53,7 +57,8 @@ class PrimitiveSwitcher(LeafSystem):
     """
 
     def __init__(self, skill, period=None, filter_rate_hz=None, tare_tool_weight=True, settle_s=0.02,
-                 prefiltered=False, offset=0.0, rules=SequencerRules(), start_tare=(0.0, 0.0, 0.0)):
+                 prefiltered=False, offset=0.0, rules=SequencerRules(), start_tare=(0.0, 0.0, 0.0),
+                 decide_delay=0.0):
         super().__init__()
         self.settle_s = float(settle_s)
         self.prefiltered = bool(prefiltered)
@@ -80,8 +85,15 @@ class PrimitiveSwitcher(LeafSystem):
         self._A_WGcm = self.DeclareVectorInputPort("A_WGcm_measured", 6)
         self._groups = [self.DeclareDiscreteState(value) for value in initial_state(self.model).as_groups()]
         self._counters = self._groups[COUNTERS_GROUP]
-        self.DeclarePeriodicDiscreteUpdateEvent(tick_period,
-                                                float(offset), self._update)
+        self.decide_delay, self.offset = float(decide_delay), float(offset)
+        if self.decide_delay and not (self.prefiltered and 0 < self.decide_delay < self.period):
+            raise ConfigError(f"PrimitiveSwitcher: decide_delay {decide_delay} s needs prefiltered and must "
+                              f"lie within the period {self.period} s")
+        if self.decide_delay:
+            self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._sense)
+            self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset) + self.decide_delay, self._decide)
+        else:
+            self.DeclarePeriodicDiscreteUpdateEvent(tick_period, float(offset), self._update)
         self.DeclareForcedDiscreteUpdateEvent(self._update)
         # Each port reads only its own part of the state (the belief alone needs the model's).
         for port, field in (("primitive", "decided"), ("closing", "closing"), ("contact_guard", "guarding")):
@@ -107,15 +119,35 @@ class PrimitiveSwitcher(LeafSystem):
                               "connect A_WGcm_measured (the tool's spatial acceleration)")
         return self._A_WGcm.Eval(context)
 
-    def _update(self, context, discrete_state):
-        inputs = SwitcherInputs(
-            time=context.get_time(), F_S_S=self._wrench.Eval(context),
-            R_WT=self._X_WT.Eval(context).rotation().matrix(),
-            mode=int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN,
-            A_WGcm_W=self._acceleration(context))
+    def _inputs(self, context, mode=SupervisorMode.RUN):
+        return SwitcherInputs(time=context.get_time(), F_S_S=self._wrench.Eval(context),
+                              R_WT=self._X_WT.Eval(context).rotation().matrix(), mode=mode,
+                              A_WGcm_W=self._acceleration(context))
+
+    def _mode_now(self, context):
+        return int(self._mode.Eval(context)[0]) if self._mode.HasValue(context) else SupervisorMode.RUN
+
+    def _step(self, context, discrete_state, step):
+        """Stores step(the state) (read-only views of the context's groups) in discrete_state."""
         groups = context.get_discrete_state()
         views = [groups.value(g) for g in self._groups]   # read-only
-        state = switcher_update(self.rules, self.model, SwitcherState.from_groups(*views, copy=False), inputs)
+        state = step(SwitcherState.from_groups(*views, copy=False))
         for group, value, view in zip(self._groups, state.as_groups(), views):
             if value is not view:  # discrete_state comes holding the current values
                 discrete_state.set_value(group, value)
+
+    def _update(self, context, discrete_state):
+        inputs = self._inputs(context, self._mode_now(context))
+        self._step(context, discrete_state, lambda state: switcher_update(self.rules, self.model, state, inputs))
+
+    def _sense(self, context, discrete_state):
+        if settled(self.rules, context.get_time()):
+            inputs = self._inputs(context)
+            self._step(context, discrete_state, lambda state: switcher_sense(self.rules, self.model, state, inputs))
+
+    def _decide(self, context, discrete_state):
+        # The step's sense event time, as the grid puts it: the decision runs iff its sense did.
+        sensed_at = self.offset + round((context.get_time() - self.decide_delay - self.offset) / self.period) * self.period
+        if settled(self.rules, sensed_at):
+            mode = self._mode_now(context)
+            self._step(context, discrete_state, lambda state: switcher_decide(self.rules, self.model, state, mode))

@@ -4,7 +4,7 @@ at its centre of mass from its joint velocities, on the controller's own model."
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.multibody.tree import JacobianWrtVariable
-from pydrake.systems.framework import LeafSystem, ValueProducer
+from pydrake.systems.framework import LeafSystem
 
 from drake_lfd.robot import rig
 from drake_lfd.robot.robot_model import SENSOR_FRAME, TOOL_FRAME
@@ -13,8 +13,10 @@ from drake_lfd.robot.robot_model import SENSOR_FRAME, TOOL_FRAME
 class ToolPoseFromState(LeafSystem):
     """Forward kinematics of the scoop tool frame T (what franka_ros does for O_T_EE).
 
-    The robot model's context lives in a cache entry of this system's context (one per Drake
-    context, cloned with it), set to the estimated positions whenever the input changes.
+    Each output sets a scratch robot-model context to the estimated positions and reads the
+    kinematics from it (the outputs are functions of the input alone; Drake caches them per
+    context). A cache entry holding a plant context cost four times the kinematics in Python
+    calls, on every millisecond that reads the pose or the velocity (benchmarks/closed_loop.py).
 
     Input ports:
       panda.state_estimated (14): [q, v] of the arm.
@@ -28,27 +30,21 @@ class ToolPoseFromState(LeafSystem):
         super().__init__()
         self.robot_model = robot_model
         self._plant = robot_model
-        self._T = robot_model.GetFrameByName(TOOL_FRAME)
+        self._T, self._S, self._W = (robot_model.GetFrameByName(TOOL_FRAME), robot_model.GetFrameByName(SENSOR_FRAME),
+                                     robot_model.world_frame())
+        self._scratch = robot_model.CreateDefaultContext()
         self._state = self.DeclareVectorInputPort("panda.state_estimated", 14)
-        self._plant_context = self.DeclareCacheEntry(
-            "robot model context at the estimated positions",
-            ValueProducer(allocate=lambda: AbstractValue.Make(robot_model.CreateDefaultContext()),
-                          calc=self._calc_plant_context),
-            prerequisites_of_calc={self._state.ticket()})
         self.DeclareAbstractOutputPort("X_WT_measured", lambda: AbstractValue.Make(RigidTransform()),
                                        self._calc)
-        self._S = robot_model.GetFrameByName(SENSOR_FRAME)
         self.DeclareVectorOutputPort("V_WGcm_measured", 6, self._calc_com_velocity)
 
-    def _calc_plant_context(self, context, value):
-        self._plant.SetPositions(value.get_mutable_value(), self._state.Eval(context)[:7])
-
     def _calc_com_velocity(self, context, output):
-        plant = self._plant
-        J = plant.CalcJacobianSpatialVelocity(self._plant_context.Eval(context), JacobianWrtVariable.kV,
-                                              self._S, rig.p_SGcm_S, plant.world_frame(), plant.world_frame())
-        output.SetFromVector(J @ self._state.Eval(context)[7:])
+        state = self._state.Eval(context)
+        self._plant.SetPositions(self._scratch, state[:7])
+        J = self._plant.CalcJacobianSpatialVelocity(self._scratch, JacobianWrtVariable.kV, self._S, rig.p_SGcm_S,
+                                                    self._W, self._W)
+        output.SetFromVector(J @ state[7:])
 
     def _calc(self, context, output):
-        plant_context = self._plant_context.Eval(context)
-        output.set_value(self._plant.CalcRelativeTransform(plant_context, self._plant.world_frame(), self._T))
+        self._plant.SetPositions(self._scratch, self._state.Eval(context)[:7])
+        output.set_value(self._plant.CalcRelativeTransform(self._scratch, self._W, self._T))

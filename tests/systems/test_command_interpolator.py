@@ -44,19 +44,29 @@ def test_the_input_period_must_be_whole_output_periods():
         make_command_interpolator(7, 0.0105, 0.001)
 
 
-def test_each_python_step_has_its_own_millisecond_of_the_cycle(skill):
+def test_the_python_steps_are_spread_over_the_cycle(skill):
+    """Each Python step at its UPDATE_OFFSETS millisecond, one per millisecond but the two
+    forward kinematics (tool pose and tracking lag), and none in the diff IK's."""
     controller = build_controller(skill, RigidTransform([0.5, 0.0, 0.4]), Q_SCOOP_READY,
                                   ControllerOptions(servo=SimDriver.servo))
     schedule = {}
-    for name in ("switcher", "supervisor", "pose_source", "diff_ik"):
+    for name in ("supervisor", "pose_source", "tracking_lag", "diff_ik"):
         event = controller.GetSubsystemByName(name).GetUniquePeriodicDiscreteUpdateAttribute()
         schedule[name] = (round(event.period_sec(), 6), round(event.offset_sec(), 6))
     for name in ("tool_pose_sample", "pose_sample"):  # ZeroOrderHold of abstract values
         hold = controller.GetSubsystemByName(name)
         schedule[name] = (round(hold.period(), 6), round(hold.offset(), 6))
+    switcher = controller.GetSubsystemByName("switcher")
+    assert switcher.GetUniquePeriodicDiscreteUpdateAttribute() is None   # two events: sense, then decide
+    schedule["switcher"] = (round(switcher.period, 6), round(switcher.offset, 6))
+    schedule["switcher_decision"] = (round(switcher.period, 6), round(switcher.offset + switcher.decide_delay, 6))
     assert schedule.pop("diff_ik") == (0.01, 0.0)
-    # The HMM's steps at the skill's sample period, the two samples at the diff IK's.
-    period = {name: 0.01 for name in ("tool_pose_sample", "pose_sample")}
-    period.update({name: round(skill.sample_period, 6) for name in ("switcher", "supervisor", "pose_source")})
+    # The HMM's steps at the skill's sample period, the samples at the diff IK's.
+    period = {name: 0.01 for name in ("tool_pose_sample", "pose_sample", "tracking_lag")}
+    period.update({name: round(skill.sample_period, 6)
+                   for name in ("switcher", "switcher_decision", "supervisor", "pose_source")})
     assert schedule == {name: (period[name], offset) for name, offset in UPDATE_OFFSETS.items()}
-    assert len(set(UPDATE_OFFSETS.values()) | {0.0}) == len(UPDATE_OFFSETS) + 1
+    shared = {UPDATE_OFFSETS["tool_pose_sample"]: 2}
+    for offset in set(UPDATE_OFFSETS.values()):
+        assert list(UPDATE_OFFSETS.values()).count(offset) == shared.get(offset, 1)
+    assert 0.0 not in UPDATE_OFFSETS.values()

@@ -190,3 +190,46 @@ def test_the_leaf_system_keeps_exactly_the_pure_steps_state(skill, synthetic_dat
         for group, expected in enumerate(state.as_groups()):
             np.testing.assert_array_equal(context.get_discrete_state(group).value(), expected)
     assert state.tared == switcher.rules.tare_ticks and state.since_retry == -1 and state.decided > 1
+
+
+def test_a_decision_delayed_after_its_sense_keeps_the_one_event_state(skill, synthetic_dataset):
+    # The controller's split: the wrench sensed at the step's event, the decision 1 ms later in
+    # an event of its own (the inputs change every ms in between). Bit for bit the one-event
+    # switcher's state after each step, across the settle and a retry.
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import ConstantValueSource, TrajectorySource
+    from pydrake.common.value import AbstractValue
+    from pydrake.trajectories import PiecewisePolynomial
+
+    rules = SequencerRules(retry_backoff_s=0.5, retry_lockout_s=0.06, retry_push=None)
+    kwargs = dict(settle_s=0.05, prefiltered=True, offset=0.002, rules=rules, start_tare=(0.05, 0.2, 0.01))
+    X_WT = tool_pose(0)
+    wrench_T = np.repeat(synthetic_dataset.wrench[0] * SCALE, 20, axis=0)     # 1 kHz from 50 Hz
+    t = np.arange(len(wrench_T)) * 0.001
+    readings = np.array([sensor_reading(w, X_WT) for w in wrench_T]) + np.linspace(0.0, 0.2, len(t))[:, None]
+    mode = np.where((t > 0.4 * t[-1]) & (t < 0.4 * t[-1] + 0.1), float(SupervisorMode.RETRY), float(SupervisorMode.RUN))
+    builder = DiagramBuilder()
+    wrench = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(t, readings.T)))
+    modes = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(t, mode[None, :])))
+    pose = builder.AddSystem(ConstantValueSource(AbstractValue.Make(X_WT)))
+    switchers = [builder.AddSystem(PrimitiveSwitcher(skill, decide_delay=delay, **kwargs)) for delay in (0.0, 0.001)]
+    for switcher in switchers:
+        builder.Connect(wrench.get_output_port(), switcher.GetInputPort("ft_sensor.wrench"))
+        builder.Connect(modes.get_output_port(), switcher.GetInputPort("supervisor_mode"))
+        builder.Connect(pose.get_output_port(), switcher.GetInputPort("X_WT_measured"))
+        if switcher.model.wrench.compensates_inertia:
+            builder.Connect(builder.AddSystem(ConstantValueSource(AbstractValue.Make(np.zeros(6)))).get_output_port(),
+                            switcher.GetInputPort("A_WGcm_measured"))
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    decided = set()
+    for k in range(int(t[-1] / switchers[0].period) - 1):
+        simulator.AdvanceTo(0.002 + k * switchers[0].period + 0.0015)     # after both events of step k
+        one, split = (s.GetMyContextFromRoot(context) for s in switchers)
+        for group in range(one.num_discrete_state_groups()):
+            np.testing.assert_array_equal(split.get_discrete_state(group).value(), one.get_discrete_state(group).value())
+        decided.add(int(switchers[1].GetOutputPort("primitive").Eval(split)[0]))
+    assert switchers[0].GetOutputPort("belief").Eval(one)[0] < 1.0 and len(decided) > 1   # it stepped and decided
+    with pytest.raises(ConfigError, match="decide_delay"):
+        PrimitiveSwitcher(skill, decide_delay=0.001)        # not prefiltered

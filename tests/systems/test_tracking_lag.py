@@ -9,7 +9,7 @@ from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controll
 from drake_lfd.systems.tracking_lag import TrackingLag
 
 
-def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
+def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target(forced_step):
     robot_model = make_controller_plant()
     plant_context = robot_model.CreateDefaultContext()
     q = np.array(Q_SCOOP_READY) + np.array([0.05, -0.1, 0.02, 0.1, 0.0, -0.05, 0.3])
@@ -32,6 +32,9 @@ def test_the_lag_is_the_distance_from_the_commanded_tool_to_its_target():
     system.GetInputPort("joint_positions").FixValue(context, np.array(Q_SCOOP_READY))
     expected = np.linalg.norm(X_ready.translation() - shifted.translation())
     np.testing.assert_allclose(system.GetOutputPort("lag").Eval(context)[0], expected, rtol=1e-12)
+    # The stall's lag is the sample's: the last one's until the next.
+    assert system.GetOutputPort("stalled_lag").Eval(context)[0] == 0.0
+    forced_step(system, context)
     np.testing.assert_allclose(system.GetOutputPort("stalled_lag").Eval(context)[0], expected, rtol=1e-12)
     # At speed (a joint at 0.9 of its limit, as the diff IK commands at most): the lag is the plan, slowed.
     moving = np.zeros(7)
