@@ -1,9 +1,10 @@
 """What the supervisor's tracking rule (rule 2b: systems/tracking_lag.py) costs the controller,
 in one process: the controller alone on one episode's recorded sensor logs (book, default
-scenario; as benchmarks/closed_loop.py's ticks), `--repeats` passes. At each supervisor step (the
-4th millisecond of the 10 ms cycle: controller.UPDATE_OFFSETS) the rule's input, the stalled lag,
-is evaluated on its own just before the tick (the forward kinematics of the diff IK's new
-positions, the speed check), timed, and then found cached by the supervisor's update. Reports that
+scenario; as benchmarks/closed_loop.py's ticks), `--repeats` passes. In the millisecond where
+the tracking lag is sampled for the supervisor (controller.UPDATE_OFFSETS["tracking_lag"]) the
+lag, the forward kinematics of the diff IK's positions against its target, is evaluated on its
+own just before the tick, timed (the sample's own call computes the same again; the supervisor
+then reads the sample and the arm's speed). Reports that
 cost per cycle against the cycle's ten ticks (the rule's share of the controller's time), and the
 tick's mean and p99 in the same passes. (Two controllers, with and without the rule, stepped in turn
 tick by tick were tried first: whichever ran first in a tick took about 17 % longer in every
@@ -24,7 +25,8 @@ from pydrake.systems.analysis import Simulator
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from closed_loop import SIM_OPTIONS, TICK  # noqa: E402
 
-from drake_lfd.app.controller import build_controller, initialize_controller, nominal_contact_pose  # noqa: E402
+from drake_lfd.app.controller import (UPDATE_OFFSETS, build_controller, initialize_controller,  # noqa: E402
+                                      nominal_contact_pose)
 from drake_lfd.app.sim_driver import run_episode  # noqa: E402
 from drake_lfd.io.skill_file import load_skill  # noqa: E402
 from drake_lfd.robot.robot_model import Q_SCOOP_READY  # noqa: E402
@@ -78,10 +80,11 @@ def main():
     for _ in range(args.repeats):
         ticker = Ticker(skill, scenario, episode.logs, SIM_OPTIONS)
         lag = ticker.controller.GetSubsystemByName("tracking_lag")
-        lag_port, lag_context = lag.GetOutputPort("stalled_lag"), lag.GetMyContextFromRoot(ticker.context)
+        lag_port, lag_context = lag.GetOutputPort("lag"), lag.GetMyContextFromRoot(ticker.context)
+        sampled_at = int(round(UPDATE_OFFSETS["tracking_lag"] / TICK))
         rule, ticks = [], np.empty(n_ticks)
         for i in range(n_ticks):
-            if i % 10 == 4:
+            if i % 10 == sampled_at:
                 ticker.set_inputs(i)
                 start = time.perf_counter_ns()
                 lag_port.Eval(lag_context)
@@ -95,7 +98,7 @@ def main():
     print(f"episode: {scenario.object}, {episode.time:.2f} s simulated, {n_ticks} ticks; {args.repeats} passes, medians of the passes\n")
     print("| measure | value |")
     print("|---|---|")
-    print(f"| the rule's input per supervisor step: mean / p99 (us) | {per_cycle:.1f} / "
+    print(f"| the rule's input (the lag's kinematics) per cycle: mean / p99 (us) | {per_cycle:.1f} / "
           f"{statistics.median(float(np.percentile(r, 99)) for r in rule_us):.1f} |")
     print(f"| the controller's tick: mean / p99 (us) | {mean_tick:.1f} / "
           f"{statistics.median(float(np.percentile(t, 99)) for t in ticks_us):.0f} |")
