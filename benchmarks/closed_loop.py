@@ -8,7 +8,7 @@ same physics without the controller: target ratio >= 0.9), both ratios the media
 interleaved rounds (station, episode, its replay), (c) the controller's own 1 ms tick, run alone on the
 episode's sensor logs of every step (target p99 <= 250 us), both one AdvanceTo per tick from Python
 and inside one AdvanceTo as on the robot (each `--repeats` passes, interleaved: the medians of the passes'), with the median and p99 of each millisecond of
-the 10 ms cycle (the Python steps each have their own: controller.UPDATE_OFFSETS) and a
+the 10 ms cycle (where the Python steps run: controller.UPDATE_OFFSETS) and a
 per-system cProfile breakdown.
 
     python benchmarks/closed_loop.py [--skill skill.npz] [--seconds 10] [--repeats 3] [--ticks N]
