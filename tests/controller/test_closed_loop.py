@@ -49,9 +49,11 @@ def test_every_controller_event_is_on_the_command_grid(shipped_skill):
     assert shipped_skill.sample_period != 0.01
     scenario = load_scenario(default_scenario_path("book"))
     diagram, controller, _, q_initial = build_episode_diagram(scenario, shipped_skill)
-    for name in ("switcher", "pose_source", "supervisor", "tool_acceleration"):
+    for name in ("pose_source", "supervisor", "tool_acceleration", "tracking_lag"):
         event = controller.GetSubsystemByName(name).GetUniquePeriodicDiscreteUpdateAttribute()
         assert event.period_sec() == 10 * scenario.time_step, name
+    switcher = controller.GetSubsystemByName("switcher")   # two events: the sense, then the decision
+    assert switcher.period == 10 * scenario.time_step and switcher.decide_delay == scenario.time_step
     simulator = Simulator(diagram)
     initialize_controller(controller, simulator.get_mutable_context(), q_initial)
     stamps = []
