@@ -3,19 +3,21 @@ put back), by name, for campaigns that measure what each rule contributes.
 
 `ablated_options(name, options)` returns the ControllerOptions of the ablation; "full" is the
 controller as it ships (the switcher's learned decisions with the contact force guard, the
-trajectory's low-pass and monotone slide, the press, the informed retry (from the approach's
-start, aimed at the height the failed attempt touched, and after a slide nearer the stack's
-edge) with its hop and, after a slide that lifted nothing, the push back before it, the guard
-descent, the contact search (a blocked approach retries higher), the approach's time limit and
-the start tare).
+trajectory's low-pass and monotone slide, the press, the empty-slide check, the informed retry
+(from the approach's start, aimed at the height the failed attempt touched, and after a slide
+nearer the stack's edge) with its hop and, after a slide that lifted nothing, the push back
+before it, the guard descent, the contact search (a blocked approach retries higher), the
+approach's time limit and the start tare).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "hand-press-gain" puts the press law's hand gain back in place of its derivation
 (app/press_loop.py; the default since commit 5b1afc7's variant became it). "slide-timer" is the
 first version's decisions (the force guard was its gate, at 25 % of the demonstrated sliding
 force; it also wanted the contact for 30 ms). "lift-at-decision" makes the executed lift the decided one (the slide's end is not
-played first). "slide-check" retries a slide that presses on nothing at once
-(execution/supervision.py, rule 5a). The folders made with the variants
-`derived-press-gain` (5b1afc7) and `push-retry` (be5f10a) are today's `full`.
+played first). "no-slide-check" judges a slide that presses on nothing only after the lift
+(execution/supervision.py, rule 5a: the controller up to commit 734fd09); "slide-check", the
+variant that made the check the default, is the check as it ships (a no-op on "full"). The
+folders made with the variants `derived-press-gain` (5b1afc7), `push-retry` (be5f10a) and
+`slide-check` are today's `full`.
 """
 
 import dataclasses as dc
@@ -58,9 +60,11 @@ ABLATIONS = {
                  "edge, not at the demos' contact (9.1 mm behind it)", dict(first_attempt_edge_margin=0.005), {}),
     "lift-at-decision": ("+ the lift's motion at the switcher's lift decision, from where the slide is: the slide's "
                          "remaining trajectory is not played first", dict(lift_at_decision=True), {}),
-    "slide-check": ("+ the empty-slide check: 0.2 s into the slide, a blade that presses on nothing (more "
-                    "likely the failed attempts' free air than the demos' slide) retries at once, not after the "
-                    "lift", {}, dict(supervisor=dict(slide_check_s=0.2))),
+    "slide-check": ("= the empty-slide check as it ships (the variant that became the default): 0.2 s into the "
+                    "slide, a blade that presses on nothing (more likely the failed attempts' free air than the "
+                    "demos' slide) retries at once", {}, dict(supervisor=dict(slide_check_s=0.2))),
+    "no-slide-check": ("- the empty-slide check: a slide that presses on nothing is judged after the lift (the "
+                       "controller up to commit 734fd09)", {}, dict(supervisor=dict(slide_check_s=None))),
     "no-push-back": ("- the push back before a retry after a slide that lifted nothing: the retry aims at the "
                      "stack's top again (the controller up to commit be5f10a)", dict(retry_push=None), {}),
 }

@@ -96,7 +96,9 @@ class ControllerOptions:
     time_step: float = 0.001
     # Diff IK solve period, s (a whole number of command steps).
     ik_period: float = 0.01
-    supervisor: SupervisorRules = SupervisorRules()
+    # The supervisor's rules; the empty-slide check (rule 5a) 0.2 s into the slide, on the
+    # skill's failure model (off with a skill that has none, as the learned lift check).
+    supervisor: SupervisorRules = SupervisorRules(slide_check_s=0.2)
     sequencer: SequencerRules = SequencerRules()
     # Shift of the first attempt's approach, m in W: an injected miss that exercises the retry.
     first_attempt_offset_W: tuple = (0.0, 0.0, 0.0)
@@ -260,7 +262,8 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 def supervisor_rules(skill, options):
     """The supervisor's rules: the options', with the approach's time limit from the skill (unless
     the options set one), a retry settled after the sequencer's lockout, and the skill's failure
-    model of the lift when it has one and the options want it."""
+    model of the lift when it has one and the options want it, and the empty-slide check on that
+    model (off without one)."""
     rules = options.supervisor
     if rules.approach_timeout_s is None:
         rules = dc.replace(rules, approach_timeout_s=approach_time_limit(skill.primitive_durations[0], options))
@@ -269,7 +272,7 @@ def supervisor_rules(skill, options):
     rules = dc.replace(rules, retry_push_s=retry_push_s(options.sequencer))
     if rules.slide_check_s is not None and rules.slide_force_model is None:
         if skill.lift_load_model is None:
-            raise ConfigError("the slide check (rule 5a) needs the skill's failure model (train with failed attempts)")
+            return dc.replace(rules, slide_check_s=None)
         rules = dc.replace(rules, slide_force_model=tuple(slide_press_model(
             slide_forces(skill), LiftLoadModel.from_array(skill.lift_load_model))))
     if skill.lift_load_model is None or not options.learned_lift_check:

@@ -34,7 +34,7 @@ Rules, in priority order, at every step of `period` seconds:
    contact -> RETRY, or STOP after `max_retries`. The learned approach and its guard descent
    have ended and the blade rests where nothing pushes it up (on the stack's edge, against its
    side): without this rule it waited there until the run's end.
-5a. Empty slide (off unless `slide_check_s` is set: the variant slide-check): `slide_check_s`
+5a. Empty slide (off when `slide_check_s` is None; the controller sets 0.2 s): `slide_check_s`
    into primitive 2 the normal force of the tared, filtered tool wrench, F_T[normal_force_index]
    (pressing into the stack positive), is judged by `slide_force_model` (a LiftLoadModel over
    that force: the demos' slide and the failed attempts' free air, learning/lift_check.
@@ -94,7 +94,7 @@ class SupervisorRules:
     # `tracking_lag_s`; None = off.
     max_tracking_lag_m: Optional[float] = 0.01
     tracking_lag_s: float = 0.05
-    # Rule 5a, s into the slide; None = off (the variant slide-check sets it) ...
+    # Rule 5a, s into the slide; None = off (the controller's options set 0.2 s) ...
     slide_check_s: Optional[float] = None
     # ... and its model (a LiftLoadModel's fields; the controller fills it in from the skill).
     slide_force_model: Optional[tuple] = None

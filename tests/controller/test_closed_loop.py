@@ -183,10 +183,22 @@ def test_the_hand_rules_can_be_put_back_and_taken_out_by_name():
     assert (options.sequencer.blocked_raise, options.sequencer.guard_depth) == (0.03, 0.06)
     assert (unsearched.sequencer.blocked_raise, unsearched.sequencer.guard_depth) == (0.0, 0.04)
     assert unsearched.supervisor.force_limit_N == options.supervisor.force_limit_N   # the rest kept
-    assert options.supervisor.slide_check_s is None and ablated_options("slide-check", options).supervisor.slide_check_s == 0.2
+    assert options.supervisor.slide_check_s == 0.2 and ablated_options("no-slide-check", options).supervisor.slide_check_s is None
+    assert ablated_options("slide-check", options) == options
     assert ablated_options("full", options) == options
     with pytest.raises(ConfigError, match="--ablation: expected one of full, "):
         ablated_options("no-learning", options)
+
+
+def test_the_slide_check_runs_on_the_skills_failure_model_and_is_off_without_one(shipped_skill):
+    from drake_lfd.app.controller import supervisor_rules
+
+    assert shipped_skill.lift_load_model is not None
+    rules = supervisor_rules(shipped_skill, ControllerOptions())
+    assert rules.slide_check_s == 0.2 and len(rules.slide_force_model) == len(shipped_skill.lift_load_model)
+    untrained = supervisor_rules(dc.replace(shipped_skill, lift_load_model=None), ControllerOptions())
+    assert untrained.slide_check_s is None and untrained.lift_load_model is None   # the hand threshold's lift check
+    assert supervisor_rules(shipped_skill, ablated_options("no-slide-check", ControllerOptions())).slide_check_s is None
 
 
 @pytest.mark.slow
@@ -279,7 +291,8 @@ def test_the_slide_check_retries_a_book_shoved_along_the_stack_before_it_is_out_
     # The standard spec's episode 5 at seed 2: the blade comes down on the book's top (the book 12 mm
     # behind the edge, the stack 6 mm lower than believed) and the first slide shoves the book 16 cm
     # along the stack, pressing on nothing; judged at the lift, every retry then slides on the empty
-    # stack. With the slide check the slide retries 0.2 s in, and the second attempt picks the book.
+    # stack (the ablation no-slide-check: the book is lost). With the slide check the slide retries
+    # 0.2 s in, and the second attempt picks the book.
     from drake_lfd.app.campaign import draw_episodes, run_spec
     from drake_lfd.app.campaign_spec import load_campaign_spec
 
@@ -287,7 +300,7 @@ def test_the_slide_check_retries_a_book_shoved_along_the_stack_before_it_is_out_
                       skill=str(shipped_skill_file), episodes=6, seed=2)
     episode = draw_episodes(spec)[5]
     assert episode.object == "book"
-    checked = run_spec(dc.replace(spec, ablation="slide-check"), episode)
+    checked = run_spec(spec, episode)   # the check ships (the variant slide-check became the default)
     assert checked["success"] and checked["attempts"] == 2 and checked["stopped_safely"], checked["events"]
     retry = next(event for event in checked["events"] if event[1] == "RETRY")
     assert retry[2].startswith("slide empty") and retry[0] < checked["executed_slide_s"] + 0.25
