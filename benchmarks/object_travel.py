@@ -3,7 +3,7 @@ where the object's centre lies along W x (the slide's direction) behind the stac
 (its frame K's origin) at each attempt's start and end, and how its height changed, with each record checked equal to the campaign's (every field
 both hold but the wall time).
 
-    python benchmarks/object_travel.py benchmarks/results/standard_seed0_100 95 [INDEX ...] [--skill S]
+    python benchmarks/object_travel.py benchmarks/results/standard_seed0_100 95 [INDEX ...] [--skill S] [--ablation NAME]
 
 An attempt ends at a RETRY or STOP; the first starts at 0 s, the others at their "approach runs
 again" event.
@@ -38,9 +38,11 @@ def main(argv=None):
     parser.add_argument("folder", type=Path)
     parser.add_argument("indices", type=int, nargs="+")
     parser.add_argument("--skill", help="skill file (default: the campaign's)")
+    parser.add_argument("--ablation", help="the controller's ablation (default: the campaign's; a folder of the "
+                                           "controller before the empty-slide check: no-slide-check)")
     args = parser.parse_args(argv)
     results = json.loads(campaign_results_file(args.folder).read_text())
-    spec = spec_of_results(results, skill=args.skill)
+    spec = spec_of_results(results, skill=args.skill, ablation=args.ablation)
     skill = load_skill(spec.skill)
     draws = {draw.index: draw for draw in draw_episodes(spec)}
     records = {record["index"]: record for record in results["episodes"]}

@@ -27,12 +27,13 @@ def _table_from(path, first):
 
 def test_the_shipped_ablation_table_is_in_the_readme_and_the_earlier_ones_in_the_history():
     readme, history = _text(ROOT / "README.md"), _text(RESULTS / "HISTORY.md")
-    # the shipped controller's (full and the two rows made on it), the controller before the guard
+    # the shipped controller's, the controller before the empty-slide check (controller_734fd09/), before the guard
     # descent's 5 cm/s (controller_b311c4e/), the controller before the push back (controller_fa3e397/), the hand
     # press gain's (controller_4ee3eeb/), the controller before the retry's set-back
     # (controller_c239e75/), before the informed retry (previous_controller/) and the steady
     # teacher's skill's
-    for folder, least, document in (("ablations", 8, readme), ("controller_b311c4e/ablations", 8, history),
+    for folder, least, document in (("ablations", 8, readme), ("controller_734fd09/ablations", 8, history),
+                                    ("controller_b311c4e/ablations", 8, history),
                                     ("controller_fa3e397/ablations", 8, history),
                                     ("controller_4ee3eeb/ablations", 8, history),
                                     ("controller_c239e75/ablations", 8, history),
