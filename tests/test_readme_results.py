@@ -90,11 +90,11 @@ def _listed(figures):
     return bold[0] if len(bold) == 1 else ", ".join(bold[:-1]) + " and " + bold[-1]
 
 
-STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_100"]
+STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_100", "standard_seed3_100"]
 
 
 @pytest.mark.parametrize("row, folders", [
-    ("| standard campaign, 100 episodes (three seeds) |", STANDARD_SEEDS),
+    ("| standard campaign, 100 episodes (four seeds) |", STANDARD_SEEDS),
     ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100"]),
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
     ("| moved and turned stack, 100 episodes (three seeds) |",
