@@ -310,15 +310,16 @@ def test_the_slide_check_retries_a_book_shoved_along_the_stack_before_it_is_out_
 @pytest.mark.slow
 def test_a_jammed_blade_is_stopped_within_one_control_period(shipped_skill_file):
     # The standard spec's episode 24 with the first attempt aimed 5 mm behind the believed edge
-    # (the variant edge-aim): the retry's fast approach jams the blade on the stack's edge at 0.91
-    # of the joint speed limit. The supervisor's 10 ms STOP and the retreat through the pose source
+    # (the variant edge-aim) and its slide judged at the lift (no-slide-check: with the check the
+    # retry's slide, pressing -4.9 N, is itself retried 0.2 s in, before the jam): the retry's fast
+    # approach jams the blade on the stack's edge at 0.91 of the joint speed limit. The supervisor's 10 ms STOP and the retreat through the pose source
     # kept the force over the 40 N limit for 18 ms (peak 45.7 N); the force stop at the command
     # rate ends it within the 10 ms control period, without a spike from the stop itself.
     from drake_lfd.app.campaign import draw_episodes, run_spec
     from drake_lfd.app.campaign_spec import load_campaign_spec
 
     spec = dc.replace(load_campaign_spec(Path(__file__).parents[2] / "examples" / "campaigns" / "standard.yaml"),
-                      skill=str(shipped_skill_file), episodes=25, ablation="edge-aim")
+                      skill=str(shipped_skill_file), episodes=25, ablation="edge-aim+no-slide-check")
     episode = draw_episodes(spec)[24]
     assert episode.object == "wooden_block"
     record = run_spec(spec, episode)
