@@ -2,42 +2,9 @@
 statistics (approach ≈ 0; sliding: high normal force, negative pitch torque; lifting:
 load and positive pitch torque) and a smooth pose trajectory, with per-demo boundaries."""
 
-from dataclasses import dataclass
-
 import numpy as np
 
-
-@dataclass
-class SyntheticDataset:
-    time: np.ndarray
-    pose: np.ndarray
-    wrench: np.ndarray
-    labels: np.ndarray
-    split: np.ndarray
-    outlier_score: np.ndarray
-    outlier: np.ndarray
-    position_scale: float
-    orientation_scale: float
-    wrench_scale: float
-    force_scale: float
-    torque_scale: float
-    contact_pose: np.ndarray
-    reference_index: int
-    primitive_lengths: np.ndarray
-    orientation_representation: str
-    demo_names: list
-    cutoff_hz: float
-    order: int
-    sample_rate_hz: float
-    normal_force_index: int
-    pitch_torque_index: int
-    tool_inertia_compensated: bool
-    lift_loads: np.ndarray
-    empty_lift_loads: np.ndarray
-    X_FT: np.ndarray
-    X_ST: np.ndarray
-    segment_durations: np.ndarray
-    true_labels: np.ndarray
+from drake_lfd.preprocess.aligned_dataset import AlignedDataset
 
 
 # Per phase: mean of the 6 wrench components [drag, lateral, normal, roll, pitch, yaw].
@@ -59,8 +26,9 @@ def _pose_at(progress, variation):
 
 
 def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, seed=0,
-                 boundary_jitter=12):
-    """n_demos synthetic demos of n_samples each; the last n_test are the test split."""
+                 boundary_jitter=12, objects=None):
+    """An AlignedDataset of n_demos synthetic demos of n_samples each; the last n_test are the
+    test split; objects: each demo's object name (default unknown, "")."""
     rng = np.random.default_rng(seed)
     rate = 50.0
     time = np.arange(n_samples) / rate
@@ -80,13 +48,15 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
                              [0.0, ends[0] / n_samples, ends[1] / n_samples, 1.0])
         pose[n] = _pose_at(progress, 0.02 * rng.normal(size=6)) + 0.002 * rng.normal(size=(n_samples, 6))
     split = np.array(["train"] * (n_demos - n_test) + ["test"] * n_test)
-    return SyntheticDataset(
+    return AlignedDataset(
         time=time, pose=pose, wrench=wrench, labels=labels, split=split,
         outlier_score=np.zeros(n_demos), outlier=np.zeros(n_demos, dtype=bool),
         position_scale=0.25, orientation_scale=0.8, wrench_scale=20.0, force_scale=20.0, torque_scale=20.0,
         contact_pose=np.tile([1.0, 0, 0, 0, 0.5, 0.0, 0.4], (n_demos, 1)),
         reference_index=0, primitive_lengths=np.array(lengths),
-        orientation_representation="euler", demo_names=[f"synthetic_{n:02d}" for n in range(n_demos)],
+        orientation_representation="euler", demo_names=np.array([f"synthetic_{n:02d}" for n in range(n_demos)]),
+        objects=np.array(objects if objects is not None else [""] * n_demos),
+        event_times=np.zeros((n_demos, 2)), true_event_times=np.full((n_demos, 2), np.nan),
         cutoff_hz=10.0, order=4, sample_rate_hz=rate, normal_force_index=2, pitch_torque_index=4,
         tool_inertia_compensated=False, lift_loads=np.full(n_demos, 3.0), empty_lift_loads=np.zeros(0),
         X_FT=np.eye(4), X_ST=np.eye(4),
@@ -96,13 +66,11 @@ def make_dataset(n_demos=8, n_samples=440, lengths=(89, 172, 179), n_test=2, see
 
 def save_as_dataset_file(dataset, path, objects=None):
     """Writes the synthetic dataset with the project's dataset writer (for CLI tests); objects:
-    each demo's object name (default unknown, "")."""
-    from drake_lfd.io.dataset_file import save_dataset
-    from drake_lfd.preprocess.aligned_dataset import AlignedDataset
+    each demo's object name (default: the dataset's own)."""
+    from dataclasses import replace
 
-    n = len(dataset.pose)
-    values = {name: getattr(dataset, name) for name in SyntheticDataset.__dataclass_fields__}
-    values["demo_names"] = np.array(dataset.demo_names)
-    values["objects"] = np.array(objects if objects is not None else [""] * n)
-    values.update(event_times=np.zeros((n, 2)), true_event_times=np.full((n, 2), np.nan))
-    return save_dataset(AlignedDataset(**values), path)
+    from drake_lfd.io.dataset_file import save_dataset
+
+    if objects is not None:
+        dataset = replace(dataset, objects=np.array(objects))
+    return save_dataset(dataset, path)

@@ -16,14 +16,16 @@ from drake_lfd.systems.joint_command import add_joint_command, start_joint_comma
 ELBOW = 3  # joint 4: upper limit -0.0698 rad (the arm cannot straighten)
 
 
-def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits():
-    robot = make_controller_plant()
-    q_start, q_beyond = np.array(Q_SCOOP_READY), np.array(Q_SCOOP_READY)
-    q_start[ELBOW], q_beyond[ELBOW] = -0.25, 0.3
+def tool_pose_at(robot, q):
+    """X_WT of the controller's robot model at joint positions q."""
     plant_context = robot.CreateDefaultContext()
-    robot.SetPositions(plant_context, q_beyond)
-    target = robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
+    robot.SetPositions(plant_context, q)
+    return robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
 
+
+def commanded_positions(robot, q_start, target, seconds):
+    """(n, 7) the joint command stage's 1 kHz commands over `seconds`, started at q_start and
+    chasing the constant tool pose `target`."""
     builder = DiagramBuilder()
     pose = builder.AddSystem(ConstantValueSource(AbstractValue.Make(target)))
     ik, command = add_joint_command(builder, robot, q_start, 0.01, 0.001)
@@ -31,10 +33,16 @@ def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits()
     log = LogVectorOutput(command, builder, 0.001)
     diagram = builder.Build()
     simulator = Simulator(diagram)
-    context = simulator.get_mutable_context()
-    start_joint_command(diagram, context, q_start)
-    simulator.AdvanceTo(2.0)
-    q = log.FindLog(context).data().T
+    start_joint_command(diagram, simulator.get_mutable_context(), q_start)
+    simulator.AdvanceTo(seconds)
+    return log.FindLog(simulator.get_context()).data().T
+
+
+def test_commands_chasing_a_pose_beyond_the_elbow_limit_stay_within_the_limits():
+    robot = make_controller_plant()
+    q_start, q_beyond = np.array(Q_SCOOP_READY), np.array(Q_SCOOP_READY)
+    q_start[ELBOW], q_beyond[ELBOW] = -0.25, 0.3
+    q = commanded_positions(robot, q_start, tool_pose_at(robot, q_beyond), 2.0)
 
     q_min, q_max = commanded_joint_limits()
     assert np.all(q >= q_min) and np.all(q <= q_max)  # exactly: the margin inside the Panda's limits
@@ -51,25 +59,12 @@ def test_an_arm_started_within_the_margin_of_a_limit_is_commanded_back_inside_an
     robot = make_controller_plant()
     q_start = np.array(Q_SCOOP_READY)
     q_start[ELBOW] = panda_params.Q_MAX[ELBOW] - JOINT_LIMIT_MARGIN / 3  # inside the Panda's, not ours
-    plant_context = robot.CreateDefaultContext()
-    robot.SetPositions(plant_context, q_start)
-    X_WT = robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
+    X_WT = tool_pose_at(robot, q_start)
     target = RigidTransform(X_WT.rotation(), X_WT.translation() + [0.0, 0.0, 0.05])  # 5 cm up
-
-    builder = DiagramBuilder()
-    pose = builder.AddSystem(ConstantValueSource(AbstractValue.Make(target)))
-    ik, command = add_joint_command(builder, robot, q_start, 0.01, 0.001)
-    builder.Connect(pose.get_output_port(), ik.GetInputPort("X_AE_desired"))
-    log = LogVectorOutput(command, builder, 0.001)
-    diagram = builder.Build()
-    simulator = Simulator(diagram)
-    start_joint_command(diagram, simulator.get_mutable_context(), q_start)
-    simulator.AdvanceTo(1.0)
-    q = log.FindLog(simulator.get_context()).data().T
+    q = commanded_positions(robot, q_start, target, 1.0)
 
     q_min, q_max = commanded_joint_limits()
     assert np.all(q >= q_min) and np.all(q <= q_max)
     np.testing.assert_allclose(q[0] - q_start, np.eye(7)[ELBOW] * -2 * JOINT_LIMIT_MARGIN / 3, atol=1e-12)
-    robot.SetPositions(plant_context, q[-1])  # the diff IK is not stuck at its start: it reached the pose
-    X_WT_end = robot.CalcRelativeTransform(plant_context, robot.world_frame(), robot.GetFrameByName(TOOL_FRAME))
+    X_WT_end = tool_pose_at(robot, q[-1])  # the diff IK is not stuck at its start: it reached the pose
     assert np.linalg.norm(X_WT_end.translation() - target.translation()) < 1e-3
