@@ -29,11 +29,11 @@ from drake_lfd.io.npz_archive import read_npz_with_header
 from drake_lfd.io.atomic import atomic_path
 from drake_lfd.learning.features import ForceFeatures
 from drake_lfd.learning.gmm import Gmm
-from drake_lfd.learning.skill import (Skill, SkillHeaderError, SkillPreprocessing, SkillProvenance,
-                                      read_header_fields)
+from drake_lfd.learning.header_fields import SkillHeaderError, read_header_fields
 from drake_lfd.learning.hmm import GmmHmm
 from drake_lfd.learning.hsmm import GmmHsmm
 from drake_lfd.learning.lift_check import LiftLoadModel
+from drake_lfd.learning.skill import Skill, SkillPreprocessing, SkillProvenance
 
 FORMAT = "drake-lfd-skill"
 FORMAT_VERSION = 5

@@ -14,8 +14,6 @@ of the file's JSON header, field by field.
 
 import dataclasses
 import datetime
-import json
-import math
 import numbers
 import platform
 from dataclasses import dataclass
@@ -29,6 +27,9 @@ from drake_lfd.learning.contact_profile import demo_contact_stiffness, mean_cont
 from drake_lfd.learning.features import WRENCH_POINTS, ForceFeatures
 from drake_lfd.learning.gmm import Gmm
 from drake_lfd.learning.gmr import gmr
+from drake_lfd.learning.header_fields import (HeaderValue, SkillHeaderError, as_boolean, as_choice, as_integer,
+                                              as_iso_date, as_json_object, as_names, as_number, as_text, as_vector,
+                                              read_header_fields)
 from drake_lfd.learning.lift_check import LiftLoadModel, fit_lift_load_model
 from drake_lfd.learning.switch_thresholds import learn_thresholds
 from drake_lfd.learning.training import HMM_VARIANTS, TrainingConfig, train_pose, train_switcher, training_mask
@@ -40,171 +41,8 @@ OrientationRepresentation = Literal["euler", "rotvec"]
 UNIT_QUATERNION_TOLERANCE = 1e-6
 
 
-class SkillHeaderError(ValueError):
-    """A field of a skill's header is missing or wrong. `field`: its dotted name in the header
-    ("preprocessing.contact_pose_B"); `problem`: "missing", "expected ..., got ..."."""
-
-    def __init__(self, field, problem):
-        super().__init__(f"field '{field}': {problem}")
-        self.field, self.problem = field, problem
-
-    def within(self, prefix):
-        """The same error with its field named inside `prefix`."""
-        return SkillHeaderError(f"{prefix}.{self.field}" if self.field else prefix, self.problem)
-
-
-# Field checks: each returns the value in its one type or raises SkillHeaderError.
-
-def _number(name, value, positive=False, minimum=None):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise SkillHeaderError(name, f"expected a number, got {value!r:.60}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise SkillHeaderError(name, f"expected a finite number, got {value!r}")
-    if positive and not value > 0:
-        raise SkillHeaderError(name, f"expected a positive number, got {value!r}")
-    if minimum is not None and value < minimum:
-        raise SkillHeaderError(name, f"expected a number >= {minimum}, got {value!r}")
-    return value
-
-
-def _integer(name, value, low=None, high=None):
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise SkillHeaderError(name, f"expected an integer, got {value!r:.60}")
-    value = int(value)
-    if (low is not None and value < low) or (high is not None and value > high):
-        span = f"in {low}..{high}" if high is not None else f">= {low}"
-        raise SkillHeaderError(name, f"expected an integer {span}, got {value}")
-    return value
-
-
-def _boolean(name, value):
-    if not isinstance(value, bool):
-        raise SkillHeaderError(name, f"expected true or false, got {value!r:.60}")
-    return value
-
-
-def _choice(name, value, choices):
-    if not isinstance(value, str) or value not in choices:
-        raise SkillHeaderError(name, f"expected one of {', '.join(map(repr, choices))}, got {value!r:.60}")
-    return value
-
-
-def _text(name, value):
-    if not isinstance(value, str) or not value:
-        raise SkillHeaderError(name, f"expected a non-empty string, got {value!r:.60}")
-    return value
-
-
-def _vector(name, value, length=None, min_length=1):
-    """A read-only float (n,) array of finite values: n == length, or n >= min_length."""
-    try:
-        a = np.array(value)
-    except (TypeError, ValueError):  # ragged nesting
-        a = np.array(None)
-    if a.ndim != 1 or (a.dtype.kind not in "iuf" and a.size):
-        raise SkillHeaderError(name, f"expected a list of numbers, got {value!r:.60}")
-    if length is not None and a.shape != (length,):
-        raise SkillHeaderError(name, f"expected {length} numbers, got {len(a)}")
-    if len(a) < min_length:
-        raise SkillHeaderError(name, f"expected at least {min_length} numbers, got {len(a)}")
-    a = a.astype(float)
-    if not np.all(np.isfinite(a)):
-        raise SkillHeaderError(name, "expected finite numbers")
-    a.setflags(write=False)
-    return a
-
-
-def _names(name, value):
-    if not isinstance(value, (list, tuple)) or not value or \
-            not all(isinstance(v, str) and v for v in value):
-        raise SkillHeaderError(name, f"expected a non-empty list of names, got {value!r:.60}")
-    return tuple(value)
-
-
-def _json_object(name, value):
-    """A JSON-able dict (a copy through JSON, so it round-trips exactly)."""
-    if not isinstance(value, dict):
-        raise SkillHeaderError(name, f"expected a JSON object, got {value!r:.60}")
-    try:
-        return json.loads(json.dumps(value, default=str, allow_nan=False))
-    except (TypeError, ValueError) as error:
-        raise SkillHeaderError(name, f"expected JSON values ({error})") from None
-
-
-def _iso_date(name, value):
-    try:
-        stamp = datetime.datetime.fromisoformat(_text(name, value))
-    except ValueError:
-        stamp = None
-    if stamp is None or stamp.tzinfo is None:
-        raise SkillHeaderError(name, f"expected an ISO 8601 date with time zone, got {value!r:.60}")
-    return value
-
-
-def _same(a, b):
-    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        return np.array_equal(a, b)
-    return a == b
-
-
-def _plain(value):
-    """A field's JSON value: lists for arrays and tuples, a dict for a TrainingConfig."""
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, tuple):
-        return list(value)
-    if isinstance(value, TrainingConfig):
-        return value.as_dict()
-    return value
-
-
-class _HeaderValue:
-    """Shared by the header dataclasses: on construction `_checked()` ({field: value in its
-    type}, or SkillHeaderError) replaces every field; arrays compare by value; from/to the
-    header's JSON values by field name."""
-
-    def __post_init__(self):
-        for name, value in self._checked().items():
-            object.__setattr__(self, name, value)
-
-    def validate(self):
-        """Runs the checks again (a value changed behind the frozen dataclass's back fails)."""
-        self._checked()
-
-    def __eq__(self, other):
-        if type(other) is not type(self):
-            return NotImplemented
-        return all(_same(getattr(self, f.name), getattr(other, f.name)) for f in dataclasses.fields(self))
-
-    __hash__ = None  # holds arrays
-
-    def to_header(self):
-        """{field: JSON value} of every field."""
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def _header_fields(cls, values):
-        """{field: value} of a header object: every field by name, nothing else."""
-        return read_header_fields(values, [f.name for f in dataclasses.fields(cls)])
-
-
-def read_header_fields(values, names):
-    """{name: value} of a JSON object that holds exactly `names`; SkillHeaderError names a missing
-    or an unexpected field."""
-    if not isinstance(values, dict):
-        raise SkillHeaderError("", f"expected a JSON object, got {values!r:.60}")
-    for name in names:
-        if name not in values:
-            raise SkillHeaderError(name, "missing")
-    for name in values:
-        if name not in names:
-            raise SkillHeaderError(name, "unexpected field")
-    return {name: values[name] for name in names}
-
-
 @dataclass(frozen=True, eq=False)
-class SkillPreprocessing(ScaleVectors, _HeaderValue):
+class SkillPreprocessing(ScaleVectors, HeaderValue):
     """How the demos were conditioned, to condition the live signals the same way.
 
     position_scale (m), orientation_scale (rad): pose = normalized * [position]*3 +
@@ -246,34 +84,34 @@ class SkillPreprocessing(ScaleVectors, _HeaderValue):
         return cls(**cls._header_fields(values))
 
     def _checked(self):
-        v = {name: _number(name, getattr(self, name), positive=True)
+        v = {name: as_number(name, getattr(self, name), positive=True)
              for name in ("position_scale", "orientation_scale", "force_scale", "torque_scale",
                           "cutoff_hz", "sample_rate_hz")}
-        v["orientation_representation"] = _choice("orientation_representation", self.orientation_representation,
+        v["orientation_representation"] = as_choice("orientation_representation", self.orientation_representation,
                                                   get_args(OrientationRepresentation))
         if not v["cutoff_hz"] < 0.5 * v["sample_rate_hz"]:
             raise SkillHeaderError("cutoff_hz", f"expected a frequency below the Nyquist rate "
                                                 f"{0.5 * v['sample_rate_hz']:g} Hz of sample_rate_hz, "
                                                 f"got {v['cutoff_hz']:g}")
-        v["order"] = _integer("order", self.order, low=1)
+        v["order"] = as_integer("order", self.order, low=1)
         for name in ("normal_force_index", "pitch_torque_index"):
-            v[name] = _integer(name, getattr(self, name), low=0, high=5)
-        v["reference_index"] = _integer("reference_index", self.reference_index, low=0)
-        v["contact_pose_B"] = _vector("contact_pose_B", self.contact_pose_B, length=7)
+            v[name] = as_integer(name, getattr(self, name), low=0, high=5)
+        v["reference_index"] = as_integer("reference_index", self.reference_index, low=0)
+        v["contact_pose_B"] = as_vector("contact_pose_B", self.contact_pose_B, length=7)
         norm = float(np.linalg.norm(v["contact_pose_B"][3:]))
         if abs(norm - 1.0) > UNIT_QUATERNION_TOLERANCE:
             raise SkillHeaderError("contact_pose_B", f"expected a unit quaternion in elements 3..6, "
                                                      f"got norm {norm:.9g}")
-        v["demo_stack_pose"] = _vector("demo_stack_pose", self.demo_stack_pose, length=4)
-        v["normal_force_profile"] = _vector("normal_force_profile", self.normal_force_profile)
-        v["tool_inertia_compensated"] = _boolean("tool_inertia_compensated", self.tool_inertia_compensated)
+        v["demo_stack_pose"] = as_vector("demo_stack_pose", self.demo_stack_pose, length=4)
+        v["normal_force_profile"] = as_vector("normal_force_profile", self.normal_force_profile)
+        v["tool_inertia_compensated"] = as_boolean("tool_inertia_compensated", self.tool_inertia_compensated)
         v["contact_stiffness"] = (None if self.contact_stiffness is None else
-                                  _number("contact_stiffness", self.contact_stiffness, positive=True))
+                                  as_number("contact_stiffness", self.contact_stiffness, positive=True))
         return v
 
 
 def _integer_in(name, value, choices):
-    value = _integer(name, value)
+    value = as_integer(name, value)
     if value not in choices:
         raise SkillHeaderError(name, f"expected one of {', '.join(map(str, choices))}, got {value}")
     return value
@@ -290,26 +128,26 @@ def _components(name, value):
 def _candidates(name, value):
     if not isinstance(value, (list, tuple)) or not value:
         raise SkillHeaderError(name, f"expected a non-empty list of component counts, got {value!r:.60}")
-    return tuple(_integer(name, v, low=1) for v in value)
+    return tuple(as_integer(name, v, low=1) for v in value)
 
 
 # TrainingConfig in the header: one check per field (a test asserts every field has one).
 _CONFIG_CHECKS = {
     "n_features": lambda n, v: _integer_in(n, v, (2, 3, 6)),
-    "n_mixtures": lambda n, v: _integer(n, v, low=1),
+    "n_mixtures": lambda n, v: as_integer(n, v, low=1),
     "components": _components,
     "candidates": _candidates,
-    "hmm_variant": lambda n, v: _choice(n, v, HMM_VARIANTS),
-    "drop_outliers": _boolean,
-    "wrench_point": lambda n, v: _choice(n, v, WRENCH_POINTS),
-    "gmm_reg_covar": lambda n, v: _number(n, v, minimum=0.0),
-    "gmm_tol": lambda n, v: _number(n, v, positive=True),
-    "gmm_max_iter": lambda n, v: _integer(n, v, low=1),
-    "gmm_n_init": lambda n, v: _integer(n, v, low=1),
-    "hmm_reg_covar": lambda n, v: _number(n, v, minimum=0.0),
-    "hmm_tol": lambda n, v: _number(n, v, positive=True),
-    "hmm_max_iter": lambda n, v: _integer(n, v, low=1),
-    "seed": lambda n, v: _integer(n, v, low=0),
+    "hmm_variant": lambda n, v: as_choice(n, v, HMM_VARIANTS),
+    "drop_outliers": as_boolean,
+    "wrench_point": lambda n, v: as_choice(n, v, WRENCH_POINTS),
+    "gmm_reg_covar": lambda n, v: as_number(n, v, minimum=0.0),
+    "gmm_tol": lambda n, v: as_number(n, v, positive=True),
+    "gmm_max_iter": lambda n, v: as_integer(n, v, low=1),
+    "gmm_n_init": lambda n, v: as_integer(n, v, low=1),
+    "hmm_reg_covar": lambda n, v: as_number(n, v, minimum=0.0),
+    "hmm_tol": lambda n, v: as_number(n, v, positive=True),
+    "hmm_max_iter": lambda n, v: as_integer(n, v, low=1),
+    "seed": lambda n, v: as_integer(n, v, low=0),
 }
 
 
@@ -324,7 +162,7 @@ def _training_config(name, value):
 
 
 @dataclass(frozen=True, eq=False)
-class SkillProvenance(_HeaderValue):
+class SkillProvenance(HeaderValue):
     """Where a skill came from (recorded; only `config` is read back, by `drake-lfd evaluate`).
 
     train_demos: the demos it was trained on, a subset of demo_names (all of the dataset's
@@ -359,20 +197,20 @@ class SkillProvenance(_HeaderValue):
                    date=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"))
 
     def _checked(self):
-        v = {"demo_names": _names("demo_names", self.demo_names),
-             "train_demos": _names("train_demos", self.train_demos)}
+        v = {"demo_names": as_names("demo_names", self.demo_names),
+             "train_demos": as_names("train_demos", self.train_demos)}
         if len(set(v["demo_names"])) != len(v["demo_names"]):
             raise SkillHeaderError("demo_names", "expected distinct names")
         unknown = [n for n in v["train_demos"] if n not in v["demo_names"]]
         if unknown:
             raise SkillHeaderError("train_demos", f"expected names from demo_names, got {unknown[0]!r}")
         v["config"] = _training_config("config", self.config)
-        v["dataset_header"] = _json_object("dataset_header", self.dataset_header)
-        v["hmm_log_likelihood_trace"] = _vector("hmm_log_likelihood_trace", self.hmm_log_likelihood_trace,
+        v["dataset_header"] = as_json_object("dataset_header", self.dataset_header)
+        v["hmm_log_likelihood_trace"] = as_vector("hmm_log_likelihood_trace", self.hmm_log_likelihood_trace,
                                                 min_length=0)
         for name in ("drake_lfd_version", "numpy_version", "python_version"):
-            v[name] = _text(name, getattr(self, name))
-        v["date"] = _iso_date("date", self.date)
+            v[name] = as_text(name, getattr(self, name))
+        v["date"] = as_iso_date("date", self.date)
         return v
 
 

@@ -12,7 +12,8 @@ from drake_lfd.errors import SkillFileError
 from drake_lfd.io.skill_file import FORMAT_VERSION, load_skill, save_skill
 from drake_lfd.learning import skill as skill_module
 from drake_lfd.learning.lift_check import LiftLoadModel
-from drake_lfd.learning.skill import SkillHeaderError, SkillPreprocessing, SkillProvenance, build_skill
+from drake_lfd.learning.header_fields import SkillHeaderError
+from drake_lfd.learning.skill import SkillPreprocessing, SkillProvenance, build_skill
 from drake_lfd.learning.training import TrainingConfig
 from drake_lfd.preprocess.config import ORIENTATION_REPRESENTATIONS
 

@@ -13,7 +13,7 @@ from scipy import signal
 
 from drake_lfd.robot import rig
 from drake_lfd.errors import ConfigError
-from drake_lfd.learning.skill import SkillHeaderError
+from drake_lfd.learning.header_fields import SkillHeaderError
 from drake_lfd.systems.primitive_switcher import PrimitiveSwitcher
 from drake_lfd.execution.sequencer import SequencerRules, SupervisorMode
 from drake_lfd.execution.switcher import SwitcherInputs, initial_state, switcher_step
