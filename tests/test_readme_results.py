@@ -32,7 +32,7 @@ def test_the_shipped_ablation_table_is_in_the_readme_and_the_earlier_ones_in_the
     # press gain's (controller_4ee3eeb/), the controller before the retry's set-back
     # (controller_c239e75/), before the informed retry (previous_controller/) and the steady
     # teacher's skill's
-    for folder, least, document in (("ablations", 8, readme), ("controller_734fd09/ablations", 8, history),
+    for folder, least, document in (("ablations", 18, readme), ("controller_734fd09/ablations", 8, history),
                                     ("controller_b311c4e/ablations", 8, history),
                                     ("controller_fa3e397/ablations", 8, history),
                                     ("controller_4ee3eeb/ablations", 8, history),
