@@ -97,8 +97,8 @@ STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_10
     ("| standard campaign, 100 episodes (four seeds) |", STANDARD_SEEDS),
     ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100"]),
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
-    ("| moved and turned stack, 100 episodes (three seeds) |",
-     ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100"]),
+    ("| moved and turned stack, 100 episodes (four seeds) |",
+     ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100", "moved_stack_seed3_100"]),
 ])
 def test_the_readme_success_figures_are_the_committed_campaigns(row, folders):
     measured = _measured_row(row).strip("|").split("|")[1].strip()
