@@ -95,7 +95,7 @@ STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_10
 
 @pytest.mark.parametrize("row, folders", [
     ("| standard campaign, 100 episodes (four seeds) |", STANDARD_SEEDS),
-    ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100"]),
+    ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100", "five_demos_seed0_100"]),
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
     ("| moved and turned stack, 100 episodes (four seeds) |",
      ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100", "moved_stack_seed3_100"]),
