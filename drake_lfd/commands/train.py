@@ -26,11 +26,16 @@ def register(subparsers):
     parser.add_argument("--wrench-point", choices=WRENCH_POINTS, default=TrainingConfig.wrench_point,
                         help="the switcher's wrench about the tool's origin (the blade tip, default) or the "
                              "sensor's (the thesis's: the pitch torque carries the contact's lever arm)")
-    parser.add_argument("--drop-outliers", action="store_true", help="leave demos flagged as outliers out")
+    parser.add_argument("--keep-outliers", action="store_true",
+                        help="train on the demos preprocessing flagged as outliers too (by default they are left out)")
     parser.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")
     parser.add_argument("--hmm-reg-covar", type=float, default=TrainingConfig.hmm_reg_covar,
                         help="variance floor added to the HMM's emission covariances, in standardized "
                              f"units (default {TrainingConfig.hmm_reg_covar})")
+    parser.add_argument("--threshold-tolerance", type=float, default=TrainingConfig.threshold_tolerance,
+                        help="switch thresholds whose mean decision error on the training demos is within "
+                             "this many samples of the least tie, and ties go to the one nearest 1/2 "
+                             f"(default {TrainingConfig.threshold_tolerance:g}: exact ties only)")
     parser.add_argument("--demo-stack", type=float, nargs=4, default=DEFAULT_DEMO_STACK,
                         metavar=("X", "Y", "Z", "YAW_DEG"),
                         help="where the stack stood during the demos: its frame K in the base frame "
@@ -43,6 +48,8 @@ def run(args):
 
     from drake_lfd.app.jobs import train_skill_file
 
+    if not args.threshold_tolerance >= 0:
+        raise ConfigError(f"--threshold-tolerance: expected a number of samples >= 0, got {args.threshold_tolerance}")
     if args.mixtures < 1:
         raise ConfigError(f"--mixtures: expected a positive integer, got {args.mixtures}")
     if not 1 <= args.min_components <= args.max_components:
@@ -50,9 +57,9 @@ def run(args):
     config = TrainingConfig(n_features=args.features, n_mixtures=args.mixtures,
                             components=parse_components(args.components),
                             candidates=tuple(range(args.min_components, args.max_components + 1)),
-                            hmm_variant=args.hmm_variant, drop_outliers=args.drop_outliers,
+                            hmm_variant=args.hmm_variant, drop_outliers=not args.keep_outliers,
                             wrench_point=args.wrench_point, seed=args.seed,
-                            hmm_reg_covar=args.hmm_reg_covar)
+                            hmm_reg_covar=args.hmm_reg_covar, threshold_tolerance=args.threshold_tolerance)
     skill = train_skill_file(args.dataset, config, args.output, args.demo_stack,
                              progress=functools.partial(tqdm, leave=False))
     path = args.output

@@ -161,15 +161,17 @@ class HeaderValue:
         return read_header_fields(values, [f.name for f in dataclasses.fields(cls)])
 
 
-def read_header_fields(values, names):
-    """{name: value} of a JSON object that holds exactly `names`; SkillHeaderError names a missing
-    or an unexpected field."""
+def read_header_fields(values, names, defaults=None):
+    """{name: value} of a JSON object that holds exactly `names` (those in `defaults`, {name:
+    value}, may be absent: files written before the field existed); SkillHeaderError names a
+    missing or an unexpected field."""
     if not isinstance(values, dict):
         raise SkillHeaderError("", f"expected a JSON object, got {values!r:.60}")
+    defaults = defaults or {}
     for name in names:
-        if name not in values:
+        if name not in values and name not in defaults:
             raise SkillHeaderError(name, "missing")
     for name in values:
         if name not in names:
             raise SkillHeaderError(name, "unexpected field")
-    return {name: values[name] for name in names}
+    return {name: values[name] if name in values else defaults[name] for name in names}

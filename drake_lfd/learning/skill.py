@@ -148,14 +148,17 @@ _CONFIG_CHECKS = {
     "hmm_tol": lambda n, v: as_number(n, v, positive=True),
     "hmm_max_iter": lambda n, v: as_integer(n, v, low=1),
     "seed": lambda n, v: as_integer(n, v, low=0),
+    "threshold_tolerance": lambda n, v: as_number(n, v, minimum=0.0),
 }
+# Fields a skill file may lack, read as the rule before them: written before the field existed.
+_CONFIG_DEFAULTS = {"threshold_tolerance": 0.0}
 
 
 def _training_config(name, value):
     """A checked TrainingConfig, from one or from its header object (every field by name)."""
     names = [f.name for f in dataclasses.fields(TrainingConfig)]
     try:
-        values = vars(value) if isinstance(value, TrainingConfig) else read_header_fields(value, names)
+        values = vars(value) if isinstance(value, TrainingConfig) else read_header_fields(value, names, _CONFIG_DEFAULTS)
         return TrainingConfig(**{n: _CONFIG_CHECKS[n](n, values[n]) for n in names})
     except SkillHeaderError as error:
         raise error.within(name) from None
@@ -327,7 +330,7 @@ def build_skill(dataset, config, progress=None, demo_stack=DEFAULT_DEMO_STACK):
         dataset_header=getattr(dataset, "header", {}),
         hmm_log_likelihood_trace=hmm.fit_report.log_likelihood_trace if hmm.fit_report else [])
     sequences = [features(w) for w in dataset.wrench[mask]]
-    choice = learn_thresholds(hmm, sequences, np.asarray(dataset.labels)[mask])
+    choice = learn_thresholds(hmm, sequences, np.asarray(dataset.labels)[mask], tolerance=config.threshold_tolerance)
     skill = Skill(
         hmm=hmm, switch_thresholds=choice.thresholds, features=features, pose_gmm=pose.merged, time=np.asarray(dataset.time, dtype=float),
         primitive_lengths=np.asarray(dataset.primitive_lengths, dtype=int),

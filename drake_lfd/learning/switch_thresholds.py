@@ -19,7 +19,11 @@ when the slide, begun at the sensed contact, would have ended.
 The thresholds are chosen in turn (the contact's, then the lift's given it) from
 THRESHOLD_GRID by one criterion: the least mean absolute error, in samples, between the rule's
 decision and the labelled boundary over the training demos (a demo where the decision never
-comes counts the rest of its length). Ties go to the threshold nearest 1/2.
+comes counts the rest of its length). Ties go to the threshold nearest 1/2; with a `tolerance`
+(samples), every threshold whose error is within it of the least is tied. A threshold at 1/2 is
+the most probable primitive's own switch, the most margin for evidence either way; one far below
+it switches on a brush (the shipped skill's contact threshold, 0.1, is 0.09 samples better on
+its demos than 0.45 and decides contact on a touch of the object's top).
 """
 
 import functools
@@ -109,10 +113,11 @@ def decision_errors(model, thresholds, sequences, labels, commanded=COMMANDED):
     return np.array(rows, dtype=float)
 
 
-def learn_thresholds(model, sequences, labels, commanded=COMMANDED, grid=THRESHOLD_GRID):
+def learn_thresholds(model, sequences, labels, commanded=COMMANDED, grid=THRESHOLD_GRID, tolerance=0.0):
     """ThresholdChoice for `model` from the training demos' features (T, Dx) and labels (T,)
     (1-based). One pass per demo and boundary: the belief of the pending primitive, with the
-    earlier boundaries decided at their chosen thresholds and this one never."""
+    earlier boundaries decided at their chosen thresholds and this one never. `tolerance`:
+    samples of mean error within which thresholds tie (module doc)."""
     n_states = model.n_states
     chosen = np.full(n_states - 1, np.inf)
     grid_errors = np.empty((n_states - 1, len(grid)))
@@ -127,7 +132,7 @@ def learn_thresholds(model, sequences, labels, commanded=COMMANDED, grid=THRESHO
             grid_errors[boundary, i] = np.mean([_boundary_error(_first(trace >= value), truth, length)
                                                 for trace, truth, length in traces])
         best = grid_errors[boundary].min()
-        ties = [v for v, e in zip(grid, grid_errors[boundary]) if e <= best + 1e-12]
+        ties = [v for v, e in zip(grid, grid_errors[boundary]) if e <= best + max(tolerance, 1e-12)]
         chosen[boundary] = min(ties, key=lambda v: abs(v - 0.5))
     errors = decision_errors(model, chosen, sequences, labels, commanded).mean(axis=0)
     return ThresholdChoice(chosen, errors, grid_errors)

@@ -27,14 +27,16 @@ class TrainingConfig:
     (BIC over `candidates`) or a fixed count per primitive; hmm_variant: "explicit-duration"
     (learning/hsmm.py: Gaussian durations from the demos' own segment lengths, EM over all
     demos), "joint" Baum–Welch of the ordinary HMM over all demos or the thesis's
-    "best-single-demo"; drop_outliers: leave flagged demos out."""
+    "best-single-demo"; drop_outliers: leave the training demos preprocessing flagged as outliers
+    out (the default, as the thesis does: one mis-segmented demo, its contact labelled 0.9 s late
+    and 23 cm forward, moved the mean contact pose 2 cm onto the objects' tops)."""
 
     n_features: int = 2
     n_mixtures: int = 2
     components: object = "auto"
     candidates: tuple = tuple(range(3, 36))
     hmm_variant: str = "explicit-duration"
-    drop_outliers: bool = False
+    drop_outliers: bool = True
     # The point the switcher's wrench is taken about (learning/features.py): "tool" (the blade
     # tip) or "sensor" (the thesis's, with the contact's lever arm in the pitch torque).
     wrench_point: str = "tool"
@@ -49,18 +51,23 @@ class TrainingConfig:
     hmm_tol: float = 1e-6
     hmm_max_iter: int = 100
     seed: int = 0
+    # The switch thresholds' choice (learning/switch_thresholds.py): a threshold whose mean
+    # decision error on the training demos is within this many samples of the least counts as
+    # tied with it, and ties go to the threshold nearest 1/2 (0: exact ties only).
+    threshold_tolerance: float = 0.0
 
     def as_dict(self):
         return {name: (list(v) if isinstance(v, tuple) else v) for name, v in vars(self).items()}
 
 
 def training_mask(dataset, config):
-    """Demos used for training: the train split, without outliers if asked."""
+    """Demos used for training: the train split, less the flagged outliers unless kept."""
     mask = np.asarray(dataset.split) == "train"
     if config.drop_outliers:
         mask &= ~np.asarray(dataset.outlier, dtype=bool)
     if not mask.any():
-        raise ValueError("no training demos (split == 'train') in the dataset")
+        raise ValueError("no training demos (split == 'train'" + (", not flagged as an outlier" if config.drop_outliers
+                                                                    else "") + ") in the dataset")
     return mask
 
 

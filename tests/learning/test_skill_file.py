@@ -151,7 +151,8 @@ def assert_one_line_error(path, field, match):
     assert f"field '{field}'" in message and match in message, message
 
 
-_CONFIG_FIELDS = [f.name for f in dataclasses.fields(TrainingConfig)]
+# The fields a file may lack (written before them) are read as their rule before: tested below.
+_CONFIG_FIELDS = [f.name for f in dataclasses.fields(TrainingConfig) if f.name != "threshold_tolerance"]
 _HEADER_FIELDS = (["format", "format_version", "feature_names", "preprocessing", "provenance"]
                   + [f"preprocessing.{f.name}" for f in dataclasses.fields(SkillPreprocessing)]
                   + [f"provenance.{f.name}" for f in dataclasses.fields(SkillProvenance)]
@@ -208,6 +209,7 @@ def _rotated_contact(header):
     ("provenance.config.hmm_variant", "other", "one of 'explicit-duration'"),
     ("provenance.config.drop_outliers", "no", "true or false"),
     ("provenance.config.seed", 1.5, "expected an integer"),
+    ("provenance.config.threshold_tolerance", -1.0, "expected a number >= 0.0"),
     ("provenance.config.extra", 1, "unexpected field"),
     ("provenance.dataset_header", [], "JSON object"),
     ("provenance.hmm_log_likelihood_trace", [-10.0, float("nan")], "finite"),
@@ -234,6 +236,11 @@ def test_transforms_must_be_rigid(skill_path, field, make_bad, message):
         bad = make_bad(archive[field])
     rewrite(skill_path, **{field: bad})
     assert_one_line_error(skill_path, field, message)
+
+
+def test_a_file_written_before_the_threshold_tolerance_reads_as_exact_ties(skill_path):
+    rewrite(skill_path, header=edited(read_header(skill_path), "provenance.config.threshold_tolerance", remove=True))
+    assert load_skill(skill_path).provenance.config.threshold_tolerance == 0.0
 
 
 def test_a_version_1_file_asks_to_retrain(skill_path):
@@ -283,7 +290,8 @@ def test_header_values_check_themselves(skill):
 
 
 def test_every_config_field_and_representation_has_a_rule():
-    assert set(skill_module._CONFIG_CHECKS) == set(_CONFIG_FIELDS)
+    assert set(skill_module._CONFIG_CHECKS) == {f.name for f in dataclasses.fields(TrainingConfig)}
+    assert set(skill_module._CONFIG_DEFAULTS) | set(_CONFIG_FIELDS) == set(skill_module._CONFIG_CHECKS)
     assert typing.get_args(skill_module.OrientationRepresentation) == ORIENTATION_REPRESENTATIONS
 
 
