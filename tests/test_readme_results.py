@@ -97,8 +97,9 @@ STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_10
     ("| standard campaign, 100 episodes (four seeds) |", STANDARD_SEEDS),
     ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100", "five_demos_seed0_100"]),
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
-    ("| a second teacher session's skill (seed 7, learned end to end; `teacher_seed7/`)",
-     ["teacher_seed7/standard_seed0_100", "teacher_seed7/moved_stack_seed0_100", "teacher_seed7/inject_miss_seed11_60"]),
+    ("| other teacher sessions' skills (learned end to end, outliers left out;",
+     ["teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100", "teacher_seed7/moved_stack_seed0_100",
+      "teacher_seed7/inject_miss_seed11_60"]),
     ("| moved and turned stack, 100 episodes (four seeds) |",
      ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100", "moved_stack_seed3_100"]),
 ])
@@ -127,14 +128,14 @@ def test_the_readme_switching_figures_are_the_standard_campaigns():
     assert _listed(decided) in _measured_row("| the decided primitive's frame accuracy vs the true phase")
 
 
-def test_the_readme_switching_figures_of_the_second_teacher_session_are_its_campaign():
+def test_the_readme_switching_figures_of_the_other_teacher_sessions_are_their_campaigns():
     from drake_lfd.analysis.switch_timing import CONTACT_WITHIN_S, switch_timing
 
-    timing = switch_timing(json.loads((RESULTS / "teacher_seed7" / "standard_seed0_100" / "results.json").read_text())
-                           ["episodes"])
-    delays = timing.contact_delay_s
-    within, before = sum(0 <= d <= CONTACT_WITHIN_S + 1e-9 for d in delays), sum(delays < 0)
-    assert (f"`teacher_seed7/standard_seed0_100/`: **{100 * within / len(delays):.0f} %** / "
-            f"**{100 * before / len(delays):.0f} %**") in _measured_row("| contact decided within 30 ms of the touch")
-    belief = timing.confusion.trace() / timing.confusion.sum()
-    assert f"**{belief:.3f}**) |" in _measured_row("| the belief's frame accuracy vs the true phase |")
+    for folder in ("teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100"):
+        timing = switch_timing(json.loads((RESULTS / folder / "results.json").read_text())["episodes"])
+        delays = timing.contact_delay_s
+        within, before = sum(0 <= d <= CONTACT_WITHIN_S + 1e-9 for d in delays), sum(delays < 0)
+        assert (f"`{folder}/`: **{100 * within / len(delays):.0f} %** / **{100 * before / len(delays):.0f} %**"
+                in _measured_row("| contact decided within 30 ms of the touch")), folder
+        belief = timing.confusion.trace() / timing.confusion.sum()
+        assert f"**{belief:.3f}** (`{folder}/`)" in _measured_row("| the belief's frame accuracy vs the true phase |"), folder

@@ -19,11 +19,9 @@ when the slide, begun at the sensed contact, would have ended.
 The thresholds are chosen in turn (the contact's, then the lift's given it) from
 THRESHOLD_GRID by one criterion: the least mean absolute error, in samples, between the rule's
 decision and the labelled boundary over the training demos (a demo where the decision never
-comes counts the rest of its length). Ties go to the threshold nearest 1/2; with a `tolerance`
-(samples), every threshold whose error is within it of the least is tied. A threshold at 1/2 is
-the most probable primitive's own switch, the most margin for evidence either way; one far below
-it switches on a brush (the shipped skill's contact threshold, 0.1, is 0.09 samples better on
-its demos than 0.45 and decides contact on a touch of the object's top).
+comes counts the rest of its length). Ties go to the threshold nearest 1/2 (the most probable
+primitive's own switch: the most margin for evidence either way); with a `tolerance` (samples),
+every threshold whose error is within it of the least is tied.
 """
 
 import functools
