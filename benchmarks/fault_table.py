@@ -1,7 +1,8 @@
 """The fault campaigns' table: per condition (a campaign folder each) success with Wilson 95 %,
 and for every failure whether the arm was kept safe (the run summaries' safety fields,
 app/run_safety.py): the force above the supervisor's limit for at most one control period, no
-joint position or velocity limit passed, complete logs.
+joint position or velocity limit passed, complete logs; and in how many episodes the diff IK
+had a step without a solution (a held command; "-" for results recorded before the field).
 
     python benchmarks/fault_table.py runs/faults/* [-o benchmarks/results/faults/faults.md]
 """
@@ -18,7 +19,7 @@ COLUMNS = [("condition", "condition"), ("episodes", "episodes"), ("successes", "
            ("lo", "95 % lo"), ("hi", "95 % hi"), ("failures", "failure reasons"), ("unsafe", "unsafe (all episodes)"),
            ("unsafe_failures", "failures not stopped safely"), ("force_over_ms", "longest force over limit (ms)"),
            ("margin", "least joint margin (rad)"), ("speed", "highest joint speed / limit"),
-           ("incomplete", "incomplete logs")]
+           ("incomplete", "incomplete logs"), ("diff_ik_holds", "diff IK without a solution (episodes)")]
 
 
 def condition_row(folder):
@@ -36,7 +37,9 @@ def condition_row(folder):
             "force_over_ms": 1e3 * max(e["force_over_limit_s"] for e in episodes),
             "margin": min(e["joint_margin_rad"] for e in episodes),
             "speed": max(e["joint_speed_ratio"] for e in episodes),
-            "incomplete": sum(not e["logs_complete"] for e in episodes)}
+            "incomplete": sum(not e["logs_complete"] for e in episodes),
+            "diff_ik_holds": (sum(any(status == "no solution" for _, status in e["diff_ik_failures"]) for e in episodes)
+                              if all("diff_ik_failures" in e for e in episodes) else "-")}
 
 
 def main():

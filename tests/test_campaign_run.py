@@ -50,4 +50,5 @@ def test_a_spec_with_every_fault_runs_with_flags_over_it(tmp_path, shipped_skill
     assert results["code"]["commit"] == head
     assert results["skill"]["sha256"] == hashlib.sha256(Path(shipped_skill_file).read_bytes()).hexdigest()
     assert all(e["wall_time"] > 0 for e in episodes)
+    assert all(e["diff_ik_failures"] == [] for e in episodes)  # every diff IK step found a solution
     assert sorted(p.name for p in out.iterdir()) == ["campaign.csv", "campaign.md", "campaign.png", "results.json"]

@@ -33,6 +33,7 @@ from drake_lfd.app.run_safety import safety_summary
 from drake_lfd.execution.oracle import TOUCH_FORCE
 from drake_lfd.execution.sequencer import SupervisorMode, retry_push_s
 from drake_lfd.station.sim.true_phase import true_phase_labels
+from drake_lfd.systems.diff_ik import status_changes
 
 # How long the lift must have run past its learned duration before the run ends, s.
 LIFT_HOLD = 0.5
@@ -52,6 +53,8 @@ class Run:
     result: Optional[object] = None  # ground-truth LiftResult (sim only)
     force_limit_N: float = 40.0    # the supervisor's, and the controller's step, for the safety summary
     control_period: float = 0.01
+    # (time s, status) each time the diff IK stopped finding solutions (systems/diff_ik.py)
+    diff_ik_failures: list = dc.field(default_factory=list)
 
     @property
     def attempts(self) -> int:
@@ -121,51 +124,53 @@ def run_skill(driver, skill, X_WTc_nominal, options=ControllerOptions(), duratio
     driver.configure(simulator)
     context = simulator.get_mutable_context()
     initialize_controller(controller, context, q_initial)
-    simulator.Initialize()
-    if on_start:
-        on_start(q_initial)
-    controller_context = controller.GetMyContextFromRoot(context)
-    lift_for = float(np.asarray(skill.primitive_durations)[2]) + LIFT_HOLD
-    duration = float("inf") if duration is None else duration
-    primitive_log = loggers["primitive"]
-    highest, outcome, stale, stale_since = 0, DURATION, {}, None
-    next_check = driver.check_period
-    wall = time.perf_counter()
-    while context.get_time() < duration:
-        target = driver.next_target(context.get_time())
-        if target > context.get_time():  # a late status (after a silence) does not go back
-            simulator.AdvanceTo(min(target, duration))
-        now = context.get_time()
-        if now < next_check:
-            continue
-        next_check = now + driver.check_period
-        primitive = int(controller.GetOutputPort("primitive").Eval(controller_context)[0])
-        highest = max(highest, primitive)
-        if controller.GetOutputPort("supervisor.mode").Eval(controller_context)[0] == SupervisorMode.STOP:
-            outcome = SUPERVISOR_STOPPED
-            break
-        log = primitive_log.FindLog(context)
-        if primitive == 3 and time_in_primitive(log.sample_times(), log.data()[0], 3) > lift_for:
-            outcome = LIFT_COMPLETE
-            break
-        ages = driver.stale_ages(diagram, context)
-        stale_since = (stale_since if stale_since is not None else now) if ages else None
-        if stale_since is not None and now - stale_since > driver.stale_abort_after:
-            outcome, stale = STALE, ages
-            break
+    with status_changes() as diff_ik_failures:  # from here: the integrator's first step
+        simulator.Initialize()
+        if on_start:
+            on_start(q_initial)
+        controller_context = controller.GetMyContextFromRoot(context)
+        lift_for = float(np.asarray(skill.primitive_durations)[2]) + LIFT_HOLD
+        duration = float("inf") if duration is None else duration
+        primitive_log = loggers["primitive"]
+        highest, outcome, stale, stale_since = 0, DURATION, {}, None
+        next_check = driver.check_period
+        wall = time.perf_counter()
+        while context.get_time() < duration:
+            target = driver.next_target(context.get_time())
+            if target > context.get_time():  # a late status (after a silence) does not go back
+                simulator.AdvanceTo(min(target, duration))
+            now = context.get_time()
+            if now < next_check:
+                continue
+            next_check = now + driver.check_period
+            primitive = int(controller.GetOutputPort("primitive").Eval(controller_context)[0])
+            highest = max(highest, primitive)
+            if controller.GetOutputPort("supervisor.mode").Eval(controller_context)[0] == SupervisorMode.STOP:
+                outcome = SUPERVISOR_STOPPED
+                break
+            log = primitive_log.FindLog(context)
+            if primitive == 3 and time_in_primitive(log.sample_times(), log.data()[0], 3) > lift_for:
+                outcome = LIFT_COMPLETE
+                break
+            ages = driver.stale_ages(diagram, context)
+            stale_since = (stale_since if stale_since is not None else now) if ages else None
+            if stale_since is not None and now - stale_since > driver.stale_abort_after:
+                outcome, stale = STALE, ages
+                break
     wall = time.perf_counter() - wall
     supervisor = controller.GetSubsystemByName("supervisor")
     retries = int(supervisor.GetOutputPort("retries").Eval(supervisor.GetMyContextFromRoot(context))[0])
     logs = {name: (logger.FindLog(context).sample_times().copy(), logger.FindLog(context).data().T.copy())
             for name, logger in loggers.items()}
     return Run(outcome, retries, list(supervisor.events), highest, context.get_time(), wall, logs, stale,
-               driver.judge(diagram, context), options.supervisor.force_limit_N, options.ik_period)
+               driver.judge(diagram, context), options.supervisor.force_limit_N, options.ik_period,
+               list(diff_ik_failures))
 
 
 def run_summary(run):
     """The run as plain JSON values: outcome, attempts, events, times, how long the contact
     force guard held the contact decision back (s), the most the diff IK's tool trailed its target
-    (m, `max_tracking_lag_m`), whether it kept the arm safe
+    (m, `max_tracking_lag_m`), when the diff IK stopped finding solutions (`diff_ik_failures`), whether it kept the arm safe
     (app/run_safety.py) and, when judged, the ground truth (success, reason, lift_height)."""
     r = run.result
     t_guard, guard = run.logs.get("contact_guard", (np.zeros(1), np.zeros((1, 1))))
@@ -179,6 +184,7 @@ def run_summary(run):
             "contact_guard_s": float(np.count_nonzero(guard[:, 0] > 0.5) * period),
             **({"max_tracking_lag_m": float(run.logs["tracking_lag"][1].max())} if "tracking_lag" in run.logs else {}),
             "events": [[float(t), decision, reason] for t, decision, reason in run.events],
+            "diff_ik_failures": [[float(t), status] for t, status in run.diff_ik_failures],
             **safety_summary(run.logs, run.time, run.force_limit_N, run.control_period),
             **true_phase_summary(run.logs, run.events)}
 

@@ -1,16 +1,23 @@
 """The controller's joint command stage (diff IK every 10 ms, 1 kHz interpolation, clamp) stays
-within the Panda's joint position and velocity limits, even chasing a pose beyond a joint limit."""
+within the Panda's joint position and velocity limits, even chasing a pose beyond a joint limit;
+a QP slower than OSQP's default iteration cap is solved, not held."""
+
+from pathlib import Path
 
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
+from pydrake.multibody.inverse_kinematics import (DifferentialInverseKinematicsIntegrator, DifferentialInverseKinematicsStatus,
+                                                  DoDifferentialInverseKinematics)
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
+from pydrake.solvers import OsqpSolver
 from pydrake.systems.primitives import ConstantValueSource, LogVectorOutput
 
 from drake_lfd.robot import panda_params
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.diff_ik import JOINT_LIMIT_MARGIN, VELOCITY_FRACTION, commanded_joint_limits
+from drake_lfd.systems.diff_ik import (JOINT_LIMIT_MARGIN, VELOCITY_FRACTION, commanded_joint_limits, diff_ik_parameters,
+                                       make_diff_ik, status_changes)
 from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
 
 ELBOW = 3  # joint 4: upper limit -0.0698 rad (the arm cannot straighten)
@@ -68,3 +75,53 @@ def test_an_arm_started_within_the_margin_of_a_limit_is_commanded_back_inside_an
     np.testing.assert_allclose(q[0] - q_start, np.eye(7)[ELBOW] * -2 * JOINT_LIMIT_MARGIN / 3, atol=1e-12)
     X_WT_end = tool_pose_at(robot, q[-1])  # the diff IK is not stuck at its start: it reached the pose
     assert np.linalg.norm(X_WT_end.translation() - target.translation()) < 1e-3
+
+
+SLOW_STEP = Path(__file__).parents[1] / "data" / "diff_ik" / "osqp_slow_step.npz"
+
+
+def test_a_qp_step_beyond_osqps_default_iteration_cap_moves_the_arm_instead_of_holding_it():
+    """The recorded step of a retry's blend (tests/data/diff_ik/README.md). Under OSQP's default
+    cap its QP has no solution, and the integrator would hold the arm for 10 ms at 0.73 of
+    joint 6's speed limit. The controller's diff IK solves it and moves on at that speed."""
+    step = np.load(SLOW_STEP)
+    robot = make_controller_plant()
+    plant_context = robot.CreateDefaultContext()
+    robot.SetPositions(plant_context, step["q"])
+    X_WT_desired, frame_T = RigidTransform(step["X_WT_desired"]), robot.GetFrameByName(TOOL_FRAME)
+
+    capped = diff_ik_parameters(0.01, Q_SCOOP_READY)
+    capped.get_mutable_solver_options().SetOption(OsqpSolver.id(), "max_iter", 4000)  # OSQP's default
+    held = DoDifferentialInverseKinematics(robot, plant_context, X_WT_desired, frame_T, capped)
+    assert held.status == DifferentialInverseKinematicsStatus.kNoSolutionFound
+    solved = DoDifferentialInverseKinematics(robot, plant_context, X_WT_desired, frame_T,
+                                             diff_ik_parameters(0.01, Q_SCOOP_READY))
+    assert solved.status == DifferentialInverseKinematicsStatus.kSolutionFound
+
+    ik = make_diff_ik(robot, 0.01, Q_SCOOP_READY)
+    context = ik.CreateDefaultContext()
+    ik.SetPositions(context, step["q"])
+    ik.GetInputPort("X_AE_desired").FixValue(context, X_WT_desired)
+    ik.GetInputPort("robot_state").FixValue(context, step["robot_state"])
+    context.SetDiscreteState(ik.EvalUniquePeriodicDiscreteUpdate(context))  # one 10 ms step
+    speed = (ik.GetOutputPort("joint_positions").Eval(context) - step["q"]) / 0.01
+    np.testing.assert_allclose(speed, solved.joint_velocities, rtol=0, atol=1e-12)
+    assert abs(speed[5]) > 0.7 * panda_params.V_MAX[5]  # joint 6 keeps its speed
+    assert np.all(np.abs(speed) <= VELOCITY_FRACTION * panda_params.V_MAX * (1 + 2e-3))
+
+
+def test_status_changes_records_the_step_an_integrator_stops_finding_solutions():
+    step = np.load(SLOW_STEP)
+    robot = make_controller_plant()
+    capped = diff_ik_parameters(0.01, Q_SCOOP_READY)
+    capped.get_mutable_solver_options().SetOption(OsqpSolver.id(), "max_iter", 4000)  # OSQP's default
+    ik = DifferentialInverseKinematicsIntegrator(robot, robot.GetFrameByName(TOOL_FRAME), 0.01, capped)
+    context = ik.CreateDefaultContext()
+    context.SetTime(16.31)
+    ik.SetPositions(context, step["q"])
+    ik.GetInputPort("X_AE_desired").FixValue(context, RigidTransform(step["X_WT_desired"]))
+    ik.GetInputPort("robot_state").FixValue(context, step["robot_state"])
+    with status_changes() as changes:
+        held = ik.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).CopyToVector()
+    np.testing.assert_array_equal(held, step["q"])  # it held the arm where it was
+    assert changes == [(16.31, "no solution")]
