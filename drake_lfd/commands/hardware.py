@@ -92,7 +92,7 @@ def run_hardware(args):
     from pydrake.math import RigidTransform, RotationMatrix
 
     from drake_lfd.app.controller import nominal_contact_pose
-    from drake_lfd.app.run_loop import save_run_files
+    from drake_lfd.app.run_loop import event_lines, save_run_files
     from drake_lfd.io.skill_file import load_skill
     from drake_lfd.station.hardware.config import load_hardware_config
     from drake_lfd.app.hardware_driver import run_on_hardware
@@ -117,6 +117,6 @@ def run_hardware(args):
         return 2
     print(f"{run.outcome}: attempts {run.attempts}, furthest primitive {run.highest_primitive}, "
           f"{run.time:.2f} s in {run.wall_time:.1f} s wall")
-    for t, decision, reason in run.events:
-        print(f"  {t:6.2f} s  {decision:5s} {reason}")
+    for line in event_lines(run):
+        print(line)
     return 0

@@ -21,6 +21,7 @@ def register(subparsers):
 
 def run(args):
     from drake_lfd.app.jobs import simulate_to_folder
+    from drake_lfd.app.run_loop import event_lines
 
     meshcat = start_meshcat(args.meshcat, args.html)
     episode, scenario, paths = simulate_to_folder(args.skill, args.scenario, args.out, args.diagrams, meshcat)
@@ -31,8 +32,8 @@ def run(args):
     print(f"{scenario.object}: {'SUCCESS' if r.success else 'FAILURE'} ({r.reason}); lifted "
           f"{r.lift_height * 100:.1f} cm; attempts {episode.attempts}; "
           f"{episode.time:.2f} s simulated in {episode.wall_time:.1f} s")
-    for t, decision, reason in episode.events:
-        print(f"  {t:6.2f} s  {decision:5s} {reason}")
+    for line in event_lines(episode):
+        print(line)
     for path in paths:
         print(f"wrote {path}")
     return 0 if r.success else 1
