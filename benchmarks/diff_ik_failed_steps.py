@@ -121,11 +121,10 @@ def main():
     lines = report("closed loop, plate 13 at 16.31 s", step["q"], RigidTransform(step["X_WT_desired"]), 0.01,
                    Q_SCOOP_READY)
     lines += report("recording, teacher session 9's 7th miss at 2.793 s", *recorded_miss_step())
-    text = "\n".join(lines) + "\n"
-    print(text, end="")
+    print(*lines, sep="\n")
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text)
+        args.out.write_text("\n".join(lines) + "\n")
     return 0
 
 
