@@ -8,27 +8,41 @@ from drake_lfd.errors import DatasetFileError
 
 
 def preprocess_bags(bag_paths, config, output, progress=True, failure_paths=(), topics=None, sort_stamps=False,
-                    rig=None):
+                    rig=None, skip_invalid=False):
     """Reads the demonstration bags (and the failed attempts' recordings, `failure_paths`; with
     `load_demonstration`'s topics and sort_stamps, checked against `rig`, a RigDescription, ours
     when None), runs the preprocessing pipeline under `config` for that rig and writes the
-    aligned dataset to `output` -> PipelineResult (its dataset, and what the figures need)."""
+    aligned dataset to `output` -> PipelineResult (its dataset, and what the figures need).
+    skip_invalid: a recording that cannot be read or fails the rig's checks is left out instead of
+    ending the run; the dataset's header lists each one with its error (`skipped_recordings`)."""
     from tqdm import tqdm
 
+    from drake_lfd.errors import DemoFormatError
     from drake_lfd.io.dataset_file import save_dataset
     from drake_lfd.io.rosbag.demo_bags import load_demonstration
     from drake_lfd.preprocess.pipeline import run_pipeline
     from drake_lfd.robot.rig_description import DEFAULT_RIG
 
     rig = (rig or DEFAULT_RIG).validate()
+    skipped = []
 
-    def read(path):
-        return load_demonstration(path, topics=topics, sort_stamps=sort_stamps, rig=rig)
+    def read_all(paths):
+        demos = []
+        for path in paths:
+            try:
+                demos.append(load_demonstration(path, topics=topics, sort_stamps=sort_stamps, rig=rig))
+            except DemoFormatError as error:
+                if not skip_invalid:
+                    raise
+                skipped.append({"path": str(path), "error": str(error)})
+        return demos
 
     with tqdm(bag_paths, desc="reading bags", disable=not progress) as bar:   # closed before an error prints
-        demos = [read(path) for path in bar]
-    failures = [read(path) for path in failure_paths]
+        demos = read_all(bar)
+    failures = read_all(failure_paths)
     result = run_pipeline(demos, config, progress=progress, failures=failures, rig=rig)
+    if skipped:
+        result.dataset.header["skipped_recordings"] = skipped
     save_dataset(result.dataset, output)
     return result
 

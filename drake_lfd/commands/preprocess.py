@@ -1,12 +1,13 @@
 """`drake-lfd preprocess DEMOS... -o dataset.npz [--config preprocess.yaml] [--plots DIR]
 [--[no-]compensate-tool-inertia] [--failed-attempts DIR] [--topic FIELD=TOPIC]... [--sort-stamps]
-[--rig RIG.yaml]`."""
+[--rig RIG.yaml] [--skip-invalid]`."""
 
 import argparse
 
 
 def run(args):
     import dataclasses
+    import sys
 
     from drake_lfd.app.jobs import preprocess_bags
     from drake_lfd.io.yaml_config import load_preprocess_config, load_rig_description
@@ -18,7 +19,10 @@ def run(args):
     from drake_lfd.io.rosbag.topics import topics_from_options
 
     result = preprocess_bags(args.demos, config, args.output, failure_paths=failed_attempt_paths(args.failed_attempts),
-                             topics=topics_from_options(args.topic), sort_stamps=args.sort_stamps, rig=rig)
+                             topics=topics_from_options(args.topic), sort_stamps=args.sort_stamps, rig=rig,
+                             skip_invalid=args.skip_invalid)
+    for skipped in result.dataset.header.get("skipped_recordings", []):
+        print(f"drake-lfd preprocess: skipped a recording: {skipped['error']}", file=sys.stderr)
     print(f"wrote {args.output}: {result.dataset.summary()}")
     if args.plots:
         from drake_lfd.analysis.preprocess_plots import save_figures
@@ -68,4 +72,7 @@ def register(subparsers):
     parser.add_argument("--failed-attempts", metavar="DIR",
                         help="recordings of failed attempts (empty lifts; sidecar success false): the "
                              "retry's failure model learns from them (`demos record --failures-out`)")
+    parser.add_argument("--skip-invalid", action="store_true",
+                        help="leave out a recording that cannot be read or fails the rig's checks (each named "
+                             "with its error, and listed in the dataset's header) instead of stopping")
     parser.set_defaults(func=run)

@@ -1,6 +1,10 @@
 """`drake-lfd preprocess` on recordings from another rig: named topics, backwards stamps sorted
-on request, bad options and a skipped required field as one-line errors."""
+on request, bad options and a skipped required field as one-line errors; an invalid recording
+left out on request."""
 
+import dataclasses
+
+import numpy as np
 import pytest
 from rosbags.typesys import Stores, get_typestore
 
@@ -73,3 +77,24 @@ def test_a_bad_rig_file_is_one_line_error(recordings, tmp_path, capsys):
         assert main(["preprocess", *recordings, "-o", str(tmp_path / "d.npz"), "--rig", str(path)]) == 2
         errors = [line for line in capsys.readouterr().err.splitlines() if "error:" in line]
         assert len(errors) == 1 and message in errors[0]
+
+
+def test_skip_invalid_leaves_out_a_recording_beyond_the_sensors_range_and_says_so(tmp_path, capsys):
+    """A session with one demo whose impact saturated the sensor (teacher session 9's demo 11 read
+    13.2 N*m against the Gamma's 10): refused as a whole by default; with --skip-invalid the rest
+    are preprocessed and the dataset's header names the one left out and why."""
+    demos = synthetic_demonstrations(n=4, seed=3)
+    torque = np.array(demos[2].F_S)
+    torque[800, 4] = 13.2
+    demos[2] = dataclasses.replace(demos[2], F_S=torque)
+    paths = [str(write_demo_bag(tmp_path / f"demo_{i}.bag", demo)) for i, demo in enumerate(demos)]
+    out = tmp_path / "d.npz"
+    assert main(["preprocess", *paths, "-o", str(out)]) == 2
+    assert "demo_2.bag" in capsys.readouterr().err and not out.exists()
+    assert main(["preprocess", *paths, "-o", str(out), "--skip-invalid"]) == 0
+    err = capsys.readouterr().err
+    assert "skipped a recording" in err and "demo_2.bag" in err and "Ty = 13.2" in err
+    dataset = load_dataset(out)
+    assert dataset.pose.shape[0] == 3 and dataset.header["demo_names"] == ["demo_0", "demo_1", "demo_3"]
+    [skipped] = dataset.header["skipped_recordings"]
+    assert skipped["path"] == paths[2] and "beyond the sensor's range" in skipped["error"]
