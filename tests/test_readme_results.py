@@ -99,7 +99,7 @@ STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_10
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
     ("| other teacher sessions' skills (learned end to end, outliers left out;",
      ["teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100", "teacher_seed7/moved_stack_seed0_100",
-      "teacher_seed7/inject_miss_seed11_60"]),
+      "teacher_seed7/inject_miss_seed11_60", "teacher_seed9/standard_seed0_100", "teacher_seed9/inject_miss_seed11_60"]),
     ("| moved and turned stack, 100 episodes (four seeds) |",
      ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100", "moved_stack_seed3_100"]),
 ])
@@ -131,7 +131,7 @@ def test_the_readme_switching_figures_are_the_standard_campaigns():
 def test_the_readme_switching_figures_of_the_other_teacher_sessions_are_their_campaigns():
     from drake_lfd.analysis.switch_timing import CONTACT_WITHIN_S, switch_timing
 
-    for folder in ("teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100"):
+    for folder in ("teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100", "teacher_seed9/standard_seed0_100"):
         timing = switch_timing(json.loads((RESULTS / folder / "results.json").read_text())["episodes"])
         delays = timing.contact_delay_s
         within, before = sum(0 <= d <= CONTACT_WITHIN_S + 1e-9 for d in delays), sum(delays < 0)
