@@ -37,6 +37,8 @@ ABLATIONS = {
     "no-retry-hop": ("- the retry's hop over the object", dict(retry_hop=0.0), {}),
     "same-aim-retry": ("- the retry's set-back: a retry after a slide aims at the demos' contact again, not "
                        "5 mm behind the believed stack's near edge", dict(retry_edge_margin=None), {}),
+    "keep-aim-after-run-out": ("- the retry's step onto the stack after an approach that ran out: it keeps its aim (the "
+                               "controller up to commit 0965c5e)", dict(run_out_advance=0.0), {}),
     "no-guard-descent": ("- the guard descent past the learned approach", dict(guard_depth=0.0), {}),
     "slow-guard-descent": ("+ the first versions' guard descent at 2 cm/s in the first attempt too, not 5 cm/s",
                            dict(guard_speed=0.02), {}),

@@ -12,7 +12,9 @@ Every `period` seconds, `pose_command_step`:
 3. Anchor: a retry (the supervisor's RETRY begins) aims at the nominal contact again and
    starts a new attempt; a retry from the approach itself before it ran out (a blocked
    approach: the stack is higher than believed) shifts that aim up by `blocked_raise`
-   (`aim_shift_W`), for this and every later attempt; a retry after a slide (it lifted nothing: the blade came down on
+   (`aim_shift_W`), for this and every later attempt; a retry from an approach that ran out (the
+   blade came down in front of the stack) moves the aim onto the stack by `run_out_shift_W`, for this
+   and every later attempt; a retry after a slide (it lifted nothing: the blade came down on
    the object, or slid beside it) moves the aim back along the slide, toward the stack's near
    edge, by `retry_setback_W`, for this and every later attempt (the variant `edge-aim` sets the
    first attempt back so too: `first_setback_W`). The step that enters
@@ -97,7 +99,8 @@ class PoseCommandTables(NamedTuple):
     force; normal_index: the wrench component of the normal force; p_WTc_nominal (3,), quat_WTc_nominal (4,) wxyz: the
     nominal contact pose; retry_setback_W (3,) m: a retry after a slide moves the aim by this
     (`retry_setback_W`); edge_W (3,) m, slide_W (3,): where a push back goes (execution/push_back.py);
-    first_setback_W (3,) m: the first attempt's aim shift, kept by the later ones (zero as shipped).
+    first_setback_W (3,) m: the first attempt's aim shift, kept by the later ones (zero as shipped);
+    run_out_shift_W (3,) m: a retry from an approach that ran out moves the aim by this, along the slide.
     """
     mean: Callable
     trajectory: Callable
@@ -114,6 +117,7 @@ class PoseCommandTables(NamedTuple):
     edge_W: np.ndarray = _ZERO3    # the believed stack's near edge on the nominal slide line, m
     slide_W: np.ndarray = _ZERO3   # the unit horizontal slide direction
     first_setback_W: np.ndarray = _ZERO3   # the first attempt's aim shift toward the edge, m
+    run_out_shift_W: np.ndarray = _ZERO3   # a retry's aim shift after a run-out approach, m
 
 
 def demo_contact_setback(skill):
@@ -219,7 +223,7 @@ class PoseCommandInputs(NamedTuple):
 
 def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_profile, normal_index,
                         cutoff_hz=DEFAULT_CUTOFF_HZ, monotone_slide=True, retry_edge_margin=None, push_back=False,
-                        first_edge_margin=None):
+                        first_edge_margin=None, run_out_advance=0.0):
     """PoseCommandTables of a learned Skill for a nominal contact Pose X_WTc_nominal.
 
     scales (6,), representation, force_profile (S,) N or None, normal_index: from the skill's
@@ -229,7 +233,8 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
     their main direction (learning/trajectory.py); retry_edge_margin (m or None): where a retry
     after a slide aims (`retry_setback_W`); push_back: where a push back goes (edge_W, slide_W;
     zero without); first_edge_margin (m or None): where the first attempt aims, the same way
-    (`first_setback_W`; None: at the demos' contact)."""
+    (`first_setback_W`; None: at the demos' contact); run_out_advance (m): how far onto the stack a
+    retry from an approach that ran out moves its aim (`run_out_shift_W`)."""
     trajectory, mean = _skill_trajectory(skill, cutoff_hz, monotone_slide)
     durations = np.asarray(skill.primitive_durations, dtype=float)
     phase_span = _phase_span(skill)
@@ -241,7 +246,8 @@ def pose_command_tables(skill, X_WTc_nominal, scales, representation, force_prof
                              phase_span, skill.time, profile, int(normal_index),
                              p_WTc, quaternion_from_rotation(X_WTc_nominal.R),
                              retry_setback_W(skill, np.asarray(X_WTc_nominal.R), retry_edge_margin),
-                             edge, slide, retry_setback_W(skill, np.asarray(X_WTc_nominal.R), first_edge_margin))
+                             edge, slide, retry_setback_W(skill, np.asarray(X_WTc_nominal.R), first_edge_margin),
+                             _frozen(float(run_out_advance) * slide_direction(np.asarray(X_WTc_nominal.R))))
 
 
 def _skill_trajectory(skill, cutoff_hz, monotone_slide):
@@ -338,6 +344,8 @@ def pose_command_step(rules, tables, state, inputs):
                                                                           state.attempt):
             # blocked on the approach (an approach that ran out keeps its aim): aim higher from now on
             aim_shift_W = aim_shift_W + np.array([0.0, 0.0, rules.sequencer.blocked_raise])
+        elif before.primitive == 1 and tables.run_out_shift_W.any():  # ran out in front of the stack: aim onto it
+            aim_shift_W = aim_shift_W + tables.run_out_shift_W
         elif tables.retry_setback_W.any():  # the slide lifted nothing: aim nearer the edge from now on
             aim_shift_W = np.array([tables.retry_setback_W[0], tables.retry_setback_W[1], aim_shift_W[2]])
         touched_z = float(p_WTc[2]) if anchored else None   # the failed attempt's touch: the stack's top

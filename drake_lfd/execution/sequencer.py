@@ -73,9 +73,17 @@ class SequencerRules:
     # A retry from the approach before it ran out (the supervisor's blocked approach: a stack
     # higher than believed) aims this much higher for that attempt and every later one, m (0 =
     # never; ablation no-contact-search). The learned approach meets a stack up to ~3.3 cm above
-    # the believed on its top (the moved-stack campaign), so one raise of 3 cm doubles that. A
-    # retry from an approach that ran out (the guard descent complete) keeps its aim.
+    # the believed on its top (the moved-stack campaign), so one raise of 3 cm doubles that.
     blocked_raise: float = 0.03
+    # A retry from an approach that ran out (the guard descent complete without contact) aims this
+    # much further onto the stack along the slide, m, for that attempt and every later one (0: it
+    # keeps its aim, ablation keep-aim-after-run-out, the controller up to commit 0965c5e). A run-out
+    # is the blade coming down in front of the stack: the believed edge lies in front of the true
+    # one. A retry after a slide aims `retry_edge_margin` behind the believed edge, so with the
+    # believed pose 5 mm off, its blade came down at the true edge and slid down the front face;
+    # the retry after that, at the same aim, did so again (teacher sessions 7 and 9, injected
+    # misses: 7 of 120 episodes lost so). One more margin puts it on the stack's top.
+    run_out_advance: float = 0.005
     # A retry after an attempt that touched the stack aims at the height of that touch instead of
     # the believed stack's (the lateral aim stays the nominal one): the touch measured the
     # stack's top, and aiming at a believed height 2 cm off landed retries on the object.

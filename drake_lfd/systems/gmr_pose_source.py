@@ -68,7 +68,8 @@ class GmrPoseSource(LeafSystem):
         self.tables = pose_command_tables(skill, _pose(X_WTc_nominal), scales, representation, profile, normal,
                                           trajectory_cutoff_hz, monotone_slide, rules.retry_edge_margin,
                                           push_back=rules.retry_push is not None,
-                                          first_edge_margin=rules.first_attempt_edge_margin)
+                                          first_edge_margin=rules.first_attempt_edge_margin,
+                                          run_out_advance=rules.run_out_advance)
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._X_WT = self.DeclareAbstractInputPort("X_WT_measured", AbstractValue.Make(RigidTransform()))
         self._mode = self.DeclareVectorInputPort("supervisor_mode", 1)

@@ -288,6 +288,31 @@ def test_a_retry_after_a_slide_aims_nearer_the_stack_edge_from_then_on():
     assert not retry_setback_W(skill, X_NOMINAL.R, 0.012).any()
 
 
+def test_a_retry_after_an_approach_that_ran_out_aims_further_onto_the_stack():
+    # The demos' contact 9 mm behind the believed edge, a 5 mm margin: after a slide the retry aims
+    # 4 mm back (W's x here). Its approach runs out (the blade came down in front of the stack):
+    # the next retry aims 5 mm further onto the stack, along the slide, and so does each run-out after.
+    skill = SimpleNamespace(**vars(SKILL), preprocessing=SimpleNamespace(
+        demo_stack_pose=[0.5, 0.1, 0.4, 0.0], contact_pose_B=np.r_[0.509, 0.1, 0.401, 1.0, 0.0, 0.0, 0.0]))
+    tables = pose_command_tables(skill, X_NOMINAL, SCALES, "rotvec", PROFILE, NORMAL, cutoff_hz=None,
+                                 retry_edge_margin=0.005, run_out_advance=0.005)
+    np.testing.assert_allclose(tables.run_out_shift_W, [0.005, 0.0, 0.0], rtol=0, atol=1e-15)
+    rules = RULES._replace(sequencer=SequencerRules(retry_backoff_s=0.4, retry_blend_s=0.3, guard_speed=0.02,
+                                                    retry_keeps_height=False, retry_push=None))
+    state = at(step(initial_state(tables), 2, X=X_MEASURED, rules=rules, tables=tables), 3, 0.2)
+    state = step(state, 3, SupervisorMode.RETRY, X=X_MEASURED, rules=rules, tables=tables)    # after the slide
+    np.testing.assert_allclose(state.aim_shift_W, [-0.004, 0.0, 0.0], rtol=0, atol=1e-15)
+    for moved in (0.001, 0.006):   # each approach past its learned 1 s and the retry's 3 s guard descent
+        state = at(step(state, 1, rules=rules, tables=tables), 1, 1.0 + 3.0)
+        state = step(state, 1, SupervisorMode.RETRY, X=X_MEASURED, rules=rules, tables=tables)
+        np.testing.assert_allclose(state.aim_shift_W, [moved, 0.0, 0.0], rtol=0, atol=1e-15)
+        np.testing.assert_allclose(state.p_WTc, X_NOMINAL.p + [moved, 0.0, 0.0], rtol=0, atol=1e-15)
+    # A retry still descending (blocked: a higher stack) is raised, not moved.
+    blocked = step(at(step(state, 1, rules=rules, tables=tables), 1, 1.0 + 2.9), 1, SupervisorMode.RETRY, X=X_MEASURED,
+                   rules=rules, tables=tables)
+    np.testing.assert_allclose(blocked.aim_shift_W, [0.006, 0.0, rules.sequencer.blocked_raise], rtol=0, atol=1e-15)
+
+
 def test_the_edge_aim_variant_sets_the_first_attempt_back_and_every_later_one_keeps_it():
     # The variant edge-aim: the first attempt aims 5 mm behind the believed edge, as a retry after a
     # slide does (the demos' contact 9 mm behind it: 4 mm back along the slide, W's x here).
