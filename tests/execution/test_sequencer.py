@@ -126,3 +126,12 @@ def test_ablations_join_with_a_plus_applied_in_order():
     assert ablated_options("same-aim-retry", ControllerOptions()).sequencer.retry_push is not None
     with pytest.raises(ConfigError, match="or several joined by"):
         ablated_options("no-push-back+nope", ControllerOptions())
+
+
+def test_the_keep_aim_ablation_takes_out_the_retrys_step_onto_the_stack_after_a_run_out():
+    from drake_lfd.app.ablations import ablated_options
+    from drake_lfd.app.controller import ControllerOptions
+
+    assert ControllerOptions().sequencer.run_out_advance == 0.005   # as shipped: one retry_edge_margin
+    assert ControllerOptions().sequencer.run_out_advance == ControllerOptions().sequencer.retry_edge_margin
+    assert ablated_options("keep-aim-after-run-out", ControllerOptions()).sequencer.run_out_advance == 0.0
