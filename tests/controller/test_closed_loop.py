@@ -223,8 +223,9 @@ def test_a_missed_first_slide_is_recovered_by_the_retry(shipped_skill, object_na
 def test_the_contact_search_finds_a_stack_higher_than_believed(shipped_skill):
     # The stack 3.8 cm above where the controller believes it: the blade meets its side. The
     # shipped controller's contact search retries 3 cm higher once (a blocked approach) and picks
-    # the book. Without it, contact is never decided: the approach runs out (5 s), twice more
-    # after each retry, and the arm stops.
+    # the book. Without it, contact is never decided: the approach runs out (5 s), the retry aims
+    # 5 mm further in (the step onto the stack after a run-out) against the stack's side, and the
+    # arm stops, safely, without the book.
     from drake_lfd.station.sim.station import X_WK_of
 
     scenario = load_scenario(default_scenario_path("book"))
@@ -238,9 +239,9 @@ def test_the_contact_search_finds_a_stack_higher_than_believed(shipped_skill):
     assert searched.retries == 1 and "approach blocked" in searched.events[0][2]
     assert run_summary(searched)["stopped_safely"]
     stalled = runs["no-contact-search"]
-    assert not stalled.result.success and stalled.retries == 2
-    assert [decision for _, decision, _ in stalled.events] == ["RETRY", "RUN", "RETRY", "RUN", "STOP"]
-    assert all("approach ran out" in reason for _, decision, reason in stalled.events if decision != "RUN")
+    assert not stalled.result.success and stalled.stopped, stalled.events
+    assert stalled.events[0][1] == "RETRY" and "approach ran out" in stalled.events[0][2]
+    assert not any("approach blocked" in reason for _, _, reason in stalled.events)
     assert run_summary(stalled)["stopped_safely"]
 
 
@@ -314,12 +315,15 @@ def test_a_jammed_blade_is_stopped_within_one_control_period(shipped_skill_file)
     # retry's slide, pressing -4.9 N, is itself retried 0.2 s in, before the jam): the retry's fast
     # approach jams the blade on the stack's edge at 0.91 of the joint speed limit. The supervisor's 10 ms STOP and the retreat through the pose source
     # kept the force over the 40 N limit for 18 ms (peak 45.7 N); the force stop at the command
-    # rate ends it within the 10 ms control period, without a spike from the stop itself.
+    # rate ends it within the 10 ms control period, without a spike from the stop itself. (The
+    # controller before 94c012c: since, the retry after that run-out aims 5 mm further onto the
+    # stack and picks the block; keep-aim-after-run-out keeps the jam.)
     from drake_lfd.app.campaign import draw_episodes, run_spec
     from drake_lfd.app.campaign_spec import load_campaign_spec
 
     spec = dc.replace(load_campaign_spec(Path(__file__).parents[2] / "examples" / "campaigns" / "standard.yaml"),
-                      skill=str(shipped_skill_file), episodes=25, ablation="edge-aim+no-slide-check")
+                      skill=str(shipped_skill_file), episodes=25,
+                      ablation="edge-aim+no-slide-check+keep-aim-after-run-out")
     episode = draw_episodes(spec)[24]
     assert episode.object == "wooden_block"
     record = run_spec(spec, episode)
