@@ -100,7 +100,7 @@ STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_10
     ("| other teacher sessions' skills (learned end to end, outliers left out;",
      ["teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100", "teacher_seed7/moved_stack_seed0_100",
       "teacher_seed7/inject_miss_seed11_60", "teacher_seed9/standard_seed0_100", "teacher_seed9/inject_miss_seed11_60",
-      "teacher_seed9/moved_stack_seed0_100"]),
+      "teacher_seed9/moved_stack_seed0_100", "teacher_seed8/moved_stack_seed0_100"]),
     ("| moved and turned stack, 100 episodes (five seeds) |",
      ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100", "moved_stack_seed3_100",
       "moved_stack_seed4_100"]),
