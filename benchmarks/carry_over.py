@@ -23,7 +23,6 @@ folders made with 5b1afc7's variant `derived-press-gain` are today's `full`).
 """
 
 import argparse
-import dataclasses as dc
 import json
 import re
 import sys
@@ -31,13 +30,13 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_lfd.analysis.campaign_folder import results_header
 from drake_lfd.analysis.campaign_report import COLUMNS, campaign_results_file, write_campaign_report
 from drake_lfd.app.campaign import draw_episodes, summarize
 from drake_lfd.app.campaign_backends import iter_episodes
 from drake_lfd.app.campaign_spec import spec_of_results
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.campaign_results import RESULTS_FILE, write_results
-from drake_lfd.io.provenance import file_sha256, git_commit
 
 ANY_RETRY = r"^RETRY: "
 
@@ -130,9 +129,9 @@ def main(argv=None):
     old_code = old.get("code") or {}
     episodes = [fresh[i] if i in rerun else {**records[i], "carried_from": old_code.get("commit")}
                 for i in sorted(records)]
-    header = {"code": git_commit(), "skill": {"path": spec.skill, "sha256": file_sha256(spec.skill)},
-              "spec": json.loads(json.dumps(dc.asdict(spec))),
-              "carried_over": {"folder": str(args.old), "code": old_code, "skill": old.get("skill"),
+    header = {**results_header(spec),
+              "carried_over": {"folder": str(args.old), "code": old_code, "environment": old.get("environment"),
+                               "skill": old.get("skill"),
                                "rerun_pattern": args.rerun, "rerun_slide_from_s": args.rerun_slide_from,
                                "rerun_joint_margin_below_rad": args.rerun_joint_margin_below,
                                "rerun": rerun, "verified": verified}}

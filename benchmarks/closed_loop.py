@@ -268,7 +268,7 @@ def main():
         print(f"\n{label}, the median pass's median tick of each millisecond of the 10 ms cycle, us: "
               f"{' / '.join(f'{np.median(x):.0f}' for x in of_ms)}")
         print(f"p99 of each millisecond, us: {' / '.join(f'{np.percentile(x, 99):.0f}' for x in of_ms)} "
-              f"(ms 0: the diff IK's solve, Drake's C++)")
+              f"(ms 0: the diff IK's solve, Drake's QP)")
     print(f"\nper-system breakdown under cProfile ({profiled_total:.0f} us/tick profiled; each callback exclusive of the ones it triggers):\n")
     print("| callback | us / tick | calls / tick |")
     print("|---|---|---|")

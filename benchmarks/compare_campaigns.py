@@ -1,15 +1,29 @@
 """Per-episode comparison of two campaigns' results files (results.json or episodes.json; same spec): outcome, attempts, lift
 height, end time and the supervisor's events, episode by episode, over the episodes both hold; and how many episodes'
 whole records (every field but the wall time and `carried_from`, the carry-over's provenance: draws, forces, joint margins,
-switch times, ...) are equal.
+switch times, ...) are equal. The records are bit for bit the same only from the same code, inputs, CPU and libraries:
+each file's machine and libraries are printed first ("not recorded" in files written before the field).
 
     python benchmarks/compare_campaigns.py BEFORE/results.json AFTER/results.json
 """
 import json
 import sys
 
-a = {e["index"]: e for e in json.load(open(sys.argv[1]))["episodes"]}
-b = {e["index"]: e for e in json.load(open(sys.argv[2]))["episodes"]}
+
+def _environment(document):
+    env = document.get("environment")
+    if not env:
+        return "not recorded"
+    blas = env.get("blas") or {}
+    packages = ", ".join(f"{name} {version}" for name, version in env["packages"].items())
+    return (f"{env['cpu']} ({env['machine']}), Python {env['python']}, {packages}, "
+            f"{blas.get('library')} {blas.get('version')} kernels {blas.get('architecture')}")
+
+
+documents = [json.load(open(path)) for path in sys.argv[1:3]]
+for label, document in zip(("before", "after"), documents):
+    print(f"{label}: {_environment(document)}")
+a, b = ({e["index"]: e for e in document["episodes"]} for document in documents)
 both = sorted(set(a) & set(b))  # the episodes both hold (a shorter campaign of the same spec: its first ones)
 a, b = [a[i] for i in both], [b[i] for i in both]
 same = identical = 0

@@ -29,6 +29,9 @@ from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controll
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario
 from drake_lfd.systems.diff_ik import OSQP_MAX_ITERATIONS, diff_ik_parameters
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_file import write_report  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 CAPS = (4000, OSQP_MAX_ITERATIONS, 1_000_000)
 
@@ -122,9 +125,7 @@ def main():
                    Q_SCOOP_READY)
     lines += report("recording, teacher session 9's 7th miss at 2.793 s", *recorded_miss_step())
     print(*lines, sep="\n")
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text("\n".join(lines) + "\n")
+    write_report(args.out, "\n".join(lines) + "\n")
     return 0
 
 

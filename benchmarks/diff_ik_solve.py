@@ -1,5 +1,5 @@
 """What the diff IK's solve costs on an episode's own poses: Drake's DoDifferentialInverseKinematics
-(the QP DifferentialInverseKinematicsIntegrator builds and solves every 10 ms, millisecond 0 of the
+(the QP the diff IK integrator builds and solves every 10 ms, millisecond 0 of the
 controller's cycle) timed alone from Python at each solve of a closed-loop book episode, on the
 joints and the desired pose the controller's diff IK had there, against a baseline in the same
 process: the same call for a 1 mm step from the ready pose.

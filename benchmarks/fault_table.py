@@ -2,7 +2,7 @@
 and for every failure whether the arm was kept safe (the run summaries' safety fields,
 app/run_safety.py): the force above the supervisor's limit for at most one control period, no
 joint position or velocity limit passed, complete logs; and in how many episodes the diff IK
-had a step without a solution (a held command; "-" for results recorded before the field).
+had a step without a solution (held before e69c2aa, braked since; "-" for results recorded before the field).
 
     python benchmarks/fault_table.py runs/faults/* [-o benchmarks/results/faults/faults.md]
 """
@@ -14,6 +14,9 @@ from pathlib import Path
 from drake_lfd.app.campaign import wilson_interval
 from drake_lfd.io.campaign_results import read_results
 from drake_lfd.io.tables import markdown_table
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_file import write_report  # noqa: E402
 
 COLUMNS = [("condition", "condition"), ("episodes", "episodes"), ("successes", "successes"), ("rate", "rate"),
            ("lo", "95 % lo"), ("hi", "95 % hi"), ("failures", "failure reasons"), ("unsafe", "unsafe (all episodes)"),
@@ -50,9 +53,7 @@ def main():
     folders = [f for f in args.folders if f.is_dir()]   # a shell glob also brings faults.md
     text = markdown_table([condition_row(f) for f in folders], COLUMNS) + "\n"
     print(text)
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(text)
+    write_report(args.out, text)
     return 0
 
 

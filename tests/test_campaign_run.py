@@ -3,8 +3,11 @@ the spec file, the flags over it, the sensor faults in a closed loop, the files 
 
 import hashlib
 import json
+import platform
 import subprocess
 from pathlib import Path
+
+import numpy as np
 
 from drake_lfd.cli import main
 
@@ -49,6 +52,10 @@ def test_a_spec_with_every_fault_runs_with_flags_over_it(tmp_path, shipped_skill
     head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
     assert results["code"]["commit"] == head
     assert results["skill"]["sha256"] == hashlib.sha256(Path(shipped_skill_file).read_bytes()).hexdigest()
+    # ... and the machine and libraries (the records are bit for bit the same on the same ones).
+    environment = results["environment"]
+    assert environment["packages"]["numpy"] == np.__version__ and environment["packages"]["drake"] == "1.51.1"
+    assert environment["python"] == platform.python_version() and environment["cpu"]
     assert all(e["wall_time"] > 0 for e in episodes)
     assert all(e["diff_ik_failures"] == [] for e in episodes)  # every diff IK step found a solution
     assert sorted(p.name for p in out.iterdir()) == ["campaign.csv", "campaign.md", "campaign.png", "results.json"]

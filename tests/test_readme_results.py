@@ -90,20 +90,21 @@ def _listed(figures):
     return bold[0] if len(bold) == 1 else ", ".join(bold[:-1]) + " and " + bold[-1]
 
 
-STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_100", "standard_seed3_100"]
+STANDARD_SEEDS = ["standard_seed0_100", "standard_seed1_100", "standard_seed2_100", "standard_seed3_100",
+                  "standard_seed4_100"]
 
 
 @pytest.mark.parametrize("row, folders", [
-    ("| standard campaign, 100 episodes (four seeds) |", STANDARD_SEEDS),
+    ("| standard campaign, 100 episodes (five seeds) |", STANDARD_SEEDS),
     ("| the 5-demo skill, 100 episodes |", ["five_demos_seed3_100", "five_demos_seed0_100"]),
     ("| injected first-slide misses recovered, by the learned failure model |", ["inject_miss_seed11_60"]),
     ("| other teacher sessions' skills (learned end to end, outliers left out;",
      ["teacher_seed7/standard_seed0_100", "teacher_seed8/standard_seed0_100", "teacher_seed7/moved_stack_seed0_100",
       "teacher_seed7/inject_miss_seed11_60", "teacher_seed9/standard_seed0_100", "teacher_seed9/inject_miss_seed11_60",
       "teacher_seed9/moved_stack_seed0_100", "teacher_seed8/moved_stack_seed0_100"]),
-    ("| moved and turned stack, 100 episodes (five seeds) |",
+    ("| moved and turned stack, 100 episodes (six seeds) |",
      ["moved_stack_seed0_100", "moved_stack_seed1_100", "moved_stack_seed2_100", "moved_stack_seed3_100",
-      "moved_stack_seed4_100"]),
+      "moved_stack_seed4_100", "moved_stack_seed5_100"]),
 ])
 def test_the_readme_success_figures_are_the_committed_campaigns(row, folders):
     measured = _measured_row(row).strip("|").split("|")[1].strip()

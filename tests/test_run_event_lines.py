@@ -10,4 +10,4 @@ def test_event_lines_merge_the_supervisors_events_and_the_diff_iks_failures_in_t
     assert event_lines(run) == ["    4.66 s  RETRY slide failed",
                                 "    8.27 s  diff IK: stuck",
                                 "   11.26 s  RUN   retry 1",
-                                "   16.31 s  diff IK: no solution (held for a step)"]
+                                "   16.31 s  diff IK: no solution (the last velocity braked)"]

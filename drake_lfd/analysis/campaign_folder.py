@@ -11,7 +11,7 @@ from drake_lfd.app.campaign import draw_episodes, summarize
 from drake_lfd.app.campaign_backends import iter_episodes
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.campaign_results import RESULTS_FILE, read_results, write_results
-from drake_lfd.io.provenance import file_sha256, git_commit
+from drake_lfd.io.provenance import environment, file_sha256, git_commit
 
 
 def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address=None, resume=False,
@@ -22,7 +22,7 @@ def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address
     from drake_lfd.io.skill_file import load_skill
 
     load_skill(spec.skill)  # fail here, in one line, not in every worker
-    out_dir, header = Path(out_dir), _header(spec)
+    out_dir, header = Path(out_dir), results_header(spec)
     path = out_dir / RESULTS_FILE
     done = _resumable(path, header) if resume else {}
     pending = [episode for episode in draw_episodes(spec) if episode.index not in done]
@@ -36,9 +36,11 @@ def run_campaign_to_folder(spec, out_dir, backend="local", workers=None, address
     return rows, [path, *write_campaign_report(out_dir, rows, COLUMNS, header, results)]
 
 
-def _header(spec):
-    """results.json's header: the code's commit, the skill file's path and hash, the spec."""
-    return {"code": git_commit(), "skill": {"path": spec.skill, "sha256": file_sha256(spec.skill)},
+def results_header(spec):
+    """results.json's header: the code's commit, the machine and libraries, the skill file's path
+    and hash, the spec."""
+    return {"code": git_commit(), "environment": environment(),
+            "skill": {"path": spec.skill, "sha256": file_sha256(spec.skill)},
             "spec": json.loads(json.dumps(dc.asdict(spec)))}
 
 

@@ -60,6 +60,8 @@ ABLATIONS = {
                dict(oracle_switcher=True)),
     "edge-aim": ("+ the first attempt aimed as a retry after a slide is: 5 mm behind the believed stack's near "
                  "edge, not at the demos' contact (9.1 mm behind it)", dict(first_attempt_edge_margin=0.005), {}),
+    "anchor-at-command": ("+ the slide anchored at the command at the contact decision, not at the measured tool "
+                          "pose: the desired pose goes on without a step", dict(anchor_at_command=True), {}),
     "lift-at-decision": ("+ the lift's motion at the switcher's lift decision, from where the slide is: the slide's "
                          "remaining trajectory is not played first", dict(lift_at_decision=True), {}),
     "slide-check": ("= the empty-slide check as it ships (the variant that became the default): 0.2 s into the "

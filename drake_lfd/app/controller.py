@@ -26,7 +26,7 @@ Output ports:
 Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrench low-pass
 (C++ LinearSystem) -> PrimitiveSwitcher ->
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
-DifferentialInverseKinematicsIntegrator -> command interpolator -> joint limit clamp -> the force
+DiffIkIntegrator (Drake's diff IK QP) -> command interpolator -> joint limit clamp -> the force
 stop's switch (the force limit at the command rate: the joints held once the raw force stays over
 it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command);
 the Supervisor watches the wrench, the executed primitive, the force stop and the diff IK's
@@ -45,7 +45,7 @@ milliseconds (`UPDATE_OFFSETS`): the switcher senses the wrench in one and decid
 and no millisecond carries more than one Python step but the two forward kinematics (the measured
 tool pose, sampled once per cycle for the switcher and the pose source, and the diff IK's
 tracking lag, sampled for the supervisor), which share one. The desired pose
-is sampled 2 ms before the diff IK solves (so the solve runs no Python) and looks ahead by
+is sampled 2 ms before the diff IK solves (so the solve's millisecond runs no other Python step) and looks ahead by
 the time until the solution is due.
 """
 
@@ -217,7 +217,6 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
         options.ik_period, AbstractValue.Make(RigidTransform()), UPDATE_OFFSETS["tool_pose_sample"]))
     builder.Connect(tool_pose.GetOutputPort("X_WT_measured"), tool_pose_sample.get_input_port())
     builder.ExportInput(tool_pose.get_input_port(), "panda.state_estimated")
-    builder.ConnectInput("panda.state_estimated", diff_ik.GetInputPort("robot_state"))
     builder.ConnectInput("panda.state_estimated", force_stop.GetInputPort("panda.state_estimated"))
     builder.ConnectInput("panda.state_estimated", tracking_lag.GetInputPort("panda.state_estimated"))
     builder.ExportInput(wrench_filter.get_input_port(), "ft_sensor.wrench")

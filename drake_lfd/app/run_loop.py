@@ -171,7 +171,7 @@ def event_lines(run):
     """The run's supervisor events and the steps its diff IK found no solution, in time order, one
     printable line each."""
     lines = [(float(t), f"{decision:5s} {reason}") for t, decision, reason in run.events]
-    lines += [(float(t), f"diff IK: {status} (held for a step)" if status == "no solution" else f"diff IK: {status}")
+    lines += [(float(t), f"diff IK: {status} (the last velocity braked)" if status == "no solution" else f"diff IK: {status}")
               for t, status in run.diff_ik_failures]
     return [f"  {t:6.2f} s  {text}" for t, text in sorted(lines, key=lambda line: line[0])]
 

@@ -52,7 +52,6 @@ def build_scripted_diagram(scenario, plan, q0, motion):
     source = builder.AddNamedSystem("scripted_pose", PoseTrajectorySource(plan.trajectory()))
     ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, scenario.time_step, q0))
     builder.Connect(source.get_output_port(), ik.GetInputPort("X_AE_desired"))
-    builder.Connect(station.GetOutputPort("panda.state_estimated"), ik.GetInputPort("robot_state"))
     builder.Connect(ik.GetOutputPort("joint_positions"), station.GetInputPort("panda.position"))
     fingers = builder.AddNamedSystem("finger_schedule", TrajectorySource(
         PiecewisePolynomial.FirstOrderHold([plan.close_start, plan.close_end], [[0.0, motion.finger_closure]])))

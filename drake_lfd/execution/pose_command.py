@@ -18,7 +18,8 @@ Every `period` seconds, `pose_command_step`:
    the object, or slid beside it) moves the aim back along the slide, toward the stack's near
    edge, by `retry_setback_W`, for this and every later attempt (the variant `edge-aim` sets the
    first attempt back so too: `first_setback_W`). The step that enters
-   primitive 2 anchors at the measured tool pose, once per attempt; with the variant
+   primitive 2 anchors at the measured tool pose, once per attempt (with the variant
+   anchor-at-command at the pose the command had there: `command_anchor`); with the variant
    lift-at-decision the step that enters the lift re-anchors so that the lift's trajectory starts
    at the slide's pose (`lift_anchor`).
 4. Start blend: at the first step with a measured pose (unless `start_pose` set one), and at
@@ -301,6 +302,14 @@ def lift_anchor(tables, slide, lift, p_WTc, quat_WTc):
     return p_WTc + (X_slide.p - X_lift.p), quaternion_from_rotation(R_WTc)
 
 
+def command_anchor(tables, sequence, X_command):
+    """The anchor [p_WTc (3,), quat_WTc (4,)] under which the skill's pose at `sequence`'s phase is
+    the Pose X_command: the slide starts where the command is."""
+    pose = np.ravel(tables.mean(phase_time(tables, sequence))) * tables.scales
+    R_TcT = rotation_matrix(pose[3:], tables.representation)
+    return np.asarray(X_command.p, dtype=float) - pose[:3], quaternion_from_rotation(X_command.R @ R_TcT.T)
+
+
 def _attempt_offset(rules, state):
     """first_attempt_offset_W during the first attempt until anchored, else 0."""
     return rules.first_attempt_offset_W if state.attempt == 0 and not state.anchored else 0.0
@@ -359,7 +368,12 @@ def pose_command_step(rules, tables, state, inputs):
         push_z, push_aborted_at = (touched_z if slid else float("nan")), float("inf")
     push_aborted_at = _push_abort(rules.sequencer.retry_push, after, push_z, push_aborted_at, inputs.wrench_T)
     if after.primitive == 2 and before.primitive == 1 and not anchored and measured is not None:
-        p_WTc, quat_WTc, anchored = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R), True
+        if rules.sequencer.anchor_at_command:  # the command at this step, where the slide's next pose looks ahead from
+            p_WTc, quat_WTc = command_anchor(tables, after._replace(elapsed=after.elapsed + rules.lookahead_s),
+                                             desired_pose(rules, tables, state, inputs.time))
+        else:
+            p_WTc, quat_WTc = np.array(measured.p, dtype=float), quaternion_from_rotation(measured.R)
+        anchored = True
     if rules.sequencer.lift_at_decision and after.primitive == 3 and before.primitive == 2:
         p_WTc, quat_WTc = lift_anchor(tables, before._replace(elapsed=before.elapsed + rules.period), after,
                                       p_WTc, quat_WTc)

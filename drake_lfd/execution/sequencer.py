@@ -114,6 +114,12 @@ class SequencerRules:
     # comes (the duration model's slide ends before the reference demo's: 0.11 s in the shipped
     # skill) is not played. Off: a lift decided early plays the slide's end first (`lead`).
     lift_at_decision: bool = False
+    # The slide's anchor at the contact decision (the variant anchor-at-command): the pose the
+    # command had there, not the measured tool pose, so that the desired pose goes on without a
+    # step. Anchored at the measured pose, the book's pick's desired pose rose 2.1 mm and pitched
+    # 0.33 deg in one 10 ms step (the guard descent had commanded the blade below where the stack
+    # held it): joint 2 at 2.07 x its acceleration limit (benchmarks/command_smoothness.py).
+    anchor_at_command: bool = False
     # While sliding, the desired pose moves along -z_T (into the stack) by an offset that
     # integrates the normal-force error against the demonstrated profile, m/(N*s). The
     # controller replaces this hand value (a ~0.1 s time constant on the arm's ~2 N/mm; 0.02

@@ -3,7 +3,9 @@ episode (its draws, outcome and wall time), rewritten atomically as episodes fin
 file on disk is always whole and holds every episode finished so far.
 
 {"format": "drake-lfd-campaign-results", "version": 1, "complete": bool, "code": {"commit",
- "dirty"} | null, "skill": {"path", "sha256"}, "spec": {...}, "episodes": [{"index", ...}]}
+ "dirty"} | null, "environment": {"python", "packages", "machine", "cpu", "blas"} (io/provenance.py;
+ absent from files written before it), "skill": {"path", "sha256"}, "spec": {...}, "episodes":
+ [{"index", ...}]}
 """
 
 import json
@@ -17,7 +19,7 @@ RESULTS_VERSION = 1
 
 
 def write_results(path, header, episodes, complete):
-    """header: {"code", "skill", "spec"} (JSON values); episodes: dicts with "index", written
+    """header: {"code", "environment", "skill", "spec"} (JSON values); episodes: dicts with "index", written
     in index order."""
     document = {"format": RESULTS_FORMAT, "version": RESULTS_VERSION, "complete": bool(complete), **header,
                 "episodes": sorted(episodes, key=lambda e: e["index"])}

@@ -1,8 +1,14 @@
-"""Where a result came from: the git commit of the code and the hash of an input file."""
+"""Where a result came from: the git commit of the code, the machine and libraries it ran on, and
+the hash of an input file."""
 
 import hashlib
+import platform
 import subprocess
+from importlib import metadata
 from pathlib import Path
+
+# The packages whose numerics a campaign's records depend on.
+NUMERIC_PACKAGES = ("drake", "numpy", "scipy")
 
 
 def git_commit(folder=Path(__file__).parent):
@@ -19,6 +25,33 @@ def git_commit(folder=Path(__file__).parent):
     except (OSError, subprocess.TimeoutExpired):
         return None
     return {"commit": head.stdout.strip(), "dirty": bool(status.stdout.strip())}
+
+
+def environment():
+    """{"python", "packages": {name: version}, "machine", "cpu", "blas": {"library", "version",
+    "architecture"} | None} of this process. The same code and inputs give the same records, bit
+    for bit, on the same CPU and libraries; OpenBLAS picks its kernels by CPU (its "architecture"),
+    and those sum in another order elsewhere (README, "Reproducing the results")."""
+    from threadpoolctl import threadpool_info
+    import numpy  # noqa: F401  (loads the BLAS threadpool_info reports)
+
+    blas = next((pool for pool in threadpool_info() if pool.get("user_api") == "blas"), None)
+    return {"python": platform.python_version(),
+            "packages": {name: metadata.version(name) for name in NUMERIC_PACKAGES},
+            "machine": platform.machine(), "cpu": _cpu_model(),
+            "blas": blas and {"library": blas.get("internal_api"), "version": blas.get("version"),
+                              "architecture": blas.get("architecture")}}
+
+
+def _cpu_model():
+    """The CPU's model name (Linux's /proc/cpuinfo; elsewhere what platform says)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
 
 
 def file_sha256(path):

@@ -40,6 +40,10 @@ Q_MIN = np.array([-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973]
 Q_MAX = np.array([2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973])  # rad
 V_MAX = np.array([2.1750] * 4 + [2.6100] * 3)  # rad/s
 EFFORT_MAX = np.array([87.0] * 4 + [12.0] * 3)  # N·m
+# The joint acceleration and jerk limits libfranka checks a joint position command against at 1 kHz
+# (the same numbers, less 1e-3, are kMaxJointAcceleration and kMaxJointJerk of its rate_limiting.h).
+A_MAX = np.array([15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0])  # rad/s²
+J_MAX = np.array([7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0])  # rad/s³
 
 # Franka's usual "ready" pose: elbow up, flange pointing down, well inside every limit.
 Q_READY = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])

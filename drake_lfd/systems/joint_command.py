@@ -12,7 +12,7 @@ def add_joint_command(builder, robot_model, q_nominal, ik_period, command_period
     "joint_limits" (a C++ Saturation at the diff IK's limits, the Panda's position limits a margin
     inside: the diff IK keeps them to its QP solver's tolerance, ~1e-6 rad; the command keeps
     them exactly). Returns (diff_ik, the joint command output port). Connect diff_ik's
-    X_AE_desired and robot_state; initialize with start_joint_command."""
+    X_AE_desired and initialize with start_joint_command."""
     diff_ik = builder.AddNamedSystem("diff_ik", make_diff_ik(robot_model, ik_period, q_nominal))
     interpolator = builder.AddNamedSystem("command_interpolator",
                                           make_command_interpolator(7, ik_period, command_period))

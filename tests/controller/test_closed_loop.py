@@ -1,6 +1,7 @@
 """The learned controller against the simulated station, through the contract only."""
 
 import dataclasses as dc
+import json
 import re
 from pathlib import Path
 
@@ -347,6 +348,64 @@ def test_the_supervisor_s_approach_time_limit_waits_for_the_slower_retry_descent
         limit = controller.GetSubsystemByName("supervisor").rules.approach_timeout_s
         assert limit == pytest.approx(shipped_skill.primitive_durations[0] + options.sequencer.guard_depth / 0.02
                                       + options.approach_dwell_s)
+
+
+@pytest.mark.parametrize("joint, side", [(1, "lower"), (2, "upper"), (5, "lower")])
+def test_an_arm_at_rest_within_the_margin_of_a_joint_limit_is_commanded_back_inside_and_moves(shipped_skill, joint,
+                                                                                                side):
+    """The diff IK starts from the measured positions brought inside its limits. Before, the
+    controller wired the measured state into the integrator's robot_state port, and Drake's
+    initialization event then put the unclipped positions back: its QP had no solution from there
+    (at 9 of the 14 limits, 3 mrad inside, from the ready pose), and it held the arm that step,
+    at some limits (joint 2's lower) every step."""
+    from pydrake.systems.analysis import Simulator
+    from drake_lfd.app.controller import initialize_controller
+    from drake_lfd.robot import panda_params
+    from drake_lfd.station.sim.station import X_WK_of
+    from drake_lfd.systems.diff_ik import commanded_joint_limits, status_changes
+
+    q0 = np.array(Q_SCOOP_READY)
+    q0[joint] = panda_params.Q_MIN[joint] + 0.003 if side == "lower" else panda_params.Q_MAX[joint] - 0.003
+    X_WTc = nominal_contact_pose(shipped_skill, X_WK_of(load_scenario(default_scenario_path("book"))))
+    controller = build_controller(shipped_skill, X_WTc, q0, ControllerOptions(servo=SimDriver.servo))
+    simulator = Simulator(controller)
+    context = simulator.get_mutable_context()
+    controller.GetInputPort("panda.state_estimated").FixValue(context, np.concatenate([q0, np.zeros(7)]))
+    controller.GetInputPort("ft_sensor.wrench").FixValue(context, np.zeros(6))
+    initialize_controller(controller, context, q0)
+    diff_ik = controller.GetSubsystemByName("diff_ik")
+    with status_changes() as changes:
+        simulator.AdvanceTo(0.3)
+    assert changes == []  # a solution at every step
+    q = diff_ik.GetOutputPort("joint_positions").Eval(diff_ik.GetMyContextFromRoot(context))
+    q_min, q_max = commanded_joint_limits()
+    assert np.all(q >= q_min - 1e-6) and np.all(q <= q_max + 1e-6)  # inside, to the QP's tolerance
+    assert np.linalg.norm(np.delete(q - q0, joint)) > 1e-2  # and it follows the skill's motion
+
+
+@pytest.mark.slow
+def test_a_diff_ik_step_without_a_solution_brakes_the_arm_and_the_pick_goes_on():
+    """Plate 13 of teacher session 7's injected misses, on the controller of the time (the ablation
+    keep-aim-after-run-out) with OSQP's default cap of 4000 iterations: its second retry's blend has
+    a QP step without a solution at 16.31 s, at 0.73 of joint 6's speed limit. Held (Drake's
+    integrator), that step braked the arm at ~190 rad/s^2: a 52 N inertial force stop and 1.14 x the
+    joint's speed limit (benchmarks/results/held_step_brake/plate_13.md). Braked within the
+    acceleration limits, the arm goes on and the pick succeeds."""
+    from unittest import mock
+
+    import drake_lfd.systems.diff_ik as diff_ik
+    from drake_lfd.app.campaign import draw_episodes, run_spec
+    from drake_lfd.app.campaign_spec import spec_of_results
+
+    results = Path(__file__).parents[2] / "benchmarks" / "results" / "teacher_seed7"
+    spec = spec_of_results(json.loads((results / "inject_miss_seed11_60" / "results.json").read_text()),
+                           skill=str(results / "recipe" / "skill.npz"), ablation="keep-aim-after-run-out")
+    with mock.patch.object(diff_ik, "OSQP_MAX_ITERATIONS", 4000):
+        record = run_spec(spec, draw_episodes(spec)[13])
+    assert [status for _, status in record["diff_ik_failures"]] == ["no solution"]
+    assert record["diff_ik_failures"][0][0] == pytest.approx(16.31)
+    assert record["success"] and record["stopped_safely"] and record["force_over_limit_s"] == 0.0
+    assert record["joint_speed_ratio"] < 1.0 and record["max_force_N"] < 40.0
 
 
 @pytest.mark.slow

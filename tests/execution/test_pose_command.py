@@ -134,6 +134,28 @@ def test_contact_anchors_at_the_measured_pose_once():
     np.testing.assert_array_equal(moved.quat_WTc, state.quat_WTc)
 
 
+def test_the_anchor_at_command_variant_starts_the_slide_where_the_command_is():
+    # The measured pose at contact lies 1-2 cm and a few degrees off the command (the arm trails
+    # it, the stack holds the blade): anchored there, the desired pose steps; anchored at the
+    # command, the slide starts where the command is and runs on relative to there.
+    rules = RULES._replace(sequencer=dc.replace(SEQUENCER, anchor_at_command=True))
+    state = initial_state(TABLES)
+    for _ in range(5):
+        state = step(state, 1, X=X_MEASURED, rules=rules, force=0.0)
+    command = desired_pose(rules, TABLES, state, state.updated_at + DT)   # the command at the next step
+    slid = step(state, 2, X=X_MEASURED, rules=rules)
+    assert slid.sequence.primitive == 2 and slid.anchored and slid.press == 0.0
+    start = desired_pose(rules, TABLES, slid, slid.updated_at)
+    assert_pose(start, command)
+    later = desired_pose(rules, TABLES, slid, slid.updated_at + DT)
+    np.testing.assert_allclose(later.p - start.p, (mean(OFFSETS[1] + DT) - mean(OFFSETS[1]))[:3] * SCALES[:3],
+                               rtol=0, atol=1e-12)
+    # As shipped, the same step anchors at the measured pose: the command jumps there.
+    shipped = step(state, 2, X=X_MEASURED)
+    assert_pose(desired_pose(RULES, TABLES, shipped, shipped.updated_at), expected(OFFSETS[1], X_MEASURED))
+    assert np.linalg.norm(expected(OFFSETS[1], X_MEASURED).p - command.p) > 0.01
+
+
 def convex_blend(w, X_start, X_skill):
     """The closed form of the start blend: p = p_skill + w (p_start - p_skill),
     R = Rot(w log(R_start R_skill^T)) R_skill."""

@@ -1,6 +1,7 @@
 """The controller's joint command stage (diff IK every 10 ms, 1 kHz interpolation, clamp) stays
 within the Panda's joint position and velocity limits, even chasing a pose beyond a joint limit;
-a QP slower than OSQP's default iteration cap is solved, not held."""
+its integrator is Drake's, bit for bit, where the QP has solutions; a QP slower than OSQP's default
+iteration cap is solved, not held; a step without a solution brakes within the acceleration limits."""
 
 from pathlib import Path
 
@@ -14,10 +15,11 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.solvers import OsqpSolver
 from pydrake.systems.primitives import ConstantValueSource, LogVectorOutput
 
+from drake_lfd.execution.ik_step import BRAKE_FRACTION
 from drake_lfd.robot import panda_params
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
-from drake_lfd.systems.diff_ik import (JOINT_LIMIT_MARGIN, VELOCITY_FRACTION, commanded_joint_limits, diff_ik_parameters,
-                                       make_diff_ik, status_changes)
+from drake_lfd.systems.diff_ik import (JOINT_LIMIT_MARGIN, VELOCITY_FRACTION, DiffIkIntegrator, commanded_joint_limits,
+                                       diff_ik_parameters, make_diff_ik, status_changes)
 from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
 
 ELBOW = 3  # joint 4: upper limit -0.0698 rad (the arm cannot straighten)
@@ -102,7 +104,6 @@ def test_a_qp_step_beyond_osqps_default_iteration_cap_moves_the_arm_instead_of_h
     context = ik.CreateDefaultContext()
     ik.SetPositions(context, step["q"])
     ik.GetInputPort("X_AE_desired").FixValue(context, X_WT_desired)
-    ik.GetInputPort("robot_state").FixValue(context, step["robot_state"])
     context.SetDiscreteState(ik.EvalUniquePeriodicDiscreteUpdate(context))  # one 10 ms step
     speed = (ik.GetOutputPort("joint_positions").Eval(context) - step["q"]) / 0.01
     np.testing.assert_allclose(speed, solved.joint_velocities, rtol=0, atol=1e-12)
@@ -110,18 +111,68 @@ def test_a_qp_step_beyond_osqps_default_iteration_cap_moves_the_arm_instead_of_h
     assert np.all(np.abs(speed) <= VELOCITY_FRACTION * panda_params.V_MAX * (1 + 2e-3))
 
 
-def test_status_changes_records_the_step_an_integrator_stops_finding_solutions():
+def capped_at_osqps_default(time_step=0.01):
+    """The controller's diff IK parameters with OSQP's default iteration cap (4000)."""
+    params = diff_ik_parameters(time_step, Q_SCOOP_READY)
+    params.get_mutable_solver_options().SetOption(OsqpSolver.id(), "max_iter", 4000)
+    return params
+
+
+def test_a_step_without_a_solution_brakes_the_arm_within_its_acceleration_limits_and_is_recorded():
+    """The recorded step under OSQP's default cap has no solution. The arm was moving at its
+    measured velocity (joint 6 at 0.73 of its speed limit): the integrator goes on at that
+    velocity, braked by at most BRAKE_FRACTION of each joint's acceleration limit over the step,
+    where Drake's integrator held its positions (a velocity step to zero)."""
     step = np.load(SLOW_STEP)
     robot = make_controller_plant()
-    capped = diff_ik_parameters(0.01, Q_SCOOP_READY)
-    capped.get_mutable_solver_options().SetOption(OsqpSolver.id(), "max_iter", 4000)  # OSQP's default
-    ik = DifferentialInverseKinematicsIntegrator(robot, robot.GetFrameByName(TOOL_FRAME), 0.01, capped)
+    frame_T, X_WT_desired = robot.GetFrameByName(TOOL_FRAME), RigidTransform(step["X_WT_desired"])
+    v_previous = step["robot_state"][7:]
+    ik = DiffIkIntegrator(robot, frame_T, 0.01, capped_at_osqps_default())
     context = ik.CreateDefaultContext()
     context.SetTime(16.31)
     ik.SetPositions(context, step["q"])
-    ik.GetInputPort("X_AE_desired").FixValue(context, RigidTransform(step["X_WT_desired"]))
-    ik.GetInputPort("robot_state").FixValue(context, step["robot_state"])
+    context.SetDiscreteState(1, np.concatenate([v_previous, [0.0]]))  # moving, its last step solved
+    ik.GetInputPort("X_AE_desired").FixValue(context, X_WT_desired)
     with status_changes() as changes:
-        held = ik.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).CopyToVector()
-    np.testing.assert_array_equal(held, step["q"])  # it held the arm where it was
+        after = ik.EvalUniquePeriodicDiscreteUpdate(context)
     assert changes == [(16.31, "no solution")]
+    q_next, v_next = after.get_vector(0).CopyToVector(), after.get_vector(1).CopyToVector()[:7]
+    np.testing.assert_allclose(q_next, step["q"] + 0.01 * v_next, rtol=0, atol=1e-15)
+    braking = np.abs(v_next - v_previous) / 0.01
+    assert np.all(braking <= BRAKE_FRACTION * panda_params.A_MAX * (1 + 1e-9))
+    assert np.all(v_next * v_previous >= 0) and np.all(np.abs(v_next) <= np.abs(v_previous))
+    assert abs(v_next[5]) > 0.65 * panda_params.V_MAX[5]  # joint 6 still moving: 1.93 rad/s braked to 1.75
+
+    drakes = DifferentialInverseKinematicsIntegrator(robot, frame_T, 0.01, capped_at_osqps_default())
+    drakes_context = drakes.CreateDefaultContext()
+    drakes.SetPositions(drakes_context, step["q"])
+    drakes.GetInputPort("X_AE_desired").FixValue(drakes_context, X_WT_desired)
+    held = drakes.EvalUniquePeriodicDiscreteUpdate(drakes_context).get_vector(0).CopyToVector()
+    np.testing.assert_array_equal(held, step["q"])  # Drake's: held, joint 6 from 1.9 rad/s to 0 in 10 ms
+
+
+def test_the_integrator_is_drakes_bit_for_bit_where_the_qp_has_solutions():
+    """Chasing a pose beyond the elbow's limit for 2 s (onto the limit, where the QP reports
+    "stuck"): the same joint positions at every step as Drake's DifferentialInverseKinematicsIntegrator."""
+    robot = make_controller_plant()
+    q_start, q_beyond = np.array(Q_SCOOP_READY), np.array(Q_SCOOP_READY)
+    q_start[ELBOW], q_beyond[ELBOW] = -0.25, 0.3
+    target = tool_pose_at(robot, q_beyond)
+    frame_T = robot.GetFrameByName(TOOL_FRAME)
+    trajectories = []
+    for integrator in (DiffIkIntegrator(robot, frame_T, 0.01, diff_ik_parameters(0.01, Q_SCOOP_READY)),
+                       DifferentialInverseKinematicsIntegrator(robot, frame_T, 0.01, diff_ik_parameters(0.01, Q_SCOOP_READY))):
+        builder = DiagramBuilder()
+        ik = builder.AddSystem(integrator)
+        pose = builder.AddSystem(ConstantValueSource(AbstractValue.Make(target)))
+        builder.Connect(pose.get_output_port(), ik.GetInputPort("X_AE_desired"))
+        log = LogVectorOutput(ik.GetOutputPort("joint_positions"), builder, 0.01)
+        diagram = builder.Build()
+        simulator = Simulator(diagram)
+        ik.SetPositions(ik.GetMyMutableContextFromRoot(simulator.get_mutable_context()), q_start)
+        with status_changes():
+            simulator.AdvanceTo(2.0)
+        trajectories.append(log.FindLog(simulator.get_context()).data())
+    ours, drakes = trajectories
+    assert ours.shape == drakes.shape and abs(ours[ELBOW, -1] - (panda_params.Q_MAX[ELBOW] - JOINT_LIMIT_MARGIN)) < 1e-5
+    np.testing.assert_array_equal(ours, drakes)
