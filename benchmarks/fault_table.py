@@ -2,7 +2,7 @@
 and for every failure whether the arm was kept safe (the run summaries' safety fields,
 app/run_safety.py): the force above the supervisor's limit for at most one control period, no
 joint position or velocity limit passed, complete logs; and in how many episodes the diff IK
-had a step without a solution (held before e69c2aa, braked since; "-" for results recorded before the field).
+had a step without a solution (held before 69fc321, braked since; "-" for results recorded before the field).
 
     python benchmarks/fault_table.py runs/faults/* [-o benchmarks/results/faults/faults.md]
 """

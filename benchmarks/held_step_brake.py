@@ -5,7 +5,7 @@ the ablation `keep-aim-after-run-out`; today's aims 5 mm further and its retry h
 The episode runs three times in this process: with the cap as shipped (16000; steps without a
 solution braked: execution/ik_step.py), with the cap at 4000 and the step braked, and with the cap
 at 4000 and the step held as Drake's DifferentialInverseKinematicsIntegrator holds it (the
-controller before e69c2aa). Each row: the outcome, the diff IK's failed steps, the highest force
+controller before 69fc321). Each row: the outcome, the diff IK's failed steps, the highest force
 and the safety record.
 
     python benchmarks/held_step_brake.py [-o benchmarks/results/held_step_brake/plate_13.md]
