@@ -1,4 +1,4 @@
-"""benchmarks/closed_loop_profile.py's reading of py-spy's raw stacks: each sample under the timed
+"""benchmarks/profile_split.py's reading of py-spy's raw stacks: each sample under the timed
 runs' AdvanceTo counted once, for the plant's step, the innermost system callback, or Drake's
 framework, and the shares put in units of the plant's step."""
 
@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-_PATH = Path(__file__).resolve().parents[2] / "benchmarks" / "closed_loop_profile.py"
-_spec = importlib.util.spec_from_file_location("closed_loop_profile", _PATH)
+_PATH = Path(__file__).resolve().parents[2] / "benchmarks" / "profile_split.py"
+_spec = importlib.util.spec_from_file_location("profile_split", _PATH)
 profile = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(profile)
 
