@@ -42,7 +42,7 @@ from drake_lfd.station.sim.station import X_WK_of  # noqa: E402
 TICK = 0.001
 # The controller as the sim driver runs it (its press gain derived for the station's servo).
 SIM_OPTIONS = ControllerOptions(servo=SimDriver.servo)
-SYSTEM_FILES = ("drake_lfd/systems/", "drake_lfd/skill_execution.py")
+SYSTEM_FILES = ("drake_lfd/systems/",)  # the LeafSystems, whose callbacks Drake calls
 
 
 def train_skill(out_dir):
