@@ -3,7 +3,10 @@ libfranka's joint position interface checks at 1 kHz): one closed-loop episode p
 object's default scenario, the shipped controller), every 1 ms command logged. Per episode and
 joint: the largest commanded |q''| / A_MAX and |q'''| / J_MAX, and the share of milliseconds with
 some joint over a limit; the same from the diff IK's solutions alone (every 10 ms, before the
-1 kHz interpolation); and where the largest accelerations come (time, primitive).
+1 kHz interpolation); the same of what drake-franka-driver and libfranka make of the sent
+command before the servo (the emulator's driver path, station/emulator/driver_command_path.py: the
+30 Hz low-pass and libfranka's rate limiter), with how far that trails the sent command; and where
+the largest accelerations come (time, primitive).
 
     python benchmarks/command_smoothness.py [--skill report/skill.npz] [--ablation NAME] [-o benchmarks/results/command_smoothness/smoothness.md]
 
@@ -25,6 +28,7 @@ from drake_lfd.app.controller import ControllerOptions, nominal_contact_pose  # 
 from drake_lfd.app.run_loop import default_duration, run_skill  # noqa: E402
 from drake_lfd.io.skill_file import load_skill  # noqa: E402
 from drake_lfd.robot import panda_params  # noqa: E402
+from drake_lfd.station.sim.driver_command_path import at_rest, driver_command_step  # noqa: E402
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario  # noqa: E402
 from drake_lfd.station.sim.station import X_WK_of  # noqa: E402
 
@@ -43,6 +47,16 @@ def limit_ratios(q, dt):
     return (np.abs(a) / panda_params.A_MAX).max(axis=0), (np.abs(j) / panda_params.J_MAX).max(axis=0), over.mean()
 
 
+def through_driver(q):
+    """(n, 7) the desired positions libfranka hands the servo for the sent commands q (n, 7),
+    starting at rest at the first."""
+    desired, rows = at_rest(q[0]), []
+    for q_sent in q:
+        desired = driver_command_step(desired, q_sent)
+        rows.append(desired.q)
+    return np.array(rows)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--skill", default="report/skill.npz")
@@ -53,14 +67,16 @@ def main(argv=None):
     options = ablated_options(args.ablation, ControllerOptions())
     lines = ["| object | command | max q'' / limit (joints 1-7) | max q''' / limit (joints 1-7) | ms (or steps) over a limit |",
              "|---|---|---|---|---|"]
-    peaks = []
+    peaks, trailing = [], []
     for name in OBJECTS:
         scenario = load_scenario(default_scenario_path(name))
         run = run_skill(_CommandRecordingDriver(scenario), skill, nominal_contact_pose(skill, X_WK_of(scenario)), options,
                         duration=default_duration(skill, options))
         t, q = run.logs["command"]
-        for label, rows, dt in (("1 kHz (sent)", slice(None), 0.001), ("diff IK, 10 ms", slice(None, None, 10), 0.01)):
-            a, j, share = limit_ratios(q[rows], dt)
+        q_driver = through_driver(q)
+        for label, command, dt in (("1 kHz (sent)", q, 0.001), ("diff IK, 10 ms", q[::10], 0.01),
+                                   ("after the driver, 1 kHz", q_driver, 0.001)):
+            a, j, share = limit_ratios(command, dt)
             lines.append(f"| {name} | {label} | {' '.join(f'{x:.2f}' for x in a)} | {' '.join(f'{x:.2f}' for x in j)} | "
                          f"{100 * share:.1f} % |")
         a, _ = derivatives(q[::10], 0.01)
@@ -71,9 +87,14 @@ def main(argv=None):
             executed = int(primitive[max(np.searchsorted(t_p, time, side="right") - 1, 0), 0])
             peaks.append(f"| {name} | {time:.2f} | {executed} | {(np.abs(a[k]) / panda_params.A_MAX).max():.2f} "
                          f"(joint {int(np.argmax(np.abs(a[k]) / panda_params.A_MAX)) + 1}) |")
-        print(lines[-2], lines[-1], sep="\n", flush=True)
+        gap = np.abs(q_driver - q)
+        trailing.append(f"| {name} | {' '.join(f'{1e3 * x:.2f}' for x in gap.max(axis=0))} | "
+                        f"{' '.join(f'{1e3 * x:.3f}' for x in np.sqrt((gap ** 2).mean(axis=0)))} |")
+        print(*lines[-3:], trailing[-1], sep="\n", flush=True)
     text = ("\n".join(lines) + "\n\nThe largest accelerations of the diff IK's solutions (10 ms), three per episode:\n\n"
-            "| object | time, s | executed primitive | q'' / limit |\n|---|---|---|---|\n" + "\n".join(peaks) + "\n")
+            "| object | time, s | executed primitive | q'' / limit |\n|---|---|---|---|\n" + "\n".join(peaks) + "\n"
+            "\nHow far the driver's desired position trails the sent command, mrad (joints 1-7):\n\n"
+            "| object | max | RMS |\n|---|---|---|\n" + "\n".join(trailing) + "\n")
     print(text.split("\n\n", 1)[1])
     write_report(args.out, text)
     return 0

@@ -112,6 +112,7 @@ def scenario_of(spec, episode):
     scenario.object_mass_scale = episode.object_mass_scale
     scenario.friction_scale = episode.friction_scale
     scenario.stack_stiffness_scale = episode.stack_stiffness_scale
+    scenario.command_interface = spec.command_interface
     scenario.sensor = dc.replace(
         sensor, seed=episode.sensor_seed, force_noise_std=sensor.force_noise_std * faults.noise_scale,
         torque_noise_std=sensor.torque_noise_std * faults.noise_scale,

@@ -1,5 +1,6 @@
 """A campaign's spec: what is run (skill, objects, episodes, seed), how each episode is
-perturbed, the sensor faults, injected misses and the ablation. Loaded from YAML with Drake's
+perturbed, the sensor faults, the robot driver's command processing, injected misses and the
+ablation. Loaded from YAML with Drake's
 typed loader (`load_campaign_spec`); every field has a default, so a file states only what it
 changes, and the defaults are the standard campaign. Lengths in m, angles in degrees, time in s.
 `examples/campaigns/*.yaml` has a comment per field.
@@ -14,7 +15,7 @@ from typing import Optional
 from drake_lfd.app.ablations import ablation_error
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.yaml_config import load_typed_yaml
-from drake_lfd.station.scenario import OBJECTS
+from drake_lfd.station.scenario import OBJECTS, CommandInterface
 
 
 @dc.dataclass
@@ -82,6 +83,9 @@ class CampaignSpec:
     perturbations: Perturbations = dc.field(default_factory=Perturbations)
     # Faults of the F/T sensor's signal.
     sensor_faults: SensorFaults = dc.field(default_factory=SensorFaults)
+    # What the robot's driver does to the joint command before the servo, in every episode
+    # (the scenario's command_interface; default: nothing, the command as sent).
+    command_interface: CommandInterface = dc.field(default_factory=CommandInterface)
 
     def validate(self, where="campaign spec"):
         unknown = [name for name in self.objects if name not in OBJECTS]
@@ -100,6 +104,9 @@ class CampaignSpec:
         if self.perturbations.stack_stiffness_scale[0] <= 0:
             raise ConfigError(f"{where}: perturbations.stack_stiffness_scale must be > 0, "
                               f"got {self.perturbations.stack_stiffness_scale}")
+        if not self.command_interface.low_pass_hz > 0:
+            raise ConfigError(f"{where}: command_interface.low_pass_hz must be > 0 Hz, "
+                              f"got {self.command_interface.low_pass_hz}")
         if self.sensor_faults.dropout_duration[0] <= 0:
             raise ConfigError(f"{where}: sensor_faults.dropout_duration must be > 0 s, "
                               f"got {self.sensor_faults.dropout_duration}")

@@ -99,7 +99,8 @@ class HardwareDriver:
         self.config, self.lcm = config, lcm
         self.realtime_rate, self.pace_on_status = realtime_rate, pace_on_status
         self.stale_abort_after = config.stale_abort_after
-        self.servo = ServoGains(tuple(config.joint_stiffness), tuple(config.joint_damping))
+        self.servo = ServoGains(tuple(config.joint_stiffness), tuple(config.joint_damping),
+                                config.driver_interface().low_pass_time_constant())
         self._pacer = None
 
     def build_station(self):

@@ -28,6 +28,8 @@ class SimDriver:
 
     def __init__(self, scenario, meshcat=None):
         self.scenario, self.meshcat = scenario, meshcat
+        # ... behind the scenario's command interface, whose low-pass lags the command.
+        self.servo = self.servo._replace(command_lag=scenario.command_interface.low_pass_time_constant())
 
     def build_station(self):
         return build_sim_station(self.scenario, meshcat=self.meshcat)

@@ -35,9 +35,12 @@ RIGID = 1e3
 
 
 class ServoGains(NamedTuple):
-    """A joint position servo: stiffness (7,) N*m/rad, damping (7,) N*m*s/rad."""
+    """A joint position servo: stiffness (7,) N*m/rad, damping (7,) N*m*s/rad; command_lag, s:
+    the time constant of a first-order low-pass the command passes before it (a robot driver's;
+    0: none)."""
     stiffness: tuple
     damping: tuple
+    command_lag: float = 0.0
 
 
 class ContactLoop(NamedTuple):
@@ -118,6 +121,8 @@ def press_gain(loop, filter_delay, command_delay, gain_margin=GAIN_MARGIN, phase
     dead_time = filter_delay + command_delay
     w = np.asarray(frequencies, dtype=float)
     per_gain = contact_response(loop, w) * np.exp(-1j * w * dead_time) / (1j * w)   # L / g
+    if loop.servo.command_lag > 0:
+        per_gain = per_gain / (1.0 + 1j * w * loop.servo.command_lag)
     phase = np.unwrap(np.angle(per_gain))
     at_180 = _first_crossing(phase, -np.pi)
     critical = 1.0 / abs(per_gain[at_180])

@@ -6,6 +6,7 @@ angles in degrees where the name says so, time in seconds.
 """
 
 import dataclasses as dc
+import math
 from pathlib import Path
 
 from drake_lfd.errors import ConfigError, ScenarioError
@@ -60,6 +61,30 @@ class SensorModel:
 
 
 @dc.dataclass
+class CommandInterface:
+    # What the robot's driver does to each joint position command before the servo
+    # (station/sim/driver_command_path.py): drake-franka-driver's low-pass, Hz (its
+    # --low_pass_freq, 30 on the robot by default; >= 1000 = none, as in libfranka) ...
+    low_pass_hz: float = 1000.0
+    # ... and libfranka's rate limiter of the velocity, acceleration and jerk (the driver
+    # always turns it on). The defaults: neither, the command reaches the servo as sent.
+    limit_rate: bool = False
+
+    def active(self):
+        return self.low_pass_hz < NO_LOW_PASS_HZ or self.limit_rate
+
+    def low_pass_time_constant(self):
+        """The low-pass's time constant 1 / (2 pi f_c), s (0: none)."""
+        return 1.0 / (2.0 * math.pi * self.low_pass_hz) if self.low_pass_hz < NO_LOW_PASS_HZ else 0.0
+
+
+# libfranka: a low-pass cutoff at or above this (its kMaxCutoffFrequency) is none, Hz.
+NO_LOW_PASS_HZ = 1000.0
+# The robot's driver as it runs by default (drake-franka-driver: --low_pass_freq 30, limit_rate).
+ROBOT_DRIVER = CommandInterface(low_pass_hz=30.0, limit_rate=True)
+
+
+@dc.dataclass
 class Scenario:
     # The object on the stack: one of OBJECTS, or "" for an empty stack.
     object: str = "book"
@@ -91,6 +116,8 @@ class Scenario:
     contact: ContactConfig = dc.field(default_factory=ContactConfig)
     # The F/T sensor's noise, bias and bandwidth.
     sensor: SensorModel = dc.field(default_factory=SensorModel)
+    # The robot driver's processing of the joint command (default: none).
+    command_interface: CommandInterface = dc.field(default_factory=CommandInterface)
 
     def validate(self, where="scenario"):
         if self.object not in OBJECTS + ("",):
@@ -107,6 +134,12 @@ class Scenario:
             if not getattr(self, name) > 0:
                 raise ScenarioError(f"{where}: {name} must be > 0, got {getattr(self, name)}")
         self.sensor.validate(where, self.time_step)
+        if not self.command_interface.low_pass_hz > 0:
+            raise ScenarioError(f"{where}: command_interface.low_pass_hz must be > 0 Hz "
+                                f"(>= {NO_LOW_PASS_HZ:g}: none), got {self.command_interface.low_pass_hz}")
+        if self.command_interface.active() and abs(self.time_step - 0.001) > 1e-12:
+            raise ScenarioError(f"{where}: command_interface runs at libfranka's 1 kHz: it needs "
+                                f"time_step 0.001 s, got {self.time_step}")
         return self
 
 

@@ -55,3 +55,10 @@ sensor_faults:
   delay: 0.0
   # The sensor's low-pass time constant, s; leave it out for the scenario's (none).
   # lowpass_time_constant: 0.002
+command_interface:
+  # The robot driver's low-pass of the joint command, Hz (drake-franka-driver's --low_pass_freq:
+  # 30 on a real Panda); 1000 or more: none.
+  low_pass_hz: 1000.0
+  # libfranka's rate limiter of the command's velocity, acceleration and jerk (a real Panda's
+  # driver always runs it).
+  limit_rate: false

@@ -34,6 +34,13 @@ stack_pose: [0.5, 0.0, 0.4, 0.0]
 # Emulator only: drop commands whose utime is further than this from the wall clock, s
 # (drake-franka-driver's --expire_sec).
 command_expire_sec: 0.1
+# What drake-franka-driver and libfranka do to each position command before the servo: the
+# driver's low-pass, Hz (its --low_pass_freq; >= 1000: none; the press gain's derivation counts
+# its lag, the emulator runs it: set it to what your driver runs) ...
+driver_low_pass_hz: 30.0
+# ... and libfranka's rate limiter (velocity, acceleration, jerk; the driver always turns it
+# on; the emulator runs it).
+driver_limit_rate: true
 # Emulator only: period of its PANDA_STATUS messages, s.
 status_publish_period: 0.001
 # Emulator only: period of its wrench messages, s.

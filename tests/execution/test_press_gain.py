@@ -88,6 +88,23 @@ def test_the_derived_gain_keeps_both_margins():
     assert stiffer.loop_stiffness > gain.loop_stiffness and stiffer.gain < gain.gain
 
 
+def test_a_command_low_pass_keeps_both_margins_of_the_lagged_loop():
+    """A driver's first-order low-pass (30 Hz: tau 5.3 ms) before the servo: the gain keeps the
+    margins of L(jw) = g G(jw) e^(-jwT) / ((1 + jw tau) jw), whose phase crosses -180 deg lower
+    than the unlagged loop's (the lag adds phase at every frequency). The gain itself is not
+    lower here: the low-pass also damps the servo's resonance the crossover sits below."""
+    tau = 1.0 / (2 * np.pi * 30.0)
+    loop = _slider()._replace(servo=ServoGains((1500.0,), (40.0,), tau))
+    gain = press_gain(loop, 0.008, 0.022)
+    w = np.linspace(0.5, 2000.0, 100000)
+    L = gain.gain * contact_response(loop, w) * np.exp(-1j * w * 0.030) / ((1 + 1j * w * tau) * 1j * w)
+    phase = np.unwrap(np.angle(L))
+    gain_margin = 1.0 / abs(L[np.flatnonzero(phase <= -np.pi)[0]])
+    phase_margin = 180.0 + np.degrees(phase[np.flatnonzero(abs(L) <= 1.0)[0]])
+    assert gain_margin >= 2.0 * (1 - 1e-3) and phase_margin >= 60.0 - 0.1
+    assert gain.phase_crossover < press_gain(_slider(), 0.008, 0.022).phase_crossover
+
+
 def test_a_rigid_contact_is_a_very_stiff_one():
     rigid = contact_response(_slider(k_c=None), [0.0, 30.0])
     assert rigid == pytest.approx(contact_response(_slider(k_c=1.5e6), [0.0, 30.0]), rel=1e-6)

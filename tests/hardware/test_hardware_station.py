@@ -217,7 +217,9 @@ def test_round_trip_over_lcm_moves_the_emulated_arm():
     simulator.Initialize()
     state = station.GetOutputPort("panda.state_estimated")
     np.testing.assert_allclose(state.Eval(context)[:7], q_ready, atol=1e-6)
-    simulator.AdvanceTo(0.15)
+    # The hardware station ramps the 20 mrad step at the velocity limit; the emulated driver's
+    # low-pass and libfranka's rate limiter then settle it within 0.6 s (test_driver_command_path).
+    simulator.AdvanceTo(0.8)
     q_station = state.Eval(context)[:7]
     q_emulated = emulator.GetOutputPort("station.panda.state_estimated").Eval(
         emulator.GetMyContextFromRoot(root))[:7]

@@ -3,7 +3,9 @@
 `build_emulator(scenario, config, lcm)` plays drake-franka-driver and the sensors:
 PANDA_COMMAND (lcmt_panda_command, position mode) -> PandaCommandGate (drops commands the
 driver would not execute: stale utime, not position mode; `dropped_commands`) -> PandaCommandReceiver -> the sim
-station's panda.position (before the first command it holds the measured position);
+station's panda.position (before the first command it holds the measured position), which the
+station's driver command path processes as drake-franka-driver and libfranka do (the config's
+driver_low_pass_hz and driver_limit_rate in the scenario's command_interface);
 the station's state and external torques -> PandaStatusSender -> PANDA_STATUS every
 status_publish_period (commanded
 velocity/acceleration/torque and measured torque as zeros: the sim does not model them); ft_sensor.wrench -> lcmt_force_torque every wrench_publish_period;
@@ -23,6 +25,7 @@ ground truth (the emulator knows it; the controller never does).
 """
 
 import collections
+import dataclasses as dc
 import math
 import time
 
@@ -111,6 +114,7 @@ def build_emulator(scenario, config, lcm, meshcat=None, lockstep=False, silent_a
     `silent_after` (s, emulator time): no status and no wrench from then on."""
     builder = DiagramBuilder()
     builder.AddNamedSystem("lcm", LcmInterfaceSystem(lcm))
+    scenario = dc.replace(scenario, command_interface=config.driver_interface()).validate()
     station = builder.AddNamedSystem("sim_station", build_sim_station(scenario, meshcat=meshcat))
     # The wrench is published before the status of the same tick, so a run paced on status
     # has both when it computes that tick.

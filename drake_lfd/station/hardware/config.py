@@ -11,6 +11,7 @@ import dataclasses as dc
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.yaml_config import load_typed_yaml
 from drake_lfd.paths import MODELS_DIR
+from drake_lfd.station.scenario import CommandInterface
 
 DEFAULT_HARDWARE_CONFIG = MODELS_DIR / "hardware" / "default.yaml"
 
@@ -57,10 +58,21 @@ class HardwareConfig:
     # Emulator: drop commands whose utime is further than this from the wall clock, s
     # (drake-franka-driver's --expire_sec, default 0.1).
     command_expire_sec: float = 0.1
+    # The driver's low-pass of the position command, Hz (drake-franka-driver's --low_pass_freq,
+    # default 30; at least 1000 turns it off, as in libfranka): the press gain's derivation
+    # counts its lag, and the emulator runs it. Set it to what your driver runs ...
+    driver_low_pass_hz: float = 30.0
+    # ... and libfranka's rate limiter of it (velocity, acceleration and jerk; drake-franka-driver
+    # always turns it on), which the emulator runs.
+    driver_limit_rate: bool = True
     # Emulator: period of its PANDA_STATUS messages, s (the driver's rate is 1 kHz).
     status_publish_period: float = 0.001
     # Emulator: period of its wrench messages, s.
     wrench_publish_period: float = 0.001
+
+    def driver_interface(self):
+        """The driver's processing of the command, as a scenario's CommandInterface."""
+        return CommandInterface(self.driver_low_pass_hz, self.driver_limit_rate)
 
     def validate(self, where="hardware config"):
         channels = [self.panda_command_channel, self.panda_status_channel, self.ft_channel,
@@ -77,6 +89,9 @@ class HardwareConfig:
             if getattr(self, name) < 2 * self.control_period:
                 raise ConfigError(f"{where}: {name} must be at least two control periods "
                                   f"({2 * self.control_period} s), got {getattr(self, name)}")
+        if not self.driver_low_pass_hz > 0.0:
+            raise ConfigError(f"{where}: driver_low_pass_hz must be > 0 Hz (>= 1000: no low-pass), "
+                              f"got {self.driver_low_pass_hz}")
         if len(self.stack_pose) != 4:
             raise ConfigError(f"{where}: stack_pose must be [x, y, z, yaw_deg], got {self.stack_pose}")
         for name, unit in (("joint_stiffness", "N*m/rad"), ("joint_damping", "N*m*s/rad")):

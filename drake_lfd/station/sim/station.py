@@ -15,8 +15,10 @@ Output ports:
     on the blade 0/1] (station/sim/true_phase.py; the oracle ablation's input).
   truth.object_contact (1, sim only): the scoop-object contact force, N.
 The arm is held by joint PD with gravity compensation from the robot's own model (what
-the Panda's controller does); the commanded positions go through a discrete derivative
-to give the desired velocities.
+the Panda's controller does); the commanded positions go through the driver's processing when
+the scenario's command_interface has one (the 30 Hz low-pass and libfranka's rate limiter of a
+real Panda's drake-franka-driver: driver_command_path.py), then a discrete derivative to give the
+desired velocities.
 """
 
 import xml.etree.ElementTree as ET
@@ -37,6 +39,7 @@ from pydrake.systems.primitives import (AffineSystem, ConstantVectorSource, Satu
 from drake_lfd.paths import MODELS_DIR
 from drake_lfd.robot import panda_params
 from drake_lfd.station.objects import OBJECT_SPECS
+from drake_lfd.station.sim.driver_command_path import DriverCommandPath
 from drake_lfd.robot.robot_model import (FINGER_CLOSED, FINGER_JOINT, FINGER_OPEN, Q_SCOOP_READY, TOOL_FRAME,
                                            add_robot, make_controller_plant)
 from drake_lfd.station.sim.sensor_chain import add_sensor_model
@@ -157,11 +160,18 @@ def _add_plant(builder, scenario):
     return plant, robot, obj
 
 
-def _add_arm_control(builder, plant, robot, time_step):
-    """Clamp to the joint limits, derive desired velocities, joint PD in the plant, gravity
+def _add_arm_control(builder, plant, robot, time_step, command_interface):
+    """The driver's processing of the command when the scenario has one (DriverCommandPath),
+    clamp to the joint limits, derive desired velocities, joint PD in the plant, gravity
     compensation from the robot's own model. Returns the position command's input port."""
     limits = builder.AddNamedSystem("panda.position_limits",
                                     Saturation(panda_params.Q_MIN, panda_params.Q_MAX))
+    command = limits.get_input_port()
+    if command_interface.active():
+        driver = builder.AddNamedSystem("panda.driver_command_path", DriverCommandPath(command_interface))
+        builder.Connect(plant.get_state_output_port(robot.panda), driver.GetInputPort("measured_state"))
+        builder.Connect(driver.GetOutputPort("desired_position"), command)
+        command = driver.GetInputPort("commanded")
     interpolator = builder.AddNamedSystem("panda.desired_state",
                                           StateInterpolatorWithDiscreteDerivative(7, time_step, True))
     builder.Connect(limits.get_output_port(), interpolator.get_input_port())
@@ -173,7 +183,7 @@ def _add_arm_control(builder, plant, robot, time_step):
     builder.Connect(plant.get_state_output_port(robot.panda), gravity.get_input_port_estimated_state())
     builder.Connect(gravity.get_output_port_generalized_force(),
                     plant.get_actuation_input_port(robot.panda))
-    return limits.get_input_port()
+    return command
 
 
 def _add_gripper_control(builder, plant, robot):
@@ -211,7 +221,7 @@ def build_sim_station(scenario, meshcat=None):
     """Builds the simulated station Diagram for a (validated) Scenario; see the module doc."""
     builder = DiagramBuilder()
     plant, robot, obj = _add_plant(builder, scenario)
-    position = _add_arm_control(builder, plant, robot, scenario.time_step)
+    position = _add_arm_control(builder, plant, robot, scenario.time_step, scenario.command_interface)
     closure = _add_gripper_control(builder, plant, robot)
     wrench = _add_wrench_sensor(builder, plant, robot, scenario)
 
