@@ -28,7 +28,7 @@ from drake_lfd.app.controller import ControllerOptions, nominal_contact_pose  # 
 from drake_lfd.app.run_loop import default_duration, run_skill  # noqa: E402
 from drake_lfd.io.skill_file import load_skill  # noqa: E402
 from drake_lfd.robot import panda_params  # noqa: E402
-from drake_lfd.station.sim.driver_command_path import at_rest, driver_command_step  # noqa: E402
+from drake_lfd.station.sim.driver_command_path import A_LIMIT, at_rest, driver_command_step  # noqa: E402
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario  # noqa: E402
 from drake_lfd.station.sim.station import X_WK_of  # noqa: E402
 
@@ -45,6 +45,15 @@ def limit_ratios(q, dt):
     a, j = derivatives(q, dt)
     over = (np.abs(a[1:]) > panda_params.A_MAX).any(axis=1) | (np.abs(j) > panda_params.J_MAX).any(axis=1)
     return (np.abs(a) / panda_params.A_MAX).max(axis=0), (np.abs(j) / panda_params.J_MAX).max(axis=0), over.mean()
+
+
+def _windows(times, gap=0.05):
+    """'a-b, c-d' of the stretches of sorted times no more than `gap` apart."""
+    if not len(times):
+        return "-"
+    breaks = np.flatnonzero(np.diff(times) > gap)
+    starts, ends = np.r_[times[0], times[breaks + 1]], np.r_[times[breaks], times[-1]]
+    return ", ".join(f"{a:.2f}-{b:.2f}" for a, b in zip(starts, ends))
 
 
 def through_driver(q):
@@ -88,13 +97,17 @@ def main(argv=None):
             peaks.append(f"| {name} | {time:.2f} | {executed} | {(np.abs(a[k]) / panda_params.A_MAX).max():.2f} "
                          f"(joint {int(np.argmax(np.abs(a[k]) / panda_params.A_MAX)) + 1}) |")
         gap = np.abs(q_driver - q)
+        a_driver, _ = derivatives(q_driver, 0.001)
+        at_limit = t[1:-1][(np.abs(a_driver) >= 0.999 * A_LIMIT).any(axis=1)]
         trailing.append(f"| {name} | {' '.join(f'{1e3 * x:.2f}' for x in gap.max(axis=0))} | "
-                        f"{' '.join(f'{1e3 * x:.3f}' for x in np.sqrt((gap ** 2).mean(axis=0)))} |")
+                        f"{' '.join(f'{1e3 * x:.3f}' for x in np.sqrt((gap ** 2).mean(axis=0)))} | "
+                        f"{len(at_limit)} of {len(t)} | {_windows(at_limit)} |")
         print(*lines[-3:], trailing[-1], sep="\n", flush=True)
     text = ("\n".join(lines) + "\n\nThe largest accelerations of the diff IK's solutions (10 ms), three per episode:\n\n"
             "| object | time, s | executed primitive | q'' / limit |\n|---|---|---|---|\n" + "\n".join(peaks) + "\n"
             "\nHow far the driver's desired position trails the sent command, mrad (joints 1-7):\n\n"
-            "| object | max | RMS |\n|---|---|---|\n" + "\n".join(trailing) + "\n")
+            "| object | max | RMS | ms at an acceleration limit | when, s |\n|---|---|---|---|---|\n"
+            + "\n".join(trailing) + "\n")
     print(text.split("\n\n", 1)[1])
     write_report(args.out, text)
     return 0

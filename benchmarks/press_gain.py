@@ -1,6 +1,7 @@
-"""The press gain derived for a skill (app/press_loop.py) on the sim station's servo and on the
-hardware config's, at the default scenario's contact pose, next to the hand gain (and the
-hand gain's own gain margin on each).
+"""The press gain derived for a skill (app/press_loop.py) on the sim station's servo (alone, and
+behind a real Panda driver's 30 Hz command low-pass) and on the hardware config's (behind its
+driver's low-pass), at the default scenario's contact pose, next to the hand gain (and the hand
+gain's own gain margin on each).
 
     python benchmarks/press_gain.py --skill report/skill.npz [--hardware-config FILE]
 """
@@ -17,7 +18,7 @@ from drake_lfd.execution.switcher import hmm_step_period
 from drake_lfd.io.skill_file import load_skill
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, make_controller_plant
 from drake_lfd.station.hardware.config import load_hardware_config
-from drake_lfd.station.scenario import default_scenario_path, load_scenario
+from drake_lfd.station.scenario import ROBOT_DRIVER, default_scenario_path, load_scenario
 from drake_lfd.station.sim.station import X_WK_of
 
 
@@ -30,8 +31,12 @@ def main():
     options = ControllerOptions()
     X_WTc = nominal_contact_pose(skill, X_WK_of(load_scenario(default_scenario_path("book"))))
     hardware = load_hardware_config(args.hardware_config)
+    lag = hardware.driver_interface().low_pass_time_constant()
     servos = (("sim station (PD gains)", SimDriver.servo),
-              ("hardware config (joint impedance)", ServoGains(hardware.joint_stiffness, hardware.joint_damping)))
+              (f"sim station behind the robot driver ({ROBOT_DRIVER.low_pass_hz:g} Hz low-pass)",
+               SimDriver.servo._replace(command_lag=ROBOT_DRIVER.low_pass_time_constant())),
+              (f"hardware config (joint impedance, {hardware.driver_low_pass_hz:g} Hz driver low-pass)",
+               ServoGains(hardware.joint_stiffness, hardware.joint_damping, lag)))
     print(f"hand gain: {options.sequencer.press_gain} m/(N*s)\n")
     print("| servo | servo along z_T, N/mm | contact (demos), N/mm | loop G(0), N/mm | dead time: filter + "
           "command, ms | phase crossover, Hz | critical gain | gain, m/(N*s) (set by the margin of) | x hand "

@@ -119,3 +119,19 @@ def test_resume_refuses_another_spec_another_skill_or_no_results(spec, local_run
     assert not (tmp_path / "e2").exists() and not (tmp_path / "empty").exists()  # nothing written
     # The refused resumes left the results as they were.
     assert json.loads((local_run / "results.json").read_text()) == document
+
+
+def test_resume_reads_a_file_written_before_a_spec_field_existed(spec, local_run, tmp_path):
+    """A results.json whose spec lacks a field added since (command_interface) resumes as that
+    field's default, and refuses a spec that sets it otherwise."""
+    from drake_lfd.station.scenario import ROBOT_DRIVER
+
+    document = json.loads((local_run / "results.json").read_text())
+    del document["spec"]["command_interface"]
+    document["episodes"] = document["episodes"][:2]
+    (tmp_path / "results.json").write_text(json.dumps(document))
+    with pytest.raises(ConfigError, match="cannot resume: command_interface"):
+        run_campaign_to_folder(dc.replace(spec, command_interface=ROBOT_DRIVER), tmp_path, resume=True)
+    progress = _Interrupt(after=None)
+    run_campaign_to_folder(spec, tmp_path, workers=1, resume=True, progress=progress)
+    assert progress.totals == [1] and _records(tmp_path)[1] == _records(local_run)[1]

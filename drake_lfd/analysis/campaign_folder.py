@@ -9,6 +9,7 @@ from pathlib import Path
 from drake_lfd.analysis.campaign_report import COLUMNS, write_campaign_report
 from drake_lfd.app.campaign import draw_episodes, summarize
 from drake_lfd.app.campaign_backends import iter_episodes
+from drake_lfd.app.campaign_spec import spec_of_results
 from drake_lfd.errors import ConfigError
 from drake_lfd.io.campaign_results import RESULTS_FILE, read_results, write_results
 from drake_lfd.io.provenance import environment, file_sha256, git_commit
@@ -48,8 +49,10 @@ def _resumable(path, header):
     """{index: record} of the episodes in `path`, made by the same spec and skill as `header`;
     ConfigError naming the file and what differs otherwise."""
     found, episodes = read_results(path)
-    differ = [f"{key} {header['spec'][key]!r} here, {found['spec'].get(key)!r} in the file"
-              for key in header["spec"] if found["spec"].get(key) != header["spec"][key]]
+    # The file's spec as this version reads it: a field added since takes its default.
+    spec_found = json.loads(json.dumps(dc.asdict(spec_of_results(found))))
+    differ = [f"{key} {header['spec'][key]!r} here, {spec_found.get(key)!r} in the file"
+              for key in header["spec"] if spec_found.get(key) != header["spec"][key]]
     if differ:
         raise ConfigError(f"{path}: made by another campaign spec, cannot resume: {'; '.join(differ)}")
     if found["skill"].get("sha256") != header["skill"]["sha256"]:

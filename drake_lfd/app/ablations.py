@@ -7,7 +7,8 @@ trajectory's low-pass and monotone slide, the press, the empty-slide check, the 
 (from the approach's start, aimed at the height the failed attempt touched, and after a slide
 nearer the stack's edge) with its hop and, after a slide that lifted nothing, the push back
 before it, the guard descent, the contact search (a blocked approach retries higher), the
-approach's time limit and the start tare).
+approach's time limit and the start tare, and behind a driver that rate-limits the command, as a
+real Panda's does, the command shaping).
 "oracle" switches on the simulator's true phase (execution/oracle.py), the upper bound of any
 switcher. "hand-press-gain" puts the press law's hand gain back in place of its derivation
 (app/press_loop.py; the default since commit 5b1afc7's variant became it). "slide-timer" is the
@@ -69,6 +70,9 @@ ABLATIONS = {
                     "demos' slide) retries at once", {}, dict(supervisor=dict(slide_check_s=0.2))),
     "no-slide-check": ("- the empty-slide check: a slide that presses on nothing is judged after the lift (the "
                        "controller up to commit 734fd09)", {}, dict(supervisor=dict(slide_check_s=None))),
+    "no-command-shaping": ("- the command shaping (execution/command_shaping.py) behind a driver that rate-limits the "
+                           "command: the interpolated command as it is, for libfranka's limiter to make what it can of",
+                           {}, dict(shape_command=False)),
     "no-push-back": ("- the push back before a retry after a slide that lifted nothing: the retry aims at the "
                      "stack's top again (the controller up to commit be5f10a)", dict(retry_push=None), {}),
 }

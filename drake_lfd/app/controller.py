@@ -11,7 +11,8 @@ Input ports:
     phase, which then switches the primitives (execution/oracle.py).
 Output ports:
   panda.position (7): joint position command (diff IK, within the Panda's limits; held by the
-    force stop once it latches).
+    force stop once it latches; with `shape_command`, shaped within the velocity, acceleration
+    and jerk limits a real Panda's driver enforces).
   gripper.command (1): finger closure, 0 open ... 1 closed.
   primitive (1): the executed primitive 1 approach, 2 contact + sliding, 3 lifting.
   primitive_sensed (1): the switcher's decided primitive (the executed one follows it, unless
@@ -28,7 +29,8 @@ Inside: ToolPoseFromState (FK on the controller's own robot model) and the wrenc
 GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHold) ->
 DiffIkIntegrator (Drake's diff IK QP) -> command interpolator -> joint limit clamp -> the force
 stop's switch (the force limit at the command rate: the joints held once the raw force stays over
-it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command);
+it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command) -> with `shape_command`, the
+CommandShaper (Ruckig, every 1 ms);
 the Supervisor watches the wrench, the executed primitive, the force stop and the diff IK's
 tracking (TrackingLag: FK of its joint positions against its target, while the arm is not at
 speed; a lost tracking has the force stop hold the joints). The
@@ -69,6 +71,7 @@ from drake_lfd.execution.switcher import hmm_step_period, slide_forces
 from drake_lfd.learning.lift_check import LiftLoadModel, slide_press_model
 from drake_lfd.learning.trajectory import DEFAULT_CUTOFF_HZ
 from drake_lfd.robot.robot_model import Q_SCOOP_READY, TOOL_FRAME, make_controller_plant
+from drake_lfd.systems.command_shaper import CommandShaper
 from drake_lfd.systems.force_stop import add_force_stop
 from drake_lfd.systems.gmr_pose_source import GmrPoseSource
 from drake_lfd.systems.joint_command import add_joint_command, start_joint_command
@@ -138,6 +141,11 @@ class ControllerOptions:
     # The force stop: the raw force over the supervisor's limit for this many command steps in a
     # row holds the joints where they are (execution/force_stop.py; 5 ms at 1 kHz).
     force_stop_ticks: int = FORCE_STOP_TICKS
+    # The joint command shaped within a real Panda's velocity, acceleration and jerk limits as it
+    # leaves (execution/command_shaping.py), so that the driver's rate limiter has nothing to do;
+    # None: the driver's say (run_loop: on when the driver rate-limits the command, as a real
+    # Panda's does; off on the plain sim station, whose servo takes any command).
+    shape_command: Optional[bool] = None
 
 
 def nominal_contact_pose(skill, X_WK_believed):
@@ -243,6 +251,10 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
     builder.Connect(pose_sample.get_output_port(), diff_ik.GetInputPort("X_AE_desired"))
     builder.Connect(pose_sample.get_output_port(), tracking_lag.GetInputPort("X_WT_target"))
 
+    if options.shape_command:
+        shaper = builder.AddNamedSystem("command_shaper", CommandShaper())
+        builder.Connect(joint_command, shaper.get_input_port())
+        joint_command = shaper.GetOutputPort("shaped")
     builder.ExportOutput(joint_command, "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")
     builder.ExportOutput(pose_source.GetOutputPort("primitive_executed"), "primitive")

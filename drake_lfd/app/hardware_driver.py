@@ -99,8 +99,9 @@ class HardwareDriver:
         self.config, self.lcm = config, lcm
         self.realtime_rate, self.pace_on_status = realtime_rate, pace_on_status
         self.stale_abort_after = config.stale_abort_after
+        self.command_interface = config.driver_interface()
         self.servo = ServoGains(tuple(config.joint_stiffness), tuple(config.joint_damping),
-                                config.driver_interface().low_pass_time_constant())
+                                self.command_interface.low_pass_time_constant())
         self._pacer = None
 
     def build_station(self):

@@ -100,6 +100,8 @@ def build_run_diagram(driver, skill, X_WTc_nominal, options=ControllerOptions())
     station = builder.AddNamedSystem("station", driver.build_station())
     if options.servo is None:
         options = dc.replace(options, servo=driver.servo)
+    if options.shape_command is None:
+        options = dc.replace(options, shape_command=driver.command_interface.limit_rate)
     # Before the robot's first status: the derivation would stand between it and the first step.
     options = with_derived_press_gain(skill, X_WTc_nominal, options)
     q_initial = np.asarray(driver.initial_positions(), dtype=float)

@@ -29,6 +29,7 @@ class SimDriver:
     def __init__(self, scenario, meshcat=None):
         self.scenario, self.meshcat = scenario, meshcat
         # ... behind the scenario's command interface, whose low-pass lags the command.
+        self.command_interface = scenario.command_interface
         self.servo = self.servo._replace(command_lag=scenario.command_interface.low_pass_time_constant())
 
     def build_station(self):

@@ -445,3 +445,34 @@ def test_the_lift_at_decision_variant_lifts_when_the_switcher_decides(shipped_sk
     # those of the arm's speed limits, as everywhere else in the run).
     summary = run_summary(episode)
     assert summary["joint_speed_ratio"] < 0.9 and summary["stopped_safely"]
+
+
+def test_the_command_is_shaped_when_the_driver_rate_limits_it(shipped_skill):
+    """run_loop asks the driver: behind a real Panda's driver (the scenario's command interface
+    with libfranka's limiter, or the hardware config's) the controller shapes its command; on
+    the plain sim station it does not, and an explicit option wins."""
+    from drake_lfd.station.scenario import ROBOT_DRIVER
+
+    plain = load_scenario(default_scenario_path("book"))
+    behind_driver = dc.replace(plain, command_interface=ROBOT_DRIVER)
+    for scenario, options, shaped in ((plain, ControllerOptions(), False), (behind_driver, ControllerOptions(), True),
+                                      (behind_driver, ablated_options("no-command-shaping", ControllerOptions()), False)):
+        _, controller, _, _ = build_episode_diagram(scenario, shipped_skill, options=options)
+        assert controller.HasSubsystemNamed("command_shaper") == shaped
+    assert HardwareConfig().driver_interface().limit_rate   # a real driver rate-limits
+
+
+@pytest.mark.slow
+def test_behind_a_real_panda_driver_the_shaped_command_picks_safely(shipped_skill_file):
+    """The robot-driver campaign's episode 5 (seed 0): through the driver's 30 Hz low-pass and
+    libfranka's rate limiter, the shaped command picks the book at the first attempt, safely
+    (the unshaped one rang in the limiter: its first slide pressed on nothing and its retry hit
+    the force limit, `benchmarks/results/robot_driver/`)."""
+    from drake_lfd.app.campaign import draw_episodes, run_spec
+    from drake_lfd.app.campaign_spec import CampaignSpec
+    from drake_lfd.station.scenario import ROBOT_DRIVER
+
+    spec = CampaignSpec(skill=str(shipped_skill_file), episodes=6, seed=0, command_interface=ROBOT_DRIVER)
+    record = run_spec(spec, draw_episodes(spec)[5])
+    assert record["success"] and record["attempts"] == 1, record["events"]
+    assert record["stopped_safely"] and record["joint_speed_ratio"] < 1.0 and record["force_over_limit_s"] == 0.0

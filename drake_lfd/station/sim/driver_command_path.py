@@ -21,9 +21,7 @@ the low-pass before it is what settles one.
 `driver_command_step(desired, q_commanded, interface)` is the pure rule (`interface`: the
 scenario's CommandInterface); `DriverCommandPath` runs it every millisecond, in the sim station
 when the scenario's command_interface is active (the robot emulator's is the hardware config's
-driver settings). The limits are libfranka 0.9.0's `rate_limiting.h` for the Panda: the
-published acceleration and jerk limits less kLimitEps (1e-3), and the velocity limits less
-kLimitEps and the 3 lost packets' acceleration it keeps in reserve (kTolNumberPacketsLost).
+driver settings). The limits are libfranka 0.9.0's for the Panda (robot/libfranka.py).
 """
 
 from typing import NamedTuple
@@ -31,16 +29,10 @@ from typing import NamedTuple
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from drake_lfd.robot import panda_params
+from drake_lfd.robot import libfranka
 from drake_lfd.station.scenario import NO_LOW_PASS_HZ, ROBOT_DRIVER
 
-# libfranka's control period (kDeltaT), s.
-FRANKA_PERIOD = 1e-3
-_LIMIT_EPS = 1e-3
-_PACKETS_LOST = 3.0
-A_LIMIT = panda_params.A_MAX - _LIMIT_EPS
-J_LIMIT = panda_params.J_MAX - _LIMIT_EPS
-V_LIMIT = panda_params.V_MAX - _LIMIT_EPS - _PACKETS_LOST * FRANKA_PERIOD * A_LIMIT
+FRANKA_PERIOD, V_LIMIT, A_LIMIT, J_LIMIT = libfranka.PERIOD, libfranka.V_LIMIT, libfranka.A_LIMIT, libfranka.J_LIMIT
 
 
 class DesiredState(NamedTuple):

@@ -1,0 +1,73 @@
+"""The joint command shaped within a real Panda's limits before it leaves.
+
+A real Panda's driver hands every command to libfranka's rate limiter, which tracks a position
+through its velocity: on a command that is not already within the velocity, acceleration and
+jerk limits it rings (station/sim/driver_command_path.py; in the campaigns through that path,
+force spikes over the limit and joint speeds over theirs). The shaper keeps the command within
+`MARGIN` x those limits, so that the limiter has nothing to change.
+
+`shape_step(last, u)`: the next ShapedCommand one PERIOD after `last` for the command u (7),
+taken as the line through u with the velocity it moved at since the last command (the command
+interpolator's ramp): Ruckig's time-optimal, jerk-limited motion (per joint, in the frame moving
+with that line) from the last shaped state onto the line, one period along. A command already
+within the limits comes out as it went in once its corners are caught (each 10 ms corner of the
+interpolator's ramp takes a few ms); one beyond them is followed as closely as the limits allow.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+from ruckig import InputParameter, OutputParameter, Result, Ruckig, Synchronization
+
+from drake_lfd.robot import libfranka
+
+# Of libfranka's limits: clear of them after the driver's low-pass (which cannot raise a
+# derivative's peak) and rounding, and of its velocity-dependent acceleration bound.
+MARGIN = 0.9
+PERIOD = libfranka.PERIOD
+# The line's velocity is followed up to this share of the shaper's velocity limit (Ruckig needs
+# room either side of it).
+_LINE_SPEED = 0.95
+
+
+class ShapedCommand(NamedTuple):
+    """The shaped command q, its velocity v and acceleration a (7 each), and the command u (7)
+    it was shaped toward."""
+    q: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    u: np.ndarray
+
+
+def at_rest(q):
+    q = np.asarray(q, dtype=float)
+    return ShapedCommand(q.copy(), np.zeros_like(q), np.zeros_like(q), q.copy())
+
+
+def _ruckig(dofs, period):
+    """A fresh Ruckig, its input (per joint, to rest at 0) and output: made per step (~5 us), so
+    no generator outlives its caller (nanobind reports those still alive at exit as leaks)."""
+    parameters = InputParameter(dofs)
+    parameters.synchronization = Synchronization.No
+    parameters.target_position = parameters.target_velocity = parameters.target_acceleration = [0.0] * dofs
+    return Ruckig(dofs, period), parameters, OutputParameter(dofs)
+
+
+def shape_step(last, u, v_max=MARGIN * libfranka.V_LIMIT, a_max=MARGIN * libfranka.A_LIMIT,
+               j_max=MARGIN * libfranka.J_LIMIT, period=PERIOD):
+    """The ShapedCommand one period after `last` for the command u (module doc)."""
+    u = np.asarray(u, dtype=float)
+    if not np.all(np.isfinite(u)):
+        raise ValueError(f"joint position command is not finite: {u}")
+    line_v = np.clip((u - last.u) / period, -_LINE_SPEED * v_max, _LINE_SPEED * v_max)
+    otg, parameters, output = _ruckig(len(u), period)
+    parameters.max_velocity, parameters.min_velocity = list(v_max - line_v), list(-v_max - line_v)
+    parameters.max_acceleration, parameters.max_jerk = list(a_max), list(j_max)
+    parameters.current_position = list(last.q - (u - line_v * period))
+    parameters.current_velocity = list(last.v - line_v)
+    parameters.current_acceleration = list(last.a)
+    result = otg.update(parameters, output)
+    if result not in (Result.Working, Result.Finished):
+        raise RuntimeError(f"command shaping failed ({result}) from q {last.q}, v {last.v}, a {last.a} toward {u}")
+    return ShapedCommand(u + np.array(output.new_position), line_v + np.array(output.new_velocity),
+                         np.array(output.new_acceleration), u)

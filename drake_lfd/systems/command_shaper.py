@@ -1,0 +1,38 @@
+"""The joint command within a real Panda's limits (execution/command_shaping.py), every 1 ms."""
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from drake_lfd.execution.command_shaping import PERIOD, ShapedCommand, at_rest, shape_step
+
+
+class CommandShaper(LeafSystem):
+    """Input: command (7). Output: shaped (7): this period's shaped command (direct
+    feedthrough: no period of delay).
+
+    State (28): the last period's ShapedCommand, at rest at the command when the simulator
+    initializes; every PERIOD s it takes shape_step of the command input."""
+
+    def __init__(self):
+        super().__init__()
+        self._command = self.DeclareVectorInputPort("command", 7)
+        self.DeclareDiscreteState(28)
+        self._shaped = self.DeclareVectorOutputPort("shaped_state", BasicVector(28), self._calc_shaped,
+                                                    prerequisites_of_calc={self.xd_ticket(), self._command.ticket()})
+        self.DeclareVectorOutputPort("shaped", BasicVector(7), self._calc_position,
+                                     prerequisites_of_calc={self._shaped.cache_entry().ticket()})
+        self.DeclarePeriodicDiscreteUpdateEvent(PERIOD, 0.0, self._update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
+
+    def _initialize(self, context, discrete_state):
+        discrete_state.set_value(np.concatenate(at_rest(self._command.Eval(context))))
+
+    def _calc_shaped(self, context, output):
+        last = ShapedCommand(*np.split(context.get_discrete_state_vector().value(), 4))
+        output.SetFromVector(np.concatenate(shape_step(last, self._command.Eval(context))))
+
+    def _calc_position(self, context, output):
+        output.SetFromVector(self._shaped.Eval(context)[:7])
+
+    def _update(self, context, discrete_state):
+        discrete_state.set_value(self._shaped.Eval(context))

@@ -1,0 +1,78 @@
+"""The command shaper keeps any command within a real Panda's limits, so that libfranka's rate
+limiter (the emulator's driver path, itself tested against libfranka's code) changes nothing."""
+
+import numpy as np
+import pytest
+
+from drake_lfd.execution.command_shaping import MARGIN, PERIOD, at_rest, shape_step
+from drake_lfd.robot import libfranka
+from drake_lfd.robot.robot_model import Q_SCOOP_READY
+from drake_lfd.station.scenario import ROBOT_DRIVER
+from drake_lfd.station.sim.driver_command_path import driver_command_step, low_pass
+from drake_lfd.station.sim.driver_command_path import at_rest as driver_at_rest
+
+Q0 = np.array(Q_SCOOP_READY)
+
+
+def shaped(commands):
+    state, rows = at_rest(commands[0]), []
+    for u in commands:
+        state = shape_step(state, u)
+        rows.append(state.q)
+    return np.array(rows)
+
+
+def derivatives(q):
+    v = np.diff(q, axis=0) / PERIOD
+    a = np.diff(v, axis=0) / PERIOD
+    return v, a, np.diff(a, axis=0) / PERIOD
+
+
+def jumpy_commands():
+    """Jumps of up to 0.3 rad every 50 ms, held 1 s at the end: what no servo should be sent."""
+    rng = np.random.default_rng(1)
+    targets = Q0 + rng.uniform(-0.3, 0.3, (10, 7))
+    return np.vstack([Q0, np.repeat(targets, 50, axis=0), np.repeat(targets[-1:], 1000, axis=0)])
+
+
+def test_any_command_comes_out_within_the_margin_of_the_limits_and_gets_there():
+    q = shaped(jumpy_commands())
+    v, a, j = derivatives(q)
+    tolerance = 1 + 1e-6
+    assert np.all(np.abs(v) <= MARGIN * libfranka.V_LIMIT * tolerance)
+    assert np.all(np.abs(a) <= MARGIN * libfranka.A_LIMIT * tolerance)
+    assert np.all(np.abs(j) <= MARGIN * libfranka.J_LIMIT * tolerance)
+    np.testing.assert_allclose(q[-1], jumpy_commands()[-1], atol=1e-9)
+
+
+def test_a_step_is_approached_without_overshoot():
+    commands = np.vstack([Q0, np.repeat([Q0 + 0.05], 800, axis=0)])
+    error = (Q0 + 0.05) - shaped(commands)
+    assert np.all(error >= -1e-9) and np.abs(error[-1]).max() < 1e-9
+
+
+def test_a_command_within_the_limits_comes_out_as_it_went_in():
+    """A smooth motion from rest well inside every limit comes out within a step's sag of the
+    command: the shaper follows the line the last two commands make, which a curve of
+    acceleration a leaves by a dt^2 / 2 over a step (2 urad at this motion's 3.9 rad/s^2)."""
+    t = np.arange(1500) * PERIOD
+    amplitude = 0.1 * np.arange(1, 8) / 7
+    commands = Q0 + amplitude * (1 - np.cos(2 * np.pi * 1.0 * t))[:, None]
+    sag = (2 * np.pi) ** 2 * amplitude.max() * PERIOD ** 2 / 2
+    assert np.abs(shaped(commands) - commands).max() < sag
+
+
+def test_the_drivers_limiter_changes_nothing_of_a_shaped_command():
+    """Through the robot driver's path (the 30 Hz low-pass, then libfranka's limiter), the
+    shaped jumps come out as the low-pass alone makes them: the limiter is idle."""
+    q = shaped(jumpy_commands())
+    desired, filtered = driver_at_rest(q[0]), q[0].copy()
+    for u in q:
+        desired = driver_command_step(desired, u, ROBOT_DRIVER)
+        filtered = low_pass(u, filtered, ROBOT_DRIVER.low_pass_hz)
+        np.testing.assert_allclose(desired.q, filtered, rtol=0, atol=1e-12)
+
+
+def test_a_non_finite_command_is_one_clear_error():
+    with pytest.raises(ValueError, match="not finite"):
+        shape_step(at_rest(Q0), np.full(7, np.nan))
