@@ -45,9 +45,17 @@ def test_the_shipped_ablation_table_is_in_the_readme_and_the_earlier_ones_in_the
 
 
 @pytest.mark.parametrize("folder", ["standard_seed0_100", "standard_seed2_100", "moved_stack_seed0_100",
-                                    "moved_stack_no_contact_search_seed0_100", "wider_seed5_40"])
+                                    "moved_stack_no_contact_search_seed0_100", "wider_seed5_40", "robot_driver/full"])
 def test_the_readme_campaign_tables_are_their_reports(folder):
     assert _table_from(RESULTS / folder / "campaign.md", "| object |") in _text(ROOT / "README.md")
+
+
+def test_the_readme_robot_driver_table_is_its_campaigns():
+    """The standard campaign through a real Panda driver's command path, the shipped controller
+    against its ablation no-command-shaping."""
+    campaigns = ablation_campaigns(RESULTS / "robot_driver")
+    assert [name for name, _ in campaigns] == ["full", "no-command-shaping"]
+    assert comparison_table(campaigns) in _text(ROOT / "README.md")
 
 
 def test_the_readme_fault_table_is_the_fault_campaigns():

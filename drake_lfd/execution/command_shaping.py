@@ -71,3 +71,12 @@ def shape_step(last, u, v_max=MARGIN * libfranka.V_LIMIT, a_max=MARGIN * libfran
         raise RuntimeError(f"command shaping failed ({result}) from q {last.q}, v {last.v}, a {last.a} toward {u}")
     return ShapedCommand(u + np.array(output.new_position), line_v + np.array(output.new_velocity),
                          np.array(output.new_acceleration), u)
+
+
+def shape_sequence(commands):
+    """(n, 7) the shaped commands for a sequence of commands (n, 7), from rest at the first."""
+    state, rows = at_rest(commands[0]), []
+    for u in commands:
+        state = shape_step(state, u)
+        rows.append(state.q)
+    return np.array(rows)

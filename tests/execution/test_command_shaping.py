@@ -4,7 +4,7 @@ limiter (the emulator's driver path, itself tested against libfranka's code) cha
 import numpy as np
 import pytest
 
-from drake_lfd.execution.command_shaping import MARGIN, PERIOD, at_rest, shape_step
+from drake_lfd.execution.command_shaping import MARGIN, PERIOD, at_rest, shape_sequence, shape_step
 from drake_lfd.robot import libfranka
 from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import ROBOT_DRIVER
@@ -12,14 +12,6 @@ from drake_lfd.station.sim.driver_command_path import driver_command_step, low_p
 from drake_lfd.station.sim.driver_command_path import at_rest as driver_at_rest
 
 Q0 = np.array(Q_SCOOP_READY)
-
-
-def shaped(commands):
-    state, rows = at_rest(commands[0]), []
-    for u in commands:
-        state = shape_step(state, u)
-        rows.append(state.q)
-    return np.array(rows)
 
 
 def derivatives(q):
@@ -36,7 +28,7 @@ def jumpy_commands():
 
 
 def test_any_command_comes_out_within_the_margin_of_the_limits_and_gets_there():
-    q = shaped(jumpy_commands())
+    q = shape_sequence(jumpy_commands())
     v, a, j = derivatives(q)
     tolerance = 1 + 1e-6
     assert np.all(np.abs(v) <= MARGIN * libfranka.V_LIMIT * tolerance)
@@ -47,7 +39,7 @@ def test_any_command_comes_out_within_the_margin_of_the_limits_and_gets_there():
 
 def test_a_step_is_approached_without_overshoot():
     commands = np.vstack([Q0, np.repeat([Q0 + 0.05], 800, axis=0)])
-    error = (Q0 + 0.05) - shaped(commands)
+    error = (Q0 + 0.05) - shape_sequence(commands)
     assert np.all(error >= -1e-9) and np.abs(error[-1]).max() < 1e-9
 
 
@@ -59,13 +51,13 @@ def test_a_command_within_the_limits_comes_out_as_it_went_in():
     amplitude = 0.1 * np.arange(1, 8) / 7
     commands = Q0 + amplitude * (1 - np.cos(2 * np.pi * 1.0 * t))[:, None]
     sag = (2 * np.pi) ** 2 * amplitude.max() * PERIOD ** 2 / 2
-    assert np.abs(shaped(commands) - commands).max() < sag
+    assert np.abs(shape_sequence(commands) - commands).max() < sag
 
 
 def test_the_drivers_limiter_changes_nothing_of_a_shaped_command():
     """Through the robot driver's path (the 30 Hz low-pass, then libfranka's limiter), the
     shaped jumps come out as the low-pass alone makes them: the limiter is idle."""
-    q = shaped(jumpy_commands())
+    q = shape_sequence(jumpy_commands())
     desired, filtered = driver_at_rest(q[0]), q[0].copy()
     for u in q:
         desired = driver_command_step(desired, u, ROBOT_DRIVER)

@@ -1,11 +1,9 @@
 """The emulator's driver command path against libfranka's own code and closed forms."""
 
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
-from drake import lcmt_panda_command, lcmt_panda_status
 from pydrake.lcm import DrakeLcm
 from pydrake.systems.analysis import Simulator
 
@@ -131,7 +129,7 @@ def test_bad_command_interfaces_raise():
         scenario.validate()
 
 
-def test_the_emulated_arm_is_servoed_to_libfranka_desired_state():
+def test_the_emulated_arm_is_servoed_to_libfranka_desired_state(position_command):
     """Over LCM in lockstep, a 10 mrad jump command: the emulator's station runs the hardware
     config's driver path, its servo is sent the path's q_d of the same cycle (no extra step of
     delay), ramped within the limits, and the arm gets there (settled by 0.5 s: the pure path's
@@ -152,12 +150,7 @@ def test_the_emulated_arm_is_servoed_to_libfranka_desired_state():
     q_goal = np.array(Q_SCOOP_READY) + 0.01
     desired, applied = [], []
     for _ in range(700):
-        message = lcmt_panda_command()
-        message.utime = int(time.time() * 1e6)
-        message.control_mode_expected = lcmt_panda_status.CONTROL_MODE_POSITION
-        message.num_joint_position = 7
-        message.joint_position = list(q_goal)
-        lcm.Publish(config.panda_command_channel, message.encode())
+        lcm.Publish(config.panda_command_channel, position_command(q_goal).encode())
         lockstep.advance(simulator, until=1.0)
         context = simulator.get_context()
         desired.append(path.GetOutputPort("desired_state").Eval(path.GetMyContextFromRoot(context)).copy())

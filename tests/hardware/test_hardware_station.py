@@ -235,7 +235,7 @@ def test_round_trip_over_lcm_moves_the_emulated_arm():
     np.testing.assert_allclose(wrench, wrench_emulated, atol=0.5)
 
 
-def test_lockstep_applies_every_command_for_exactly_one_step():
+def test_lockstep_applies_every_command_for_exactly_one_step(position_command):
     """Commands queued faster than the emulator steps: each drives one 1 ms step, in order
     (none skipped, none repeated), and the simulation time is the command count."""
     from drake_lfd.station.emulator.station import CommandLockstep
@@ -251,12 +251,7 @@ def test_lockstep_applies_every_command_for_exactly_one_step():
     commanded = receiver.get_commanded_position_output_port()
     targets = [np.array(Q_SCOOP_READY) + 1e-4 * k for k in range(1, 6)]
     for q in targets:  # all published before the emulator takes one
-        message = lcmt_panda_command()
-        message.utime = int(time.time() * 1e6)
-        message.control_mode_expected = lcmt_panda_status.CONTROL_MODE_POSITION
-        message.num_joint_position = 7
-        message.joint_position = list(q)
-        lcm.Publish(config.panda_command_channel, message.encode())
+        lcm.Publish(config.panda_command_channel, position_command(q).encode())
     seen = []
     for _ in targets:
         lockstep.advance(simulator, until=1.0)
@@ -270,7 +265,7 @@ def test_lockstep_applies_every_command_for_exactly_one_step():
     np.testing.assert_array_equal([q for _, q in lockstep.command_log], targets)
 
 
-def test_lockstep_holds_its_clock_at_zero_until_the_first_command():
+def test_lockstep_holds_its_clock_at_zero_until_the_first_command(position_command):
     """A run that subscribes late or takes long to build finds the arm at rest at time 0: before
     the first command the emulator re-publishes the status and wrench of time 0 (the silenced
     publishers too), and that command drives the first step, from time 0."""
@@ -293,10 +288,7 @@ def test_lockstep_holds_its_clock_at_zero_until_the_first_command():
         assert simulator.get_context().get_time() == 0.0, silent_after
         assert len(stamps) >= 10 and set(stamps) == {0}, (silent_after, stamps)
         assert len(wrenches) >= 10
-        message = lcmt_panda_command()
-        message.utime, message.control_mode_expected = int(time.time() * 1e6), lcmt_panda_status.CONTROL_MODE_POSITION
-        message.num_joint_position, message.joint_position = 7, list(Q_SCOOP_READY)
-        lcm.Publish(config.panda_command_channel, message.encode())
+        lcm.Publish(config.panda_command_channel, position_command(Q_SCOOP_READY).encode())
         lockstep.advance(simulator, until=1.0)
         assert [t for t, _ in lockstep.command_log] == [0.0]
         assert simulator.get_context().get_time() == pytest.approx(1.5e-3, abs=1e-9)
