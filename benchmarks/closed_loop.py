@@ -111,11 +111,11 @@ def replay_rtf(scenario, episode, recorded):
     return rtf, *differences
 
 
-def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
+def controller_ticks(skill, scenario, logs, n_ticks, profiler=None, options=SIM_OPTIONS):
     """Wall time (ns) of each 1 ms tick of the controller diagram alone: AdvanceTo by one tick
     (its discrete updates) + Eval of panda.position, inputs fixed from the episode's logs."""
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
-    controller = build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, SIM_OPTIONS)
+    controller = build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, options)
     simulator = Simulator(controller)
     context = simulator.get_mutable_context()
     state_in, wrench_in = (controller.GetInputPort(n) for n in ("panda.state_estimated", "ft_sensor.wrench"))
@@ -145,24 +145,30 @@ def controller_ticks(skill, scenario, logs, n_ticks, profiler=None):
     return ticks
 
 
-def controller_ticks_in_simulation(skill, scenario, logs, n_ticks):
+def controller_ticks_in_simulation(skill, scenario, logs, n_ticks, options=SIM_OPTIONS, read_command=False):
     """Wall time (ns) of each 1 ms tick with the controller running as it does on the robot:
     one AdvanceTo for the whole run, the episode's logs played into its inputs by C++
     TrajectorySources (zero-order hold), a Simulator monitor stamping the end of every step.
     Tick k = the steps that start within half a millisecond of k ms (its events), monitor
-    call included."""
+    call included. read_command: a C++ ZeroOrderHold samples panda.position every tick, as a
+    station's servo or command sender does (otherwise nothing evaluates it)."""
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.primitives import TrajectorySource
     from pydrake.trajectories import PiecewisePolynomial
 
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
     builder = DiagramBuilder()
-    controller = builder.AddSystem(build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, SIM_OPTIONS))
+    controller = builder.AddSystem(build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, options))
     for port, name in (("panda.state_estimated", "state"), ("ft_sensor.wrench", "wrench")):
         t, data = logs[name]
         source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
             np.append(t, t[-1] + 1.0), np.vstack([data, data[-1]]).T)))
         builder.Connect(source.get_output_port(), controller.GetInputPort(port))
+    if read_command:
+        from pydrake.systems.primitives import ZeroOrderHold
+
+        reader = builder.AddSystem(ZeroOrderHold(TICK, 7))
+        builder.Connect(controller.GetOutputPort("panda.position"), reader.get_input_port())
     diagram = builder.Build()
     simulator = Simulator(diagram)
     initialize_controller(controller, simulator.get_mutable_context(), q0)

@@ -44,12 +44,14 @@ def at_rest(q):
     return ShapedCommand(q.copy(), np.zeros_like(q), np.zeros_like(q), q.copy())
 
 
-def _ruckig(dofs, period):
-    """A fresh Ruckig, its input (per joint, to rest at 0) and output: made per step (~5 us), so
-    no generator outlives its caller (nanobind reports those still alive at exit as leaks)."""
+def _ruckig(dofs, period, a_max, j_max):
+    """A fresh Ruckig, its input (per joint, to rest at 0, within a_max and j_max) and output:
+    made per step (~4 us), so no generator outlives its caller (nanobind reports those still
+    alive at exit as leaks)."""
     parameters = InputParameter(dofs)
     parameters.synchronization = Synchronization.No
     parameters.target_position = parameters.target_velocity = parameters.target_acceleration = [0.0] * dofs
+    parameters.max_acceleration, parameters.max_jerk = a_max, j_max
     return Ruckig(dofs, period), parameters, OutputParameter(dofs)
 
 
@@ -57,20 +59,18 @@ def shape_step(last, u, v_max=MARGIN * libfranka.V_LIMIT, a_max=MARGIN * libfran
                j_max=MARGIN * libfranka.J_LIMIT, period=PERIOD):
     """The ShapedCommand one period after `last` for the command u (module doc)."""
     u = np.asarray(u, dtype=float)
-    if not np.all(np.isfinite(u)):
+    if not np.isfinite(u).all():
         raise ValueError(f"joint position command is not finite: {u}")
-    line_v = np.clip((u - last.u) / period, -_LINE_SPEED * v_max, _LINE_SPEED * v_max)
-    otg, parameters, output = _ruckig(len(u), period)
-    parameters.max_velocity, parameters.min_velocity = list(v_max - line_v), list(-v_max - line_v)
-    parameters.max_acceleration, parameters.max_jerk = list(a_max), list(j_max)
-    parameters.current_position = list(last.q - (u - line_v * period))
-    parameters.current_velocity = list(last.v - line_v)
-    parameters.current_acceleration = list(last.a)
+    line_v = np.minimum(np.maximum((u - last.u) / period, -_LINE_SPEED * v_max), _LINE_SPEED * v_max)
+    otg, parameters, output = _ruckig(len(u), period, a_max.tolist(), j_max.tolist())
+    parameters.max_velocity, parameters.min_velocity = (v_max - line_v).tolist(), (-v_max - line_v).tolist()
+    parameters.current_position = (last.q - (u - line_v * period)).tolist()
+    parameters.current_velocity = (last.v - line_v).tolist()
+    parameters.current_acceleration = np.asarray(last.a, dtype=float).tolist()
     result = otg.update(parameters, output)
     if result not in (Result.Working, Result.Finished):
         raise RuntimeError(f"command shaping failed ({result}) from q {last.q}, v {last.v}, a {last.a} toward {u}")
-    return ShapedCommand(u + np.array(output.new_position), line_v + np.array(output.new_velocity),
-                         np.array(output.new_acceleration), u)
+    return ShapedCommand(u + output.new_position, line_v + output.new_velocity, np.array(output.new_acceleration), u)
 
 
 def shape_sequence(commands):

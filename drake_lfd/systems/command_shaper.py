@@ -28,7 +28,8 @@ class CommandShaper(LeafSystem):
         discrete_state.set_value(np.concatenate(at_rest(self._command.Eval(context))))
 
     def _calc_shaped(self, context, output):
-        last = ShapedCommand(*np.split(context.get_discrete_state_vector().value(), 4))
+        x = context.get_discrete_state_vector().value()
+        last = ShapedCommand(x[:7], x[7:14], x[14:21], x[21:])
         output.SetFromVector(np.concatenate(shape_step(last, self._command.Eval(context))))
 
     def _calc_position(self, context, output):

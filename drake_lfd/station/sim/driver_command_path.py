@@ -68,7 +68,7 @@ def limit_rate(q_commanded, desired, v_max=V_LIMIT, a_max=A_LIMIT, j_max=J_LIMIT
 def driver_command_step(desired, q_commanded, interface=ROBOT_DRIVER, dt=FRANKA_PERIOD):
     """The next DesiredState when the driver receives q_commanded (7) one period after `desired`."""
     q = np.asarray(q_commanded, dtype=float)
-    if not np.all(np.isfinite(q)):
+    if not np.isfinite(q).all():
         raise ValueError(f"joint position command is not finite: {q}")
     if interface.low_pass_hz < NO_LOW_PASS_HZ:
         q = low_pass(q, desired.q, interface.low_pass_hz, dt)
@@ -107,7 +107,8 @@ class DriverCommandPath(LeafSystem):
         discrete_state.set_value(np.concatenate(at_rest(self._measured.Eval(context)[:7])))
 
     def _calc_desired(self, context, output):
-        last = DesiredState(*np.split(context.get_discrete_state_vector().value(), 3))
+        x = context.get_discrete_state_vector().value()
+        last = DesiredState(x[:7], x[7:14], x[14:])
         output.SetFromVector(np.concatenate(driver_command_step(last, self._commanded.Eval(context),
                                                                 self._interface)))
 
