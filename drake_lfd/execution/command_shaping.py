@@ -12,12 +12,15 @@ interpolator's ramp): Ruckig's time-optimal, jerk-limited motion (per joint, in 
 with that line) from the last shaped state onto the line, one period along. A command already
 within the limits comes out as it went in once its corners are caught (each 10 ms corner of the
 interpolator's ramp takes a few ms); one beyond them is followed as closely as the limits allow.
+`brake_step(last, u)`: the same motion braking to rest within the limits (time-optimal, where it
+comes to rest is where it stays), for a command that must stop: a frozen command is a step that
+the driver's limiter rings on.
 """
 
 from typing import NamedTuple
 
 import numpy as np
-from ruckig import InputParameter, OutputParameter, Result, Ruckig, Synchronization
+from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ruckig, Synchronization
 
 from drake_lfd.robot import libfranka
 
@@ -71,6 +74,21 @@ def shape_step(last, u, v_max=MARGIN * libfranka.V_LIMIT, a_max=MARGIN * libfran
     if result not in (Result.Working, Result.Finished):
         raise RuntimeError(f"command shaping failed ({result}) from q {last.q}, v {last.v}, a {last.a} toward {u}")
     return ShapedCommand(u + output.new_position, line_v + output.new_velocity, np.array(output.new_acceleration), u)
+
+
+def brake_step(last, u, a_max=MARGIN * libfranka.A_LIMIT, j_max=MARGIN * libfranka.J_LIMIT, period=PERIOD):
+    """The ShapedCommand one period after `last` braking to rest (module doc); u (7), the latest
+    command, is kept as the command it was shaped toward (shaping resumes from its velocity)."""
+    otg, parameters, output = _ruckig(len(last.q), period, a_max.tolist(), j_max.tolist())
+    parameters.control_interface = ControlInterface.Velocity
+    parameters.current_position = np.asarray(last.q, dtype=float).tolist()
+    parameters.current_velocity = np.asarray(last.v, dtype=float).tolist()
+    parameters.current_acceleration = np.asarray(last.a, dtype=float).tolist()
+    result = otg.update(parameters, output)
+    if result not in (Result.Working, Result.Finished):
+        raise RuntimeError(f"braking failed ({result}) from q {last.q}, v {last.v}, a {last.a}")
+    return ShapedCommand(np.array(output.new_position), np.array(output.new_velocity),
+                         np.array(output.new_acceleration), np.asarray(u, dtype=float))
 
 
 def shape_sequence(commands):

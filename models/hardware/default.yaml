@@ -13,7 +13,7 @@ gripper_command_channel: SCOOP_GRIPPER_COMMAND
 control_period: 0.001
 # Gripper command period, s.
 gripper_command_period: 0.01
-# Watchdog: hold the last command when no new PANDA_STATUS for this long, s.
+# Watchdog: brake the command to rest when no new PANDA_STATUS for this long, s.
 status_timeout: 0.05
 # Watchdog: the same for the wrench messages, s.
 wrench_timeout: 0.05

@@ -4,7 +4,8 @@ limiter (the emulator's driver path, itself tested against libfranka's code) cha
 import numpy as np
 import pytest
 
-from drake_lfd.execution.command_shaping import MARGIN, PERIOD, at_rest, shape_sequence, shape_step
+from drake_lfd.execution.command_shaping import (MARGIN, PERIOD, ShapedCommand, at_rest, brake_step,
+                                                 shape_sequence, shape_step)
 from drake_lfd.robot import libfranka
 from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import ROBOT_DRIVER
@@ -68,3 +69,17 @@ def test_the_drivers_limiter_changes_nothing_of_a_shaped_command():
 def test_a_non_finite_command_is_one_clear_error():
     with pytest.raises(ValueError, match="not finite"):
         shape_step(at_rest(Q0), np.full(7, np.nan))
+
+
+def test_braking_comes_to_rest_within_the_limits_and_stays():
+    """From 1 rad/s on every joint: at rest within the limits after the time-optimal stop
+    (joint 2's: 1 / (0.9 x 7.5) s plus the jerk's ramp), and it stays where it stopped."""
+    state, q = ShapedCommand(Q0, np.full(7, 1.0), np.zeros(7), Q0), [Q0]
+    for _ in range(400):
+        state = brake_step(state, Q0)
+        q.append(state.q)
+    v, a, j = derivatives(np.array(q))
+    assert np.all(np.abs(a) <= MARGIN * libfranka.A_LIMIT * (1 + 1e-6))
+    assert np.all(np.abs(j) <= MARGIN * libfranka.J_LIMIT * (1 + 1e-6))
+    stop = 1.0 / (MARGIN * libfranka.A_LIMIT[1]) + MARGIN * libfranka.A_LIMIT[1] / (MARGIN * libfranka.J_LIMIT[1])
+    assert np.abs(v[int(stop / PERIOD) + 2:]).max() < 1e-12 and np.all(state.v == 0.0)

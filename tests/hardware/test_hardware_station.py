@@ -12,7 +12,12 @@ from pydrake.systems.framework import DiagramBuilder
 
 from drake_lfd.errors import ConfigError
 from drake_lfd.robot import panda_params
-from drake_lfd.station.hardware.command_limits import JointCommandLimiter, limit_joint_command
+from drake_lfd.execution.command_shaping import at_rest
+from drake_lfd.robot import libfranka
+from drake_lfd.station.hardware.command_limits import JointCommandLimiter, guarded_step
+from drake_lfd.station.scenario import ROBOT_DRIVER
+from drake_lfd.station.sim.driver_command_path import at_rest as driver_at_rest
+from drake_lfd.station.sim.driver_command_path import driver_command_step, low_pass
 from drake_lfd.station.emulator.station import build_emulator
 from drake_lfd.station.hardware.station import build_hardware_station, wait_for_first_status
 from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
@@ -75,40 +80,58 @@ def test_default_config_file_loads_and_bad_values_raise(tmp_path):
             load_hardware_config(bad)
 
 
-def test_limit_joint_command_clamps_then_rate_limits():
+def _limits_ok(q, period=0.001):
+    """The commands q (n, 7) within 0.9 x libfranka's velocity, acceleration and jerk limits."""
+    v = np.diff(q, axis=0) / period
+    a = np.diff(v, axis=0) / period
+    j = np.diff(a, axis=0) / period
+    return all(np.all(np.abs(x) <= 0.9 * limit * (1 + 1e-6))
+               for x, limit in ((v, libfranka.V_LIMIT), (a, libfranka.A_LIMIT), (j, libfranka.J_LIMIT)))
+
+
+def test_guarded_step_clamps_to_the_joint_limits_within_libfrankas():
     dt = 0.001
-    q_last = np.array(Q_SCOOP_READY)
     far = panda_params.Q_MAX + 1.0
-    q_next = limit_joint_command(q_last, far, dt)
-    np.testing.assert_allclose(q_next - q_last, panda_params.V_MAX * dt)  # full speed, no more
-    q = q_last
-    for _ in range(5000):  # 5 s: far longer than any joint needs at V_MAX
-        q = limit_joint_command(q, far, dt)
-    np.testing.assert_allclose(q, panda_params.Q_MAX)  # never beyond the limit
-    small = q_last + 1e-4
-    np.testing.assert_allclose(limit_joint_command(q_last, small, dt), small)
+    state, q = at_rest(Q_SCOOP_READY), []
+    for _ in range(5000):  # 5 s: far longer than any joint needs
+        state = guarded_step(state, far, False, dt)
+        q.append(state.q)
+    q = np.array(q)
+    assert np.all(q <= panda_params.Q_MAX + 1e-12) and _limits_ok(q)  # never beyond a limit
+    np.testing.assert_allclose(q[-1], panda_params.Q_MAX, atol=1e-9)
 
 
-def test_limiter_starts_from_measured_and_holds_when_stale():
+def test_limiter_starts_from_measured_brakes_when_stale_and_rejoins():
+    """A start-up jump, then the desired moving at 0.3 rad/s: the command leaves the measured
+    position within the limits; stale for 0.1 s, it brakes to rest within them and stays there;
+    fresh again, it is shaped back onto the desired. Through a real driver's path
+    (driver_command_path) libfranka's limiter changes none of it: it does not ring."""
     period = 0.001
     limiter = JointCommandLimiter(period)
     simulator = Simulator(limiter)
     context = simulator.get_mutable_context()
     q_measured = np.array(Q_SCOOP_READY)
-    q_desired = q_measured + 1.0  # a big jump asked for at start-up
-    limiter.GetInputPort("measured").FixValue(context, q_measured)
-    limiter.GetInputPort("desired").FixValue(context, q_desired)
-    limiter.GetInputPort("stale").FixValue(context, [0.0])
+    for name, value in (("measured", q_measured), ("desired", q_measured + 0.3), ("stale", [0.0])):
+        limiter.GetInputPort(name).FixValue(context, value)
     simulator.Initialize()
     np.testing.assert_allclose(limiter.get_output_port().Eval(context), q_measured)
-    simulator.AdvanceTo(0.0105)  # updates at t = 0, 1, ..., 10 ms
-    expected = np.minimum(q_measured + 11 * panda_params.V_MAX * period,
-                          np.minimum(q_desired, panda_params.Q_MAX))
-    np.testing.assert_allclose(limiter.get_output_port().Eval(context), expected, atol=1e-12)
-    limiter.GetInputPort("stale").FixValue(context, [1.0])
-    held = limiter.get_output_port().Eval(context).copy()
-    simulator.AdvanceTo(0.1)
-    np.testing.assert_array_equal(limiter.get_output_port().Eval(context), held)
+    command, stale = [], lambda t: 1.0 <= t < 1.1
+    for k in range(1, 2500):
+        t = k * period
+        limiter.GetInputPort("desired").FixValue(context, q_measured + 0.3 + 0.3 * max(0.0, t - 0.6))
+        limiter.GetInputPort("stale").FixValue(context, [1.0 if stale(t) else 0.0])
+        simulator.AdvanceTo(t + 0.5 * period)
+        command.append(limiter.get_output_port().Eval(context).copy())
+    q = np.array(command)
+    assert _limits_ok(q)
+    at_rest_while_stale = q[1060:1099]   # braking from 0.3 rad/s takes < 0.05 s at 0.9 x 7.5 rad/s^2
+    assert np.abs(np.diff(at_rest_while_stale, axis=0)).max() < 1e-12
+    np.testing.assert_allclose(q[-1], q_measured + 0.3 + 0.3 * (2.499 - 0.6), atol=1e-6)   # back on the desired
+    desired, filtered = driver_at_rest(q[0]), q[0].copy()
+    for u in q:
+        desired = driver_command_step(desired, u, ROBOT_DRIVER)
+        filtered = low_pass(u, filtered, ROBOT_DRIVER.low_pass_hz)
+        np.testing.assert_allclose(desired.q, filtered, rtol=0, atol=1e-12)
 
 
 def test_watchdog_goes_stale_after_timeout_and_recovers():

@@ -1,30 +1,35 @@
-"""Joint command safety for the hardware path: position limits and a per-tick rate limit.
+"""Joint command safety for the hardware path: position limits, and a command libfranka accepts.
 
-`limit_joint_command` is the pure rule; `JointCommandLimiter` holds the last command sent
-as discrete state, starts from the measured position (a command never jumps at start-up)
-and holds it while the watchdog reports stale inputs.
+`guarded_step(last, desired, stale)` is the pure rule: the desired positions clamped to the joint
+limits, then shaped within 0.9 x libfranka's velocity, acceleration and jerk limits
+(execution/command_shaping.py: a command the controller already shaped passes as it is but for
+a step's sag); while the watchdog reports stale inputs, the command brakes to rest within the same
+limits and stays there, and once they are fresh it is shaped back onto the desired. (A command
+frozen at once, or let jump back at the velocity limit, is a step that libfranka's rate limiter
+rings on: tests/hardware/test_driver_command_path.py.) `JointCommandLimiter` runs it every
+period from the measured position at rest (a command never jumps at start-up).
 """
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import BasicVector, LeafSystem
 
+from drake_lfd.execution.command_shaping import ShapedCommand, at_rest, brake_step, shape_step
 from drake_lfd.robot import panda_params
 
 
-def limit_joint_command(q_last, q_desired, dt, q_min=panda_params.Q_MIN,
-                        q_max=panda_params.Q_MAX, v_max=panda_params.V_MAX):
-    """The next command from q_last toward q_desired: q_desired clamped to [q_min, q_max],
-    then the change limited to v_max*dt per joint."""
-    target = np.clip(q_desired, q_min, q_max)
-    step = np.clip(target - q_last, -v_max * dt, v_max * dt)
-    return q_last + step
+def guarded_step(last, desired, stale, period, q_min=panda_params.Q_MIN, q_max=panda_params.Q_MAX):
+    """The next ShapedCommand, `period` s after `last`, toward `desired` (7), or braking to rest
+    while `stale` (module doc)."""
+    target = np.clip(desired, q_min, q_max)
+    return brake_step(last, target, period=period) if stale else shape_step(last, target, period=period)
 
 
 class JointCommandLimiter(LeafSystem):
-    """Inputs: desired (7), measured (7), stale (1, nonzero = hold). Output: command (7).
+    """Inputs: desired (7), measured (7), stale (1, nonzero: brake to rest). Output: command (7).
 
-    Every `period` s: command <- limit_joint_command(command, desired, period), or unchanged
-    while stale. Initialized to the measured position when the simulator initializes."""
+    State (28): the last ShapedCommand, at rest at the measured position when the simulator
+    initializes; every `period` s (the control period) it takes guarded_step of the inputs. The
+    command is the state's position (one period behind the desired input, as a sample)."""
 
     def __init__(self, period):
         super().__init__()
@@ -32,17 +37,20 @@ class JointCommandLimiter(LeafSystem):
         self._desired = self.DeclareVectorInputPort("desired", 7)
         self._measured = self.DeclareVectorInputPort("measured", 7)
         self._stale = self.DeclareVectorInputPort("stale", 1)
-        state = self.DeclareDiscreteState(7)
-        self.DeclareStateOutputPort("command", state)
+        self.DeclareDiscreteState(28)
+        self.DeclareVectorOutputPort("command", BasicVector(7), self._calc_command,
+                                     prerequisites_of_calc={self.xd_ticket()})
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
 
     def _initialize(self, context, discrete_state):
-        discrete_state.set_value(self._measured.Eval(context))
+        discrete_state.set_value(np.concatenate(at_rest(self._measured.Eval(context))))
 
     def _update(self, context, discrete_state):
-        if self._stale.Eval(context)[0]:
-            return
-        q_last = context.get_discrete_state_vector().value()
-        discrete_state.set_value(limit_joint_command(q_last, self._desired.Eval(context),
-                                                     self._period))
+        x = context.get_discrete_state_vector().value()
+        last = ShapedCommand(x[:7], x[7:14], x[14:21], x[21:])
+        discrete_state.set_value(np.concatenate(guarded_step(last, self._desired.Eval(context),
+                                                             bool(self._stale.Eval(context)[0]), self._period)))
+
+    def _calc_command(self, context, output):
+        output.SetFromVector(context.get_discrete_state_vector().value()[:7])

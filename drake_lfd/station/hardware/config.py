@@ -34,7 +34,7 @@ class HardwareConfig:
     control_period: float = 0.001
     # Period of the gripper command, s.
     gripper_command_period: float = 0.01
-    # No new PANDA_STATUS for longer than this: hold the last command and raise watchdog.stale, s.
+    # No new PANDA_STATUS for longer than this: brake the command to rest and raise watchdog.stale, s.
     status_timeout: float = 0.05
     # No new wrench message for longer than this: the same, s.
     wrench_timeout: float = 0.05

@@ -11,10 +11,11 @@ Output ports:
   panda.torque_external (7): joint_torque_external of lcmt_panda_status, N*m.
   ft_sensor.wrench (6): [Fx Fy Fz Tx Ty Tz] in the sensor frame S, from lcmt_force_torque.
   watchdog.stale (1, hardware only): 1 while PANDA_STATUS or the wrench is older than its
-    timeout; the arm command is then held at its last value.
+    timeout; the arm command then brakes to rest (within libfranka's limits) and stays there.
 
-Arm path: panda.position -> JointCommandLimiter (joint limits, V_MAX*dt per tick, starts
-from the measured position, holds when stale) -> PandaCommandSender (position mode) ->
+Arm path: panda.position -> JointCommandLimiter (joint limits, then shaped within 0.9 x
+libfranka's velocity, acceleration and jerk limits; starts at rest at the measured position,
+brakes to rest when stale) -> PandaCommandSender (position mode) ->
 PandaCommandWallClock (utime = wall clock, which drake-franka-driver requires) ->
 LcmPublisherSystem(PANDA_COMMAND) every control_period. Call `wait_for_first_status`
 before Simulator.Initialize: until a status arrives the measured position is zeros, so
