@@ -35,10 +35,11 @@ def test_a_spec_with_every_fault_runs_with_flags_over_it(tmp_path, shipped_skill
     spec.write_text(SPEC)
     out = tmp_path / "out"
     assert main(["campaign", "--config", str(spec), "--skill", str(shipped_skill_file), "--episodes", "2",
-                 "--workers", "1", "-o", str(out)]) == 0
+                 "--robot-driver", "--workers", "1", "-o", str(out)]) == 0
     results = json.loads((out / "results.json").read_text())
     header = results["spec"]
     assert header["skill"] == str(shipped_skill_file) and header["episodes"] == 2  # the flags
+    assert header["command_interface"] == {"low_pass_hz": 30.0, "limit_rate": True}
     assert header["seed"] == 2 and header["sensor_faults"]["delay"] == 0.003       # the file
     episodes = results["episodes"]
     assert [e["object"] for e in episodes] == ["plate", "book"]

@@ -33,6 +33,10 @@ def register(subparsers):
                              "after Ctrl-C or a lost worker)")
     parser.add_argument("--inject-miss", action="store_true", default=None,
                         help="shift every first slide beside the object, to measure the retry")
+    parser.add_argument("--robot-driver", action="store_true", default=None,
+                        help="pass every episode's joint command through a real Panda driver's path "
+                             "(drake-franka-driver's 30 Hz low-pass, libfranka's rate limiter): the spec's "
+                             "command_interface")
     parser.add_argument("--ablation", metavar="NAME[+NAME...]",
                         help="the controller with one hand rule removed or put back (several joined by '+', "
                              "applied in that order): " +
@@ -49,11 +53,13 @@ def run(args):
     from drake_lfd.app.campaign_spec import CampaignSpec, load_campaign_spec, with_overrides
     from drake_lfd.errors import ConfigError
     from drake_lfd.io.tables import markdown_table
+    from drake_lfd.station.scenario import ROBOT_DRIVER
 
     spec = load_campaign_spec(args.config) if args.config else CampaignSpec()
     spec = with_overrides(spec, skill=None if args.skill is None else str(args.skill), episodes=args.episodes,
                           objects=None if args.objects is None else list(parse_objects(args.objects)),
-                          seed=args.seed, inject_miss=args.inject_miss, ablation=args.ablation)
+                          seed=args.seed, inject_miss=args.inject_miss, ablation=args.ablation,
+                          command_interface=ROBOT_DRIVER if args.robot_driver else None)
     if not spec.skill:
         raise ConfigError(f"{args.config or 'campaign'}: skill: no skill file (give --skill or the spec's skill)")
     if args.workers < 0:
