@@ -32,7 +32,7 @@ from drake_lfd.io.skill_file import load_skill  # noqa: E402
 from drake_lfd.robot import panda_params  # noqa: E402
 from drake_lfd.execution.command_shaping import shape_sequence  # noqa: E402
 from drake_lfd.station.scenario import ROBOT_DRIVER  # noqa: E402
-from drake_lfd.station.sim.driver_command_path import A_LIMIT, at_rest, driver_command_step  # noqa: E402
+from drake_lfd.station.sim.driver_command_path import A_LIMIT, driver_path  # noqa: E402
 from drake_lfd.station.scenario import OBJECTS, default_scenario_path, load_scenario  # noqa: E402
 from drake_lfd.station.sim.station import X_WK_of  # noqa: E402
 
@@ -63,12 +63,7 @@ def _windows(times, gap=0.05):
 def through_driver(q, lowpass_only=False):
     """(n, 7) the desired positions libfranka hands the servo for the sent commands q (n, 7),
     starting at rest at the first (lowpass_only: the driver's low-pass alone, no limiter)."""
-    interface = dc.replace(ROBOT_DRIVER, limit_rate=False) if lowpass_only else ROBOT_DRIVER
-    desired, rows = at_rest(q[0]), []
-    for q_sent in q:
-        desired = driver_command_step(desired, q_sent, interface)
-        rows.append(desired.q)
-    return np.array(rows)
+    return driver_path(q, dc.replace(ROBOT_DRIVER, limit_rate=False) if lowpass_only else ROBOT_DRIVER).q
 
 
 def main(argv=None):

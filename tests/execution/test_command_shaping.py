@@ -1,6 +1,8 @@
 """The command shaper keeps any command within a real Panda's limits, so that libfranka's rate
 limiter (the emulator's driver path, itself tested against libfranka's code) changes nothing."""
 
+import dataclasses as dc
+
 import numpy as np
 import pytest
 
@@ -9,8 +11,9 @@ from drake_lfd.execution.command_shaping import (MARGIN, PERIOD, ShapedCommand, 
 from drake_lfd.robot import libfranka
 from drake_lfd.robot.robot_model import Q_SCOOP_READY
 from drake_lfd.station.scenario import ROBOT_DRIVER
-from drake_lfd.station.sim.driver_command_path import driver_command_step, low_pass
-from drake_lfd.station.sim.driver_command_path import at_rest as driver_at_rest
+from drake_lfd.station.sim.driver_command_path import driver_path
+
+LOW_PASS_ONLY = dc.replace(ROBOT_DRIVER, limit_rate=False)   # the driver's path without libfranka's limiter
 
 Q0 = np.array(Q_SCOOP_READY)
 
@@ -59,11 +62,7 @@ def test_the_drivers_limiter_changes_nothing_of_a_shaped_command():
     """Through the robot driver's path (the 30 Hz low-pass, then libfranka's limiter), the
     shaped jumps come out as the low-pass alone makes them: the limiter is idle."""
     q = shape_sequence(jumpy_commands())
-    desired, filtered = driver_at_rest(q[0]), q[0].copy()
-    for u in q:
-        desired = driver_command_step(desired, u, ROBOT_DRIVER)
-        filtered = low_pass(u, filtered, ROBOT_DRIVER.low_pass_hz)
-        np.testing.assert_allclose(desired.q, filtered, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(driver_path(q).q, driver_path(q, LOW_PASS_ONLY).q, rtol=0, atol=1e-12)
 
 
 def test_a_non_finite_command_is_one_clear_error():

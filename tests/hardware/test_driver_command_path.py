@@ -16,6 +16,7 @@ from drake_lfd.station.sim.driver_command_path import (
     V_LIMIT,
     at_rest,
     driver_command_step,
+    driver_path,
     low_pass,
 )
 from drake_lfd.station.emulator.station import CommandLockstep, build_emulator
@@ -27,11 +28,7 @@ REFERENCE = Path(__file__).parents[1] / "data" / "libfranka" / "libfranka_0.9.0_
 
 def run_path(commands, settings):
     """(T, 21) desired states, starting at rest at the first command (as the harness does)."""
-    desired, rows = at_rest(commands[0]), []
-    for q in commands:
-        desired = driver_command_step(desired, q, settings)
-        rows.append(np.concatenate(desired))
-    return np.array(rows)
+    return np.hstack(driver_path(commands, settings))
 
 
 def reference_cases():

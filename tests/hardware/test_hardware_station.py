@@ -1,5 +1,6 @@
 """Hardware station and robot emulator: contract, LCM round trip, stamping, safety pieces."""
 
+import dataclasses as dc
 import time
 
 import numpy as np
@@ -16,8 +17,7 @@ from drake_lfd.execution.command_shaping import at_rest
 from drake_lfd.robot import libfranka
 from drake_lfd.station.hardware.command_limits import JointCommandLimiter, guarded_step
 from drake_lfd.station.scenario import ROBOT_DRIVER
-from drake_lfd.station.sim.driver_command_path import at_rest as driver_at_rest
-from drake_lfd.station.sim.driver_command_path import driver_command_step, low_pass
+from drake_lfd.station.sim.driver_command_path import driver_path
 from drake_lfd.station.emulator.station import build_emulator
 from drake_lfd.station.hardware.station import build_hardware_station, wait_for_first_status
 from drake_lfd.station.hardware.config import HardwareConfig, load_hardware_config
@@ -127,11 +127,8 @@ def test_limiter_starts_from_measured_brakes_when_stale_and_rejoins():
     at_rest_while_stale = q[1060:1099]   # braking from 0.3 rad/s takes < 0.05 s at 0.9 x 7.5 rad/s^2
     assert np.abs(np.diff(at_rest_while_stale, axis=0)).max() < 1e-12
     np.testing.assert_allclose(q[-1], q_measured + 0.3 + 0.3 * (2.499 - 0.6), atol=1e-6)   # back on the desired
-    desired, filtered = driver_at_rest(q[0]), q[0].copy()
-    for u in q:
-        desired = driver_command_step(desired, u, ROBOT_DRIVER)
-        filtered = low_pass(u, filtered, ROBOT_DRIVER.low_pass_hz)
-        np.testing.assert_allclose(desired.q, filtered, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(driver_path(q).q, driver_path(q, dc.replace(ROBOT_DRIVER, limit_rate=False)).q,
+                               rtol=0, atol=1e-12)
 
 
 def test_watchdog_goes_stale_after_timeout_and_recovers():

@@ -19,7 +19,8 @@ through its velocity: a step command alone makes it ring (a limit cycle that nev
 the low-pass before it is what settles one.
 
 `driver_command_step(desired, q_commanded, interface)` is the pure rule (`interface`: the
-scenario's CommandInterface); `DriverCommandPath` runs it every millisecond, in the sim station
+scenario's CommandInterface), `driver_path(commands, interface)` the same over a sequence (for
+offline checks); `DriverCommandPath` runs it every millisecond, in the sim station
 when the scenario's command_interface is active (the robot emulator's is the hardware config's
 driver settings). The limits are libfranka 0.9.0's for the Panda (robot/libfranka.py).
 """
@@ -76,6 +77,16 @@ def driver_command_step(desired, q_commanded, interface=ROBOT_DRIVER, dt=FRANKA_
         q = limit_rate(q, desired, dt=dt)
     v = (q - desired.q) / dt
     return DesiredState(q, v, (v - desired.v) / dt)
+
+
+def driver_path(commands, interface=ROBOT_DRIVER, dt=FRANKA_PERIOD):
+    """The DesiredStates, stacked (q, v, a: (n, 7) each), for the commands (n, 7) received one
+    period apart, starting at rest at the first."""
+    desired, rows = at_rest(commands[0]), []
+    for q in commands:
+        desired = driver_command_step(desired, q, interface, dt)
+        rows.append(desired)
+    return DesiredState(*(np.array(column) for column in zip(*rows)))
 
 
 class DriverCommandPath(LeafSystem):
