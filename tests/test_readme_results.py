@@ -62,6 +62,18 @@ def test_the_readme_fault_table_is_the_fault_campaigns():
     assert _table_from(RESULTS / "faults_seed0_50" / "faults.md", "| condition |") in _text(ROOT / "README.md")
 
 
+def test_the_readme_driver_path_fault_figures_are_their_campaigns():
+    """The faults row's figure through the robot driver's path: every condition's successes, and
+    no episode of any left unsafe."""
+    folders = sorted((RESULTS / "robot_driver_faults").glob("*/results.json"))
+    episodes = [json.loads(path.read_text())["episodes"] for path in folders]
+    figures = {f"{sum(e['success'] for e in each)} / {len(each)}" for each in episodes}
+    unsafe = sum(not e["stopped_safely"] for each in episodes for e in each)
+    assert len(folders) == 7 and len(figures) == 1
+    assert f"through a real Panda driver's command path too: {figures.pop()} in each, {unsafe} unsafe" in \
+        _measured_row("| faults (7 conditions × 50 episodes) |")
+
+
 def _measured_row(first):
     """The README's row of the targets table ("The open issues' targets") that starts with `first`."""
     return next(line for line in _text(ROOT / "README.md").splitlines() if line.startswith(first))
