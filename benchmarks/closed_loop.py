@@ -145,30 +145,46 @@ def controller_ticks(skill, scenario, logs, n_ticks, profiler=None, options=SIM_
     return ticks
 
 
-def controller_ticks_in_simulation(skill, scenario, logs, n_ticks, options=SIM_OPTIONS, read_command=False):
+def controller_ticks_in_simulation(skill, scenario, logs, n_ticks, options=SIM_OPTIONS, read_command=False,
+                                   station_limiter=False):
     """Wall time (ns) of each 1 ms tick with the controller running as it does on the robot:
     one AdvanceTo for the whole run, the episode's logs played into its inputs by C++
     TrajectorySources (zero-order hold), a Simulator monitor stamping the end of every step.
     Tick k = the steps that start within half a millisecond of k ms (its events), monitor
     call included. read_command: a C++ ZeroOrderHold samples panda.position every tick, as a
-    station's servo or command sender does (otherwise nothing evaluates it)."""
+    station's servo or command sender does (otherwise nothing evaluates it). station_limiter: the
+    command passes the hardware station's JointCommandLimiter first (its inputs fresh, measured
+    from the logged state), as in `drake-lfd run --hardware`, where it runs in the controller's
+    process."""
     from pydrake.systems.framework import DiagramBuilder
-    from pydrake.systems.primitives import TrajectorySource
+    from pydrake.systems.primitives import ConstantVectorSource, MatrixGain, TrajectorySource
     from pydrake.trajectories import PiecewisePolynomial
+
+    from drake_lfd.station.hardware.command_limits import JointCommandLimiter
 
     q0 = np.array(scenario.q_initial or Q_SCOOP_READY)
     builder = DiagramBuilder()
     controller = builder.AddSystem(build_controller(skill, nominal_contact_pose(skill, X_WK_of(scenario)), q0, options))
+    sources = {}
     for port, name in (("panda.state_estimated", "state"), ("ft_sensor.wrench", "wrench")):
         t, data = logs[name]
-        source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
+        sources[name] = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
             np.append(t, t[-1] + 1.0), np.vstack([data, data[-1]]).T)))
-        builder.Connect(source.get_output_port(), controller.GetInputPort(port))
+        builder.Connect(sources[name].get_output_port(), controller.GetInputPort(port))
+    command = controller.GetOutputPort("panda.position")
+    if station_limiter:
+        limiter = builder.AddSystem(JointCommandLimiter(TICK))
+        positions = builder.AddSystem(MatrixGain(np.hstack([np.eye(7), np.zeros((7, 7))])))
+        builder.Connect(sources["state"].get_output_port(), positions.get_input_port())
+        builder.Connect(positions.get_output_port(), limiter.GetInputPort("measured"))
+        builder.Connect(command, limiter.GetInputPort("desired"))
+        builder.Connect(builder.AddSystem(ConstantVectorSource([0.0])).get_output_port(), limiter.GetInputPort("stale"))
+        command = limiter.get_output_port()
     if read_command:
         from pydrake.systems.primitives import ZeroOrderHold
 
         reader = builder.AddSystem(ZeroOrderHold(TICK, 7))
-        builder.Connect(controller.GetOutputPort("panda.position"), reader.get_input_port())
+        builder.Connect(command, reader.get_input_port())
     diagram = builder.Build()
     simulator = Simulator(diagram)
     initialize_controller(controller, simulator.get_mutable_context(), q0)

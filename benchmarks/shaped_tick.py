@@ -2,7 +2,9 @@
 Panda's driver (ControllerOptions.shape_command, execution/command_shaping.py) against the same
 controller without it, both run inside one AdvanceTo on the same episode's sensor logs (the book's
 default scenario, as benchmarks/closed_loop.py's (c)), their command read every tick as a
-station reads it, in interleaved passes in one process.
+station reads it, in interleaved passes in one process; and the shaped controller with the
+hardware station's command limiter after it (station/hardware/command_limits.py, which clamps and
+shapes the command again), as `drake-lfd run --hardware` runs the two in one process.
 
     python benchmarks/shaped_tick.py [--skill report/skill.npz] [--repeats 5] [-o FILE]
 """
@@ -31,13 +33,15 @@ def main(argv=None):
     skill, scenario = load_skill(args.skill), load_scenario(default_scenario_path("book"))
     logs = record_commands(scenario, skill).logs
     n_ticks = int(round(logs["state"][0][-1] / 1e-3))
-    controllers = (("as on the plain sim station", SIM_OPTIONS),
-                   ("with the command shaping", dc.replace(SIM_OPTIONS, shape_command=True)))
-    passes = {label: [] for label, _ in controllers}
+    shaped = dc.replace(SIM_OPTIONS, shape_command=True)
+    controllers = (("as on the plain sim station", SIM_OPTIONS, False), ("with the command shaping", shaped, False),
+                   ("with the command shaping, then the hardware station's limiter", shaped, True))
+    passes = {label: [] for label, _, _ in controllers}
     for _ in range(args.repeats):
-        for label, options in controllers:
+        for label, options, station_limiter in controllers:
             passes[label].append(controller_ticks_in_simulation(skill, scenario, logs, n_ticks, options,
-                                                                 read_command=True)[1:] / 1e3)
+                                                                 read_command=True,
+                                                                 station_limiter=station_limiter)[1:] / 1e3)
     lines = [f"{n_ticks} ticks of the book's episode, inside one AdvanceTo, the command read every tick; "
              f"{args.repeats} interleaved passes each "
              "(the passes' medians; in brackets each pass's)", "",
@@ -49,8 +53,10 @@ def main(argv=None):
         lines.append(f"| {label} | {np.median(p50):.0f} ({', '.join(f'{x:.0f}' for x in p50)}) | "
                      f"{np.median(p99):.0f} ({', '.join(f'{x:.0f}' for x in p99)}) | "
                      f"{np.median(mean):.1f} ({', '.join(f'{x:.1f}' for x in mean)}) |")
-    plain, shaped = means.values()
-    lines += ["", f"the shaping's cost: {shaped - plain:.1f} us a tick (mean), x{shaped / plain:.3f} the plain controller's"]
+    plain, shaped, limited = means.values()
+    lines += ["", f"the shaping's cost: {shaped - plain:.1f} us a tick (mean), x{shaped / plain:.3f} the plain controller's",
+              f"the station's limiter after it: {limited - shaped:.1f} us a tick more (mean), x{limited / plain:.3f} "
+              "the plain controller's"]
     text = "\n".join(lines) + "\n"
     print(text)
     write_report(args.out, text)
