@@ -73,6 +73,9 @@ ABLATIONS = {
     "no-command-shaping": ("- the command shaping (execution/command_shaping.py) behind a driver that rate-limits the "
                            "command: the interpolated command as it is, for libfranka's limiter to make what it can of",
                            {}, dict(shape_command=False)),
+    "no-command-lag-guard": ("- the supervisor's guard on a slide beyond the robot's limits (rule 2c: the shaped "
+                             "command more than 10 mrad from the controller's), behind a driver that rate-limits the "
+                             "command", {}, dict(supervisor=dict(max_command_lag_rad=None))),
     "no-push-back": ("- the push back before a retry after a slide that lifted nothing: the retry aims at the "
                      "stack's top again (the controller up to commit be5f10a)", dict(retry_push=None), {}),
 }

@@ -30,10 +30,11 @@ GmrPoseSource (sequencer, anchoring, finger closure) -> pose sample (ZeroOrderHo
 DiffIkIntegrator (Drake's diff IK QP) -> command interpolator -> joint limit clamp -> the force
 stop's switch (the force limit at the command rate: the joints held once the raw force stays over
 it for 5 ms; ForceStop counts, a C++ PortSwitch passes the command) -> with `shape_command`, the
-CommandShaper (Ruckig, every 1 ms);
-the Supervisor watches the wrench, the executed primitive, the force stop and the diff IK's
+CommandShaper (Ruckig, every 1 ms; it brakes to rest once the force stop latches);
+the Supervisor watches the wrench, the executed primitive, the force stop, the diff IK's
 tracking (TrackingLag: FK of its joint positions against its target, while the arm is not at
-speed; a lost tracking has the force stop hold the joints). The
+speed; a lost tracking has the force stop hold the joints) and, with `shape_command`, how far the
+shaped command trails the controller's (a slide beyond the robot's limits holds them too). The
 controller reads only the contract's sensor ports: it never sees the simulator's ground truth
 (but for the oracle ablation, which is its point).
 
@@ -253,7 +254,9 @@ def build_controller(skill, X_WTc_nominal, q_initial, options=ControllerOptions(
 
     if options.shape_command:
         shaper = builder.AddNamedSystem("command_shaper", CommandShaper())
-        builder.Connect(joint_command, shaper.get_input_port())
+        builder.Connect(joint_command, shaper.GetInputPort("command"))
+        builder.Connect(force_stop.GetOutputPort("tripped"), shaper.GetInputPort("brake"))
+        builder.Connect(shaper.GetOutputPort("lag"), supervisor.GetInputPort("command_lag"))
         joint_command = shaper.GetOutputPort("shaped")
     builder.ExportOutput(joint_command, "panda.position")
     builder.ExportOutput(pose_source.GetOutputPort("gripper.command"), "gripper.command")

@@ -16,6 +16,16 @@ Rules, in priority order, at every step of `period` seconds:
    stack at 0.4 m/s and 52 N). A gap the IK closes at its next solve passes (the anchor's jump at
    contact, up to 1.1 cm), and so does one it leaves moving at its velocity limit: the plan,
    slowed (a retry's fastest move trailed by 2.8 cm for 0.18 s).
+2c. Command beyond the robot's limits (behind a driver that rate-limits the command; off when
+   `max_command_lag_rad` is None or nothing is shaped): in the slide, the shaped command
+   (execution/command_shaping.py) more than `max_command_lag_rad` from the controller's on some
+   joint -> STOP with the joints held (the shaper brakes to rest within the limits). The shaping
+   follows a command beyond the limits as closely as they allow, joint by joint: the tool leaves
+   the learned path, and the time-optimal catch-up returns at speed. A 5-demo skill's slide asked
+   joint 2 for 1.65 x its acceleration limit; the shaped command fell 35 mrad behind (the blade
+   left the stack), caught up at 0.78 of the joint's speed limit and drove the blade into the
+   stack at 114 N, over the force limit for 61 ms. The shipped skill's slides trail by at most
+   4.5 mrad; a retry's re-approach in the air by 200 mrad, which this rule leaves alone.
 3. Watchdog: the raw wrench bit-identical for longer than `watchdog_timeout_s` -> HOLD; a
    changed sample afterwards -> RUN. (A live sensor is never bit-identical; a noise-free
    simulation at rest can be, so pass None there to disable.)
@@ -94,6 +104,8 @@ class SupervisorRules:
     # `tracking_lag_s`; None = off.
     max_tracking_lag_m: Optional[float] = 0.01
     tracking_lag_s: float = 0.05
+    # Rule 2c, rad: the most the shaped command may trail the controller's in the slide; None = off.
+    max_command_lag_rad: Optional[float] = 0.01
     # Rule 5a, s into the slide; None = off (the controller's options set 0.2 s) ...
     slide_check_s: Optional[float] = None
     # ... and its model (a LiftLoadModel's fields; the controller fills it in from the skill).
@@ -125,10 +137,11 @@ class SupervisorState(NamedTuple):  # a tuple: updated every 10 ms, _replace is 
 
 
 def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, dt, force_stopped=False,
-                   tracking_lag_m=0.0):
+                   tracking_lag_m=0.0, command_lag_rad=0.0):
     """One step of the rules: (new SupervisorState, [(decision name, reason)] decisions taken);
     force_stopped: the force stop has latched; tracking_lag_m: how far the diff IK's tool is from
-    the pose it was given while the arm is not at speed (0 while it is), m."""
+    the pose it was given while the arm is not at speed (0 while it is), m; command_lag_rad: how
+    far the shaped command is from the controller's, the most of any joint (0: not shaped), rad."""
     if state.mode == SupervisorMode.STOP:
         return state, []
     force = float(np.linalg.norm(np.asarray(wrench_S)[:3]))
@@ -146,6 +159,11 @@ def supervise_step(rules, state, primitive, wrench_S, wrench_T, wrench_changed, 
                 ("STOP", f"tracking lost: the diff IK's tool {100 * tracking_lag_m:.1f} cm from its target, over "
                          f"{100 * rules.max_tracking_lag_m:.1f} cm for {rules.tracking_lag_s} s (a joint limit or "
                          f"the reach), the joints held")]
+    if rules.max_command_lag_rad is not None and primitive == 2 and command_lag_rad > rules.max_command_lag_rad:
+        return state._replace(mode=SupervisorMode.STOP, hold_joints=True), [
+            ("STOP", f"command beyond the robot's limits: the shaped command {1e3 * command_lag_rad:.1f} mrad from "
+                     f"the controller's in the slide, over {1e3 * rules.max_command_lag_rad:.0f} mrad, the joints "
+                     f"braked to rest")]
     stale_for = 0.0 if wrench_changed else state.stale_for + dt
     state = state._replace(stale_for=stale_for)
     if rules.watchdog_timeout_s is not None and stale_for > rules.watchdog_timeout_s:

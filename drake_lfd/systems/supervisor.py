@@ -19,10 +19,13 @@ class Supervisor(LeafSystem):
       force_stop (1, optional): 1 once the force stop has latched (systems/force_stop.py).
       tracking_lag (1, optional): how far the diff IK's tool trails its target while the arm is
         not at speed, m (systems/tracking_lag.py).
+      command_lag (1, optional): how far the shaped command is from the controller's, rad
+        (systems/command_shaper.py).
     Output ports:
       mode (1): SupervisorMode as a number (RUN 0, RETRY 1, HOLD 2, STOP 3).
       retries (1): retries commanded so far.
-      hold_joints (1): 1 once tracking is lost (rule 2b): the force stop holds the joints.
+      hold_joints (1): 1 once tracking is lost or the command is beyond the robot's limits (rules 2b,
+        2c): the force stop holds the joints.
     `events`: Python list of (time, decision, reason), appended at each decision.
     Discrete state: SupervisorState's vector and the last raw wrench. Forced discrete
     updates run one step.
@@ -38,6 +41,7 @@ class Supervisor(LeafSystem):
         self._primitive = self.DeclareVectorInputPort("primitive", 1)
         self._force_stop = self.DeclareVectorInputPort("force_stop", 1)
         self._tracking_lag = self.DeclareVectorInputPort("tracking_lag", 1)
+        self._command_lag = self.DeclareVectorInputPort("command_lag", 1)
         self._state = self.DeclareDiscreteState(SupervisorState().as_vector())
         self._last_wrench = self.DeclareDiscreteState(np.full(6, np.nan))
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, float(offset), self._update)
@@ -57,9 +61,11 @@ class Supervisor(LeafSystem):
         force_stopped = self._force_stop.HasValue(context) and self._force_stop.Eval(context)[0] > 0.5
         lag = float(self._tracking_lag.Eval(context)[0]) \
             if self.rules.max_tracking_lag_m is not None and self._tracking_lag.HasValue(context) else 0.0
+        command_lag = float(self._command_lag.Eval(context)[0]) \
+            if self.rules.max_command_lag_rad is not None and self._command_lag.HasValue(context) else 0.0
         state, decisions = supervise_step(self.rules, state, int(round(self._primitive.Eval(context)[0])),
                                           wrench_S, self._wrench_T.Eval(context), changed, self.period,
-                                          force_stopped, lag)
+                                          force_stopped, lag, command_lag)
         discrete_state.set_value(self._state, state.as_vector())
         discrete_state.set_value(self._last_wrench, wrench_S)
         self.events.extend((context.get_time(), decision, reason) for decision, reason in decisions)

@@ -217,6 +217,28 @@ def test_the_tracking_rule_is_off_without_a_limit_and_a_force_stop_does_not_hold
     assert stopped.system.GetOutputPort("hold_joints").Eval(stopped.context)[0] == 0.0   # the force limit retreats
 
 
+def test_a_slide_beyond_the_robots_limits_stops_and_holds_the_joints(feed, forced_step):
+    """Rule 2c: in the slide, the shaped command over 10 mrad from the controller's stops the run at
+    once and holds the joints (the shaper then brakes); in the approach (a retry's fast
+    re-approach in the air trails by far more) and under the limit it passes; off without a limit."""
+    lag = feed.system.GetInputPort("command_lag")
+    hold = feed.system.GetOutputPort("hold_joints")
+    lag.FixValue(feed.context, [0.2])
+    feed.run(1, 5)                                                           # the approach: no rule
+    lag.FixValue(feed.context, [0.0095])
+    feed.run(2, 5)                                                           # the slide, under the limit
+    assert feed.mode == SupervisorMode.RUN and hold.Eval(feed.context)[0] == 0.0
+    lag.FixValue(feed.context, [0.0102])
+    feed.run(2, 1)
+    assert feed.mode == SupervisorMode.STOP and hold.Eval(feed.context)[0] == 1.0
+    assert feed.system.events[-1][2].startswith(
+        "command beyond the robot's limits: the shaped command 10.2 mrad from the controller's in the slide")
+    off = Feed(forced_step, dataclasses.replace(RULES, max_command_lag_rad=None))
+    off.system.GetInputPort("command_lag").FixValue(off.context, [0.5])
+    off.run(2, 20)
+    assert off.mode == SupervisorMode.RUN
+
+
 def test_the_slide_check_retries_a_slide_that_presses_on_nothing_and_only_then(forced_step):
     # Rule 5a (the variant slide-check): the demos slide at 6.5 +- 1.0 N, free air reads 0 +- 0.08 N.
     model = LiftLoadModel(6.5, 1.0, 0.0, 0.08)
