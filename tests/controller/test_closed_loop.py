@@ -459,6 +459,12 @@ def test_the_command_is_shaped_when_the_driver_rate_limits_it(shipped_skill):
                                       (behind_driver, ablated_options("no-command-shaping", ControllerOptions()), False)):
         _, controller, _, _ = build_episode_diagram(scenario, shipped_skill, options=options)
         assert controller.HasSubsystemNamed("command_shaper") == shaped
+        if shaped:   # the shaper brakes once the force stop latches; the supervisor reads its lag (rule 2c)
+            feeds = {(sink.get_name(), sink.get_input_port(i).get_name()): (source.get_name(),
+                                                                             source.get_output_port(o).get_name())
+                     for (sink, i), (source, o) in controller.connection_map().items()}
+            assert feeds[("command_shaper", "brake")] == ("force_stop", "tripped")
+            assert feeds[("supervisor", "command_lag")] == ("command_shaper", "lag")
     assert HardwareConfig().driver_interface().limit_rate   # a real driver rate-limits
 
 
