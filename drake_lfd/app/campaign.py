@@ -137,9 +137,10 @@ def run_spec(spec, episode):
     return {**dc.asdict(episode), **run_summary(episode_run(spec, episode, _SKILLS[spec.skill]))}
 
 
-def episode_run(spec, episode, skill):
+def episode_run(spec, episode, skill, log_period=None):
     """The run (outcome, events and logs: app/sim_driver.run_episode) of one episode of a
-    CampaignSpec with `skill`, on the controller of the spec's ablation."""
+    CampaignSpec with `skill`, on the controller of the spec's ablation (log_period: every log at
+    this period)."""
     from pydrake.math import RigidTransform, RollPitchYaw
 
     from drake_lfd.app.ablations import ablated_options
@@ -150,7 +151,7 @@ def episode_run(spec, episode, skill):
                                    list(episode.believed_stack_position))
     options = ablated_options(spec.ablation, ControllerOptions(first_attempt_offset_W=(0.0, episode.miss_offset_y, 0.0)))
     return run_episode(scenario_of(spec, episode), skill, X_WK_believed=X_WK_believed, options=options,
-                       max_time=spec.max_time or None)
+                       max_time=spec.max_time or None, log_period=log_period)
 
 
 def wilson_interval(successes, n, z=1.959963984540054):

@@ -26,8 +26,11 @@ class SimDriver:
     log_periods = (LOG_PERIOD_WRENCH, LOG_PERIOD_STATE)
     servo = ServoGains(tuple(ARM_KP), tuple(ARM_KD))  # the station's joint PD gains
 
-    def __init__(self, scenario, meshcat=None):
+    def __init__(self, scenario, meshcat=None, log_period=None):
+        """log_period: every log at this period, s (default: the wrench's and the state's own)."""
         self.scenario, self.meshcat = scenario, meshcat
+        if log_period is not None:
+            self.log_periods = (log_period, log_period)
         # ... behind the scenario's command interface, whose low-pass lags the command.
         self.command_interface = scenario.command_interface
         self.servo = self.servo._replace(command_lag=scenario.command_interface.low_pass_time_constant())
@@ -75,9 +78,10 @@ def build_episode_diagram(scenario, skill, X_WK_believed=None, options=Controlle
 
 
 def run_episode(scenario, skill, X_WK_believed=None, options=ControllerOptions(), meshcat=None,
-                max_time=None):
+                max_time=None, log_period=None):
     """One closed-loop episode in the sim station -> Run (result: the ground truth).
-    X_WK_believed: where the controller believes the stack is (default: where it is)."""
+    X_WK_believed: where the controller believes the stack is (default: where it is); log_period:
+    every log at this period (SimDriver)."""
     X_WK = X_WK_believed if X_WK_believed is not None else X_WK_of(scenario)
-    return run_skill(SimDriver(scenario, meshcat), skill, nominal_contact_pose(skill, X_WK), options,
+    return run_skill(SimDriver(scenario, meshcat, log_period), skill, nominal_contact_pose(skill, X_WK), options,
                      duration=max_time or default_duration(skill, options))
