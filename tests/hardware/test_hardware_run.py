@@ -17,6 +17,8 @@ from pydrake.lcm import DrakeLcm
 
 from drake_lfd.cli import main
 from drake_lfd.errors import ConfigError
+from drake_lfd.execution.command_shaping import MARGIN
+from drake_lfd.robot import libfranka
 from drake_lfd.app.controller import nominal_contact_pose
 from drake_lfd.app.hardware_driver import StatusPacer, run_on_hardware
 from drake_lfd.io.skill_file import load_skill
@@ -228,9 +230,17 @@ def test_no_command_reaches_the_arm_after_the_watchdog_gives_up(tmp_path, skill)
     cut = t[0] + silent_after
     assert np.max(np.abs(np.diff(q[t < cut], axis=0))) > 0  # the arm was moving before the cut
     # The last status left at cut - 1 ms; the watchdog's update and the limiter's take a period
-    # each: from then on the command is held, exactly. (At most status_timeout / period moving
-    # commands follow the cut, each one period of the emulator's clock.)
-    held = t >= cut + hardware.status_timeout + 3 * period
+    # each: from then on the command brakes to rest (the hardware station's limiter: at most
+    # v / a + a / j of the run's time from the velocity v it has then, at its margin of
+    # libfranka's acceleration a and jerk j; its limits are tests/hardware/test_hardware_station.py's:
+    # here the run's clock jumps between the commands the emulator's counts), and is then held,
+    # exactly. (At most status_timeout / period moving commands follow the cut, each one period
+    # of the emulator's clock.)
+    braking = t >= cut + hardware.status_timeout + 3 * period
+    first = int(np.argmax(braking))
+    a_max, j_max = MARGIN * libfranka.A_LIMIT, MARGIN * libfranka.J_LIMIT
+    v = np.abs(q[first] - q[first - 1]) / period
+    held = t >= t[first] + np.max(v / a_max + a_max / j_max) + 2 * period
     assert np.count_nonzero(held) > 100
     np.testing.assert_array_equal(q[held], np.repeat(q[held][:1], np.count_nonzero(held), axis=0))
     # The run gives up after stale_abort_after of stale, checked after each PACED_RESEND jump of
